@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_frtree VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "FRTree: navigation in unknown cluttered environments with a tree of free regions, for OMPL")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(FRTREE_WARNINGS -Wall -Wextra)
+
+option(FRTREE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FRTREE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ompl 1.5 REQUIRED)
+include(cmake/FindOmplTarget.cmake)
+find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+include(cmake/FrtreeModules.cmake)
+
+# The layers, bottom up; each uses only those it names (and what they use).
+frtree_layer(geometry PUBLIC Eigen3::Eigen)
+frtree_layer(world DEPENDS geometry PRIVATE fcl yaml-cpp)
+frtree_layer(perception DEPENDS geometry)
+frtree_layer(decomposition DEPENDS geometry)
+frtree_layer(tree DEPENDS perception decomposition)
+frtree_layer(optimization DEPENDS decomposition world PUBLIC ompl_frtree::ompl PRIVATE PkgConfig::IPOPT)
+frtree_layer(planner DEPENDS tree optimization world PUBLIC ompl_frtree::ompl)
+frtree_layer(render DEPENDS planner PRIVATE PkgConfig::CAIRO)
+
+# The installed library: every layer's objects in one shared library.
+get_property(layer_targets GLOBAL PROPERTY FRTREE_LAYER_TARGETS)
+get_property(public_libs GLOBAL PROPERTY FRTREE_PUBLIC_LIBS)
+get_property(private_libs GLOBAL PROPERTY FRTREE_PRIVATE_LIBS)
+list(REMOVE_DUPLICATES public_libs)
+list(REMOVE_DUPLICATES private_libs)
+set(library_objects "")
+foreach(t ${layer_targets})
+    list(APPEND library_objects $<TARGET_OBJECTS:${t}>)
+endforeach()
+if(NOT layer_targets)
+    message(FATAL_ERROR "no layer has sources yet")
+endif()
+add_library(ompl_frtree SHARED ${library_objects})
+add_library(ompl_frtree::ompl_frtree ALIAS ompl_frtree)
+set_target_properties(ompl_frtree PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                              EXPORT_NAME ompl_frtree)
+target_include_directories(ompl_frtree PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_frtree PUBLIC ${public_libs} PRIVATE ${private_libs})
+
+install(TARGETS ompl_frtree EXPORT ompl_frtreeTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ompl_frtree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_frtree)
+install(EXPORT ompl_frtreeTargets NAMESPACE ompl_frtree:: DESTINATION ${config_dir})
+configure_package_config_file(cmake/ompl_frtreeConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/ompl_frtreeConfig.cmake INSTALL_DESTINATION ${config_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ompl_frtreeConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ompl_frtreeConfig.cmake ${PROJECT_BINARY_DIR}/ompl_frtreeConfigVersion.cmake
+              cmake/FindOmplTarget.cmake DESTINATION ${config_dir})
+install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_frtree)
+
+# Programs, each in build/bin.
+foreach(dir tools demos)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+        add_subdirectory(${dir})
+    endif()
+endforeach()
+
+if(FRTREE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+    add_subdirectory(benchmarks)
+endif()
+
+if(FRTREE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

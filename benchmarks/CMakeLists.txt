@@ -1,0 +1,17 @@
+find_package(benchmark REQUIRED)
+
+# Every benchmarks/<layer>/<Name>Benchmark.cpp is one Google Benchmark program build/bin/bench_<Name>.
+foreach(layer geometry world perception decomposition tree optimization planner render)
+    file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Benchmark.cpp)
+    foreach(source ${bench_sources})
+        get_filename_component(name ${source} NAME_WE)
+        string(REGEX REPLACE "Benchmark$" "" name ${name})
+        frtree_executable(bench_${name} SOURCES ${source} LAYERS ${layer} world
+                          LIBS benchmark::benchmark benchmark::benchmark_main)
+        target_compile_definitions(bench_${name} PRIVATE FRTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endforeach()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frtree_benchmark.cpp)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/FrtreeBenchmark.cmake OPTIONAL)
+endif()

@@ -1,0 +1,126 @@
+#ifndef OMPL_FRTREE_GEOMETRY_CONVEX_POLYGON_
+#define OMPL_FRTREE_GEOMETRY_CONVEX_POLYGON_
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "ompl_frtree/geometry/Pose2.h"
+
+namespace ompl_frtree
+{
+    class Footprint;
+
+    /** \brief An axis-aligned box in the plane. */
+    using Box2 = Eigen::AlignedBox2d;
+
+    /** \brief A closed half-plane {x : normal . x <= offset}; \e normal has unit length once normalised. */
+    struct HalfPlane
+    {
+        Eigen::Vector2d normal{1.0, 0.0};
+        double offset{0.0};
+
+        /** \brief The half-plane whose boundary passes through \e point with outward normal \e normal. */
+        static HalfPlane through(const Eigen::Vector2d &point, const Eigen::Vector2d &normal);
+
+        /** \brief offset - normal . p: positive inside, zero on the boundary, negative outside. */
+        double slack(const Eigen::Vector2d &p) const { return offset - normal.dot(p); }
+    };
+
+    /** \brief Chebyshev centre and radius: the largest disc inside a polygon. */
+    struct ChebyshevBall
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        double radius{0.0};
+    };
+
+    /** \brief A bounded convex polygon held both as an H-representation {x : A x <= b} (unit-length rows, no
+        redundant row) and as its counter-clockwise vertices. Every constructor bounds the set by an explicit box,
+        so an unbounded input never yields an unbounded polygon. An empty or degenerate (zero-area) set is
+        represented by an empty polygon: no rows, no vertices, area 0. Inputs with NaN give an empty polygon. */
+    class ConvexPolygon
+    {
+    public:
+        /** \brief The empty polygon. */
+        ConvexPolygon() = default;
+
+        /** \brief The intersection of \e halfPlanes and the box \e bounds. Rows need not be normalised;
+            zero-normal rows are ignored if satisfied and make the result empty if not. */
+        static ConvexPolygon fromHalfPlanes(const std::vector<HalfPlane> &halfPlanes, const Box2 &bounds);
+
+        /** \brief The convex hull of \e points (duplicates and collinear points allowed; fewer than three
+            non-collinear points give the empty polygon). */
+        static ConvexPolygon fromPoints(const std::vector<Eigen::Vector2d> &points);
+
+        /** \brief An axis-aligned box. */
+        static ConvexPolygon fromBox(const Box2 &box);
+
+        /** \brief A rotated rectangle with the given centre, side lengths (along its own x and y) and yaw. */
+        static ConvexPolygon fromOrientedBox(const Eigen::Vector2d &center, const Eigen::Vector2d &size, double yaw);
+
+        /** \brief True iff the polygon has no interior. */
+        bool isEmpty() const { return vertices_.size() < 3; }
+
+        /** \brief The rows of the H-representation, one per edge, in the vertices' CCW edge order
+            (row i supports the edge from vertex i to vertex i+1). */
+        const std::vector<HalfPlane> &halfPlanes() const { return halfPlanes_; }
+
+        /** \brief The matrix A of {x : A x <= b}. */
+        Eigen::MatrixX2d A() const;
+
+        /** \brief The vector b of {x : A x <= b}. */
+        Eigen::VectorXd b() const;
+
+        /** \brief Vertices in counter-clockwise order, no repeats, no collinear vertices. */
+        const std::vector<Eigen::Vector2d> &vertices() const { return vertices_; }
+
+        /** \brief Area (shoelace formula). */
+        double area() const { return area_; }
+
+        /** \brief The geometric centre C(Q): the area centroid. Undefined (zero vector) when empty. */
+        const Eigen::Vector2d &centroid() const { return centroid_; }
+
+        /** \brief The axis-aligned bounding box of the vertices (empty box when the polygon is empty). */
+        Box2 boundingBox() const;
+
+        /** \brief Chebyshev centre and radius (the largest inscribed disc); radius 0 when empty. */
+        ChebyshevBall chebyshevBall() const;
+
+        /** \brief The smallest row slack min_i (b_i - a_i . p): the distance to the nearest edge line,
+            positive inside. Returns -infinity when empty. */
+        double slack(const Eigen::Vector2d &p) const;
+
+        /** \brief True iff \e p satisfies every row up to \e tolerance (slack >= -tolerance). */
+        bool contains(const Eigen::Vector2d &p, double tolerance = 1e-9) const { return slack(p) >= -tolerance; }
+
+        /** \brief True iff \e p lies strictly inside (slack > tolerance). */
+        bool containsStrictly(const Eigen::Vector2d &p, double tolerance = 1e-9) const { return slack(p) > tolerance; }
+
+        /** \brief The intersection with \e other (possibly empty). */
+        ConvexPolygon intersection(const ConvexPolygon &other) const;
+
+        /** \brief True iff the intersection with \e other has an interior of area greater than \e minArea. */
+        bool overlaps(const ConvexPolygon &other, double minArea = 1e-9) const;
+
+        /** \brief The smallest slack of the footprint's vertices at \e pose: >= 0 iff the whole footprint
+            (a convex polygon) lies inside. -infinity when this polygon is empty. */
+        double footprintSlack(const Footprint &footprint, const Pose2 &pose) const;
+
+        /** \brief True iff the footprint at \e pose lies inside up to \e tolerance. */
+        bool containsFootprint(const Footprint &footprint, const Pose2 &pose, double tolerance = 1e-9) const;
+
+        /** \brief This polygon mapped by the rigid motion \e pose (body frame to world frame). */
+        ConvexPolygon transformed(const Pose2 &pose) const;
+
+    private:
+        /** \brief Build from CCW vertices already known to be convex; derives rows, area and centroid. */
+        static ConvexPolygon fromConvexVertices(std::vector<Eigen::Vector2d> vertices);
+
+        std::vector<HalfPlane> halfPlanes_;
+        std::vector<Eigen::Vector2d> vertices_;
+        double area_{0.0};
+        Eigen::Vector2d centroid_{0.0, 0.0};
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,66 @@
+#ifndef OMPL_FRTREE_GEOMETRY_POSE2_
+#define OMPL_FRTREE_GEOMETRY_POSE2_
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace ompl_frtree
+{
+    /** \brief Wrap an angle to (-pi, pi]. */
+    inline double wrapAngle(double a)
+    {
+        a = std::remainder(a, 2.0 * M_PI);
+        return a <= -M_PI ? a + 2.0 * M_PI : a;
+    }
+
+    /** \brief Signed shortest rotation from \e from to \e to, in (-pi, pi]. */
+    inline double angleDifference(double to, double from)
+    {
+        return wrapAngle(to - from);
+    }
+
+    /** \brief Unit vector at angle \e a. */
+    inline Eigen::Vector2d unitVector(double a)
+    {
+        return {std::cos(a), std::sin(a)};
+    }
+
+    /** \brief A planar pose: position and heading (yaw, rad), i.e. an element of SE(2). */
+    struct Pose2
+    {
+        double x{0.0};
+        double y{0.0};
+        double yaw{0.0};
+
+        Pose2() = default;
+        Pose2(double px, double py, double pyaw) : x(px), y(py), yaw(pyaw) {}
+        Pose2(const Eigen::Vector2d &p, double pyaw) : x(p.x()), y(p.y()), yaw(pyaw) {}
+
+        /** \brief The position as a vector. */
+        Eigen::Vector2d position() const { return {x, y}; }
+
+        /** \brief Rotation matrix R(yaw). */
+        Eigen::Matrix2d rotation() const { return Eigen::Rotation2Dd(yaw).toRotationMatrix(); }
+
+        /** \brief Map a body-frame point to the world frame: p + R(yaw) v. */
+        Eigen::Vector2d transform(const Eigen::Vector2d &body) const { return position() + rotation() * body; }
+
+        /** \brief Map a world-frame point to the body frame. */
+        Eigen::Vector2d inverseTransform(const Eigen::Vector2d &world) const
+        {
+            return rotation().transpose() * (world - position());
+        }
+
+        /** \brief Pose a fraction t in [0, 1] of the way to \e to: linear in position, shortest rotation in yaw. */
+        Pose2 interpolate(const Pose2 &to, double t) const
+        {
+            return {x + t * (to.x - x), y + t * (to.y - y), wrapAngle(yaw + t * angleDifference(to.yaw, yaw))};
+        }
+
+        /** \brief True iff all three components are finite. */
+        bool isFinite() const { return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw); }
+    };
+}  // namespace ompl_frtree
+
+#endif

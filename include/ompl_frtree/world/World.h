@@ -1,0 +1,79 @@
+#ifndef OMPL_FRTREE_WORLD_WORLD_
+#define OMPL_FRTREE_WORLD_WORLD_
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+
+namespace ompl_frtree
+{
+    /** \brief A disc obstacle (a tree trunk). */
+    struct CircleObstacle
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        double radius{0.1};
+    };
+
+    /** \brief A rotated rectangle obstacle. */
+    struct BoxObstacle
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        Eigen::Vector2d size{0.2, 0.2};
+        double yaw{0.0};
+    };
+
+    /** \brief A convex polygon obstacle. */
+    struct PolygonObstacle
+    {
+        ConvexPolygon polygon;
+    };
+
+    /** \brief One obstacle of any supported shape. */
+    using Obstacle = std::variant<CircleObstacle, BoxObstacle, PolygonObstacle>;
+
+    /** \brief An occupancy grid as ROS map_server / Nav2 write it, already thresholded: row 0 is the bottom row
+        (world y increasing), cell (row, col) covers [origin + col*res, origin + (col+1)*res) in x, likewise y. */
+    struct OccupancyGrid
+    {
+        double resolution{0.05};
+        Eigen::Vector2d origin{0.0, 0.0};
+        int width{0};
+        int height{0};
+        /** \brief Row-major occupancy, size width*height, true = occupied. */
+        std::vector<bool> occupied;
+
+        bool isOccupied(int row, int col) const { return occupied[static_cast<std::size_t>(row) * width + col]; }
+    };
+
+    /** \brief The true environment: rectangular bounds (which act as walls), obstacles, and an optional occupancy
+        grid. The planner never sees it; the simulated lidar and the ground-truth checks do. */
+    class World
+    {
+    public:
+        World() = default;
+        explicit World(const Box2 &bounds) : bounds_(bounds) {}
+
+        /** \brief The rectangular workspace; everything outside is wall. */
+        const Box2 &bounds() const { return bounds_; }
+        void setBounds(const Box2 &bounds) { bounds_ = bounds; }
+
+        /** \brief The obstacles. */
+        const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+        void addObstacle(const Obstacle &o) { obstacles_.push_back(o); }
+
+        /** \brief The occupancy grid, if any. */
+        const std::optional<OccupancyGrid> &grid() const { return grid_; }
+        void setGrid(OccupancyGrid grid) { grid_ = std::move(grid); }
+
+    private:
+        Box2 bounds_{Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 1.0)};
+        std::vector<Obstacle> obstacles_;
+        std::optional<OccupancyGrid> grid_;
+    };
+}  // namespace ompl_frtree
+
+#endif

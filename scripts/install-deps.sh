@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages.
+# Idempotent; works as root or through sudo.
+set -euo pipefail
+
+packages=(
+    build-essential cmake pkg-config git
+    libompl-dev ompl-demos
+    libeigen3-dev libfcl-dev coinor-libipopt-dev
+    libboost-program-options-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
+    libyaml-cpp-dev libcairo2-dev
+    libgtest-dev libgmock-dev libbenchmark-dev
+    python3 python3-matplotlib python3-numpy sqlite3
+    doxygen graphviz
+)
+
+if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all ${#packages[@]} packages already installed"
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -q
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,305 @@
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ompl_frtree/geometry/Footprint.h"
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        // Below this area a set is treated as having no interior.
+        constexpr double kMinArea = 1e-12;
+        // Vertices closer than this are merged; turns smaller than this (cross product) are collinear.
+        constexpr double kMergeDistance = 1e-10;
+        constexpr double kCollinear = 1e-12;
+
+        using Points = std::vector<Eigen::Vector2d>;
+
+        double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+        {
+            return a.x() * b.y() - a.y() * b.x();
+        }
+
+        bool isFinite(const Eigen::Vector2d &p)
+        {
+            return std::isfinite(p.x()) && std::isfinite(p.y());
+        }
+
+        // One Sutherland-Hodgman step: keep the part of convex polygon `in` with normal . x <= offset.
+        Points clip(const Points &in, const Eigen::Vector2d &normal, double offset)
+        {
+            Points out;
+            out.reserve(in.size() + 1);
+            for (std::size_t i = 0; i < in.size(); ++i)
+            {
+                const Eigen::Vector2d &p = in[i];
+                const Eigen::Vector2d &q = in[(i + 1) % in.size()];
+                const double sp = offset - normal.dot(p);
+                const double sq = offset - normal.dot(q);
+                if (sp >= 0.0)
+                    out.push_back(p);
+                if ((sp >= 0.0) != (sq >= 0.0))
+                    out.push_back(p + (sp / (sp - sq)) * (q - p));
+            }
+            return out;
+        }
+
+        // Drops repeated and collinear vertices of a CCW convex polygon.
+        Points simplify(const Points &in)
+        {
+            Points unique;
+            for (const auto &p : in)
+                if (unique.empty() || (p - unique.back()).norm() > kMergeDistance)
+                    unique.push_back(p);
+            while (unique.size() > 1 && (unique.front() - unique.back()).norm() <= kMergeDistance)
+                unique.pop_back();
+            bool changed = true;
+            while (changed && unique.size() >= 3)
+            {
+                changed = false;
+                for (std::size_t i = 0; i < unique.size() && unique.size() >= 3; ++i)
+                {
+                    const auto &prev = unique[(i + unique.size() - 1) % unique.size()];
+                    const auto &next = unique[(i + 1) % unique.size()];
+                    if (cross(unique[i] - prev, next - unique[i]) <= kCollinear * (next - prev).norm())
+                    {
+                        unique.erase(unique.begin() + static_cast<std::ptrdiff_t>(i));
+                        changed = true;
+                    }
+                }
+            }
+            return unique;
+        }
+
+        Points boxVertices(const Box2 &box)
+        {
+            const Eigen::Vector2d lo = box.min(), hi = box.max();
+            return {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+        }
+    }  // namespace
+
+    HalfPlane HalfPlane::through(const Eigen::Vector2d &point, const Eigen::Vector2d &normal)
+    {
+        const Eigen::Vector2d n = normal.normalized();
+        return {n, n.dot(point)};
+    }
+
+    ConvexPolygon ConvexPolygon::fromConvexVertices(std::vector<Eigen::Vector2d> vertices)
+    {
+        ConvexPolygon polygon;
+        vertices = simplify(vertices);
+        if (vertices.size() < 3)
+            return polygon;
+        double twiceArea = 0.0;
+        Eigen::Vector2d weighted(0.0, 0.0);
+        const Eigen::Vector2d origin = vertices.front();  // shift for numerical accuracy far from (0, 0)
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+        {
+            const Eigen::Vector2d p = vertices[i] - origin;
+            const Eigen::Vector2d q = vertices[(i + 1) % vertices.size()] - origin;
+            const double c = cross(p, q);
+            twiceArea += c;
+            weighted += c * (p + q);
+        }
+        if (!(0.5 * twiceArea > kMinArea))
+            return polygon;
+        polygon.area_ = 0.5 * twiceArea;
+        polygon.centroid_ = origin + weighted / (3.0 * twiceArea);
+        polygon.halfPlanes_.reserve(vertices.size());
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+        {
+            const Eigen::Vector2d edge = vertices[(i + 1) % vertices.size()] - vertices[i];
+            polygon.halfPlanes_.push_back(HalfPlane::through(vertices[i], Eigen::Vector2d(edge.y(), -edge.x())));
+        }
+        polygon.vertices_ = std::move(vertices);
+        return polygon;
+    }
+
+    ConvexPolygon ConvexPolygon::fromHalfPlanes(const std::vector<HalfPlane> &halfPlanes, const Box2 &bounds)
+    {
+        if (bounds.isEmpty() || !isFinite(bounds.min()) || !isFinite(bounds.max()))
+            return {};
+        Points vertices = boxVertices(bounds);
+        for (const auto &h : halfPlanes)
+        {
+            const double norm = h.normal.norm();
+            if (!std::isfinite(norm) || !std::isfinite(h.offset))
+                return {};
+            if (norm < 1e-15)
+            {
+                if (h.offset < 0.0)  // 0 . x <= negative: contradictory
+                    return {};
+                continue;
+            }
+            vertices = clip(vertices, h.normal / norm, h.offset / norm);
+            if (vertices.size() < 3)
+                return {};
+        }
+        return fromConvexVertices(std::move(vertices));
+    }
+
+    ConvexPolygon ConvexPolygon::fromPoints(const std::vector<Eigen::Vector2d> &points)
+    {
+        Points sorted;
+        sorted.reserve(points.size());
+        for (const auto &p : points)
+        {
+            if (!isFinite(p))
+                return {};
+            sorted.push_back(p);
+        }
+        if (sorted.size() < 3)
+            return {};
+        std::sort(sorted.begin(), sorted.end(),
+                  [](const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+                  { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+        // Andrew's monotone chain: lower hull then upper hull, counter-clockwise.
+        Points hull(2 * sorted.size());
+        std::size_t k = 0;
+        auto build = [&](auto begin, auto end, std::size_t floor)
+        {
+            for (auto it = begin; it != end; ++it)
+            {
+                while (k >= floor + 2 && cross(hull[k - 1] - hull[k - 2], *it - hull[k - 2]) <= 0.0)
+                    --k;
+                hull[k++] = *it;
+            }
+        };
+        build(sorted.begin(), sorted.end(), 0);
+        build(sorted.rbegin() + 1, sorted.rend(), k - 1);
+        hull.resize(k > 1 ? k - 1 : k);
+        return fromConvexVertices(std::move(hull));
+    }
+
+    ConvexPolygon ConvexPolygon::fromBox(const Box2 &box)
+    {
+        return fromHalfPlanes({}, box);
+    }
+
+    ConvexPolygon ConvexPolygon::fromOrientedBox(const Eigen::Vector2d &center, const Eigen::Vector2d &size, double yaw)
+    {
+        if (!(size.x() > 0.0 && size.y() > 0.0) || !std::isfinite(yaw) || !isFinite(center))
+            return {};
+        const Pose2 pose(center, yaw);
+        const Eigen::Vector2d h = 0.5 * size;
+        return fromConvexVertices({pose.transform({-h.x(), -h.y()}), pose.transform({h.x(), -h.y()}),
+                                   pose.transform({h.x(), h.y()}), pose.transform({-h.x(), h.y()})});
+    }
+
+    Eigen::MatrixX2d ConvexPolygon::A() const
+    {
+        Eigen::MatrixX2d a(halfPlanes_.size(), 2);
+        for (std::size_t i = 0; i < halfPlanes_.size(); ++i)
+            a.row(static_cast<Eigen::Index>(i)) = halfPlanes_[i].normal.transpose();
+        return a;
+    }
+
+    Eigen::VectorXd ConvexPolygon::b() const
+    {
+        Eigen::VectorXd v(halfPlanes_.size());
+        for (std::size_t i = 0; i < halfPlanes_.size(); ++i)
+            v[static_cast<Eigen::Index>(i)] = halfPlanes_[i].offset;
+        return v;
+    }
+
+    Box2 ConvexPolygon::boundingBox() const
+    {
+        Box2 box;  // empty
+        for (const auto &v : vertices_)
+            box.extend(v);
+        return box;
+    }
+
+    ChebyshevBall ConvexPolygon::chebyshevBall() const
+    {
+        // maximise r subject to a_i . c + r <= b_i (unit rows): a bounded 3-variable LP, whose optimum lies at a
+        // vertex where three constraints are active. Polygons here have few edges, so enumerate the triples.
+        ChebyshevBall best;
+        if (isEmpty())
+            return best;
+        best.center = centroid_;
+        best.radius = std::max(0.0, slack(centroid_));
+        const std::size_t m = halfPlanes_.size();
+        for (std::size_t i = 0; i < m; ++i)
+            for (std::size_t j = i + 1; j < m; ++j)
+                for (std::size_t k = j + 1; k < m; ++k)
+                {
+                    Eigen::Matrix3d lhs;
+                    Eigen::Vector3d rhs;
+                    const std::size_t rows[3] = {i, j, k};
+                    for (int r = 0; r < 3; ++r)
+                    {
+                        const HalfPlane &h = halfPlanes_[rows[r]];
+                        lhs.row(r) << h.normal.x(), h.normal.y(), 1.0;
+                        rhs[r] = h.offset;
+                    }
+                    if (std::abs(lhs.determinant()) < 1e-12)
+                        continue;
+                    const Eigen::Vector3d sol = lhs.partialPivLu().solve(rhs);
+                    const Eigen::Vector2d c = sol.head<2>();
+                    if (sol[2] > best.radius && slack(c) >= sol[2] - 1e-9)
+                        best = {c, std::min(sol[2], slack(c))};
+                }
+        return best;
+    }
+
+    double ConvexPolygon::slack(const Eigen::Vector2d &p) const
+    {
+        if (isEmpty() || !isFinite(p))
+            return -std::numeric_limits<double>::infinity();
+        double s = std::numeric_limits<double>::infinity();
+        for (const auto &h : halfPlanes_)
+            s = std::min(s, h.slack(p));
+        return s;
+    }
+
+    ConvexPolygon ConvexPolygon::intersection(const ConvexPolygon &other) const
+    {
+        if (isEmpty() || other.isEmpty())
+            return {};
+        Points vertices = vertices_;
+        for (const auto &h : other.halfPlanes_)
+        {
+            vertices = clip(vertices, h.normal, h.offset);
+            if (vertices.size() < 3)
+                return {};
+        }
+        return fromConvexVertices(std::move(vertices));
+    }
+
+    bool ConvexPolygon::overlaps(const ConvexPolygon &other, double minArea) const
+    {
+        if (isEmpty() || other.isEmpty() || !boundingBox().intersects(other.boundingBox()))
+            return false;
+        return intersection(other).area() > minArea;
+    }
+
+    double ConvexPolygon::footprintSlack(const Footprint &footprint, const Pose2 &pose) const
+    {
+        if (isEmpty())
+            return -std::numeric_limits<double>::infinity();
+        const Eigen::Matrix2d r = pose.rotation();
+        const Eigen::Vector2d t = pose.position();
+        double s = std::numeric_limits<double>::infinity();
+        for (const auto &v : footprint.vertices())
+            s = std::min(s, slack(t + r * v));
+        return s;
+    }
+
+    bool ConvexPolygon::containsFootprint(const Footprint &footprint, const Pose2 &pose, double tolerance) const
+    {
+        return footprintSlack(footprint, pose) >= -tolerance;
+    }
+
+    ConvexPolygon ConvexPolygon::transformed(const Pose2 &pose) const
+    {
+        Points moved;
+        moved.reserve(vertices_.size());
+        for (const auto &v : vertices_)
+            moved.push_back(pose.transform(v));
+        return fromConvexVertices(std::move(moved));
+    }
+}  // namespace ompl_frtree

@@ -1,0 +1,88 @@
+#include "ompl_frtree/geometry/Footprint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_frtree
+{
+    bool Footprint::isValidShape(const std::vector<Eigen::Vector2d> &vertices, std::string *why)
+    {
+        auto fail = [why](const std::string &message)
+        {
+            if (why)
+                *why = message;
+            return false;
+        };
+        if (vertices.size() < 3)
+            return fail("a footprint needs at least 3 vertices");
+        for (const auto &v : vertices)
+            if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+                return fail("footprint vertices must be finite numbers");
+        // Convex iff every turn has the same sign (collinear turns allowed), and the polygon is simple.
+        int sign = 0;
+        double turning = 0.0;
+        const std::size_t n = vertices.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d e1 = vertices[(i + 1) % n] - vertices[i];
+            const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
+            const double c = e1.x() * e2.y() - e1.y() * e2.x();
+            turning += std::atan2(c, e1.dot(e2));
+            if (std::abs(c) < 1e-12)
+                continue;
+            const int s = c > 0 ? 1 : -1;
+            if (sign != 0 && s != sign)
+                return fail("footprint is not convex");
+            sign = s;
+        }
+        if (sign == 0 || std::abs(std::abs(turning) - 2.0 * M_PI) > 1e-6)
+            return fail(sign == 0 ? "footprint is degenerate (zero area)" : "footprint is not convex");
+        if (ConvexPolygon::fromPoints(vertices).isEmpty())
+            return fail("footprint is degenerate (zero area)");
+        return true;
+    }
+
+    Footprint::Footprint(const std::vector<Eigen::Vector2d> &bodyVertices)
+    {
+        std::string why;
+        if (!isValidShape(bodyVertices, &why))
+            throw std::invalid_argument(why);
+        polygon_ = ConvexPolygon::fromPoints(bodyVertices);
+        const auto &v = polygon_.vertices();
+        // The minimum width of a convex polygon is attained with one edge flush against a supporting line.
+        minimumWidth_ = std::numeric_limits<double>::infinity();
+        for (const auto &h : polygon_.halfPlanes())
+        {
+            double depth = 0.0;
+            for (const auto &p : v)
+                depth = std::max(depth, h.slack(p));
+            minimumWidth_ = std::min(minimumWidth_, depth);
+        }
+        for (const auto &p : v)
+            circumscribedRadius_ = std::max(circumscribedRadius_, p.norm());
+    }
+
+    Footprint Footprint::box(double length, double width)
+    {
+        if (!(length > 0.0) || !(width > 0.0) || !std::isfinite(length) || !std::isfinite(width))
+            throw std::invalid_argument("box footprint needs a positive finite length and width");
+        const double l = 0.5 * length, w = 0.5 * width;
+        return Footprint({{-l, -w}, {l, -w}, {l, w}, {-l, w}});
+    }
+
+    std::vector<Eigen::Vector2d> Footprint::verticesAt(const Pose2 &pose) const
+    {
+        std::vector<Eigen::Vector2d> world;
+        world.reserve(vertices().size());
+        const Eigen::Matrix2d r = pose.rotation();
+        for (const auto &v : vertices())
+            world.push_back(pose.position() + r * v);
+        return world;
+    }
+
+    ConvexPolygon Footprint::polygonAt(const Pose2 &pose) const
+    {
+        return polygon_.transformed(pose);
+    }
+}  // namespace ompl_frtree

@@ -1,0 +1,316 @@
+// Geometry: convex polygons and footprints, each operation checked against an independent computation.
+#include <gtest/gtest.h>
+
+#include <fcl/fcl.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Scan.h"
+
+using namespace ompl_frtree;
+using Eigen::Vector2d;
+
+namespace
+{
+    const Box2 kBigBox(Vector2d(-100, -100), Vector2d(100, 100));
+
+    // A random convex polygon: the hull of random points in a disc around a random centre.
+    ConvexPolygon randomPolygon(std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        const Vector2d c(3.0 * u(rng), 3.0 * u(rng));
+        std::vector<Vector2d> pts;
+        for (int i = 0; i < 12; ++i)
+            pts.push_back(c + Vector2d(u(rng), 0.6 * u(rng)));
+        return ConvexPolygon::fromPoints(pts);
+    }
+
+    // Independent point-in-polygon test: winding of the vertex polygon (ray crossing).
+    bool insideByCrossing(const std::vector<Vector2d> &v, const Vector2d &p)
+    {
+        bool in = false;
+        for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+            if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
+                p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())
+                in = !in;
+        return in;
+    }
+
+    std::shared_ptr<fcl::Convexd> toFcl(const ConvexPolygon &poly, double z0, double z1)
+    {
+        auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+        const auto &v = poly.vertices();
+        const int n = static_cast<int>(v.size());
+        for (const auto &p : v)
+            verts->emplace_back(p.x(), p.y(), z0);
+        for (const auto &p : v)
+            verts->emplace_back(p.x(), p.y(), z1);
+        auto faces = std::make_shared<std::vector<int>>();
+        faces->push_back(n);  // bottom
+        for (int i = n - 1; i >= 0; --i)
+            faces->push_back(i);
+        faces->push_back(n);  // top
+        for (int i = 0; i < n; ++i)
+            faces->push_back(n + i);
+        for (int i = 0; i < n; ++i)
+        {
+            const int j = (i + 1) % n;
+            faces->insert(faces->end(), {4, i, j, n + j, n + i});
+        }
+        return std::make_shared<fcl::Convexd>(verts, n + 2, faces, true);
+    }
+}  // namespace
+
+TEST(Geometry, HullVerticesAreCounterClockwiseAndRowsAreUnitNonRedundant)
+{
+    const auto square = ConvexPolygon::fromPoints({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.5, 0}, {1, 1}});
+    ASSERT_EQ(square.vertices().size(), 4u);
+    EXPECT_EQ(square.halfPlanes().size(), 4u);
+    for (const auto &h : square.halfPlanes())
+        EXPECT_NEAR(h.normal.norm(), 1.0, 1e-12);
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+        const Vector2d a = square.vertices()[i], b = square.vertices()[(i + 1) % 4], c = square.vertices()[(i + 2) % 4];
+        EXPECT_GT((b - a).x() * (c - b).y() - (b - a).y() * (c - b).x(), 0.0);
+    }
+    // Redundant half-planes disappear.
+    const auto clipped = ConvexPolygon::fromHalfPlanes(
+        {{{1, 0}, 1.0}, {{1, 0}, 2.0}, {{2, 0}, 2.0}, {{-1, 0}, 0.0}, {{0, 1}, 1.0}, {{0, -1}, 0.0}, {{1, 1}, 5.0}},
+        kBigBox);
+    EXPECT_EQ(clipped.halfPlanes().size(), 4u);
+    EXPECT_NEAR(clipped.area(), 1.0, 1e-12);
+    EXPECT_EQ(clipped.A().rows(), 4);
+    EXPECT_EQ(clipped.b().size(), 4);
+}
+
+TEST(Geometry, AreaAndCentroidMatchMonteCarlo)
+{
+    std::mt19937_64 rng(7);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        const auto poly = randomPolygon(rng);
+        ASSERT_FALSE(poly.isEmpty());
+        const Box2 box = poly.boundingBox();
+        std::uniform_real_distribution<double> ux(box.min().x(), box.max().x()), uy(box.min().y(), box.max().y());
+        const int samples = 40000;
+        int inside = 0;
+        Vector2d sum(0, 0);
+        for (int i = 0; i < samples; ++i)
+        {
+            const Vector2d p(ux(rng), uy(rng));
+            if (insideByCrossing(poly.vertices(), p))
+            {
+                ++inside;
+                sum += p;
+            }
+        }
+        const double mcArea = box.volume() * inside / samples;
+        EXPECT_NEAR(poly.area(), mcArea, 0.03 * box.volume());
+        EXPECT_NEAR((poly.centroid() - sum / inside).norm(), 0.0, 0.03 * box.diagonal().norm());
+    }
+}
+
+TEST(Geometry, ContainmentAgreesWithCrossingTest)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const auto poly = randomPolygon(rng);
+        for (int i = 0; i < 200; ++i)
+        {
+            const Vector2d p(u(rng), u(rng));
+            if (std::abs(poly.slack(p)) < 1e-9)
+                continue;
+            EXPECT_EQ(poly.contains(p), insideByCrossing(poly.vertices(), p));
+        }
+    }
+}
+
+TEST(Geometry, ContainmentToleranceAndStrictness)
+{
+    const auto square = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(1, 1)));
+    EXPECT_TRUE(square.contains({1.0, 0.5}));
+    EXPECT_FALSE(square.containsStrictly({1.0, 0.5}));
+    EXPECT_FALSE(square.contains({1.001, 0.5}));
+    EXPECT_TRUE(square.contains({1.001, 0.5}, 0.002));
+    EXPECT_NEAR(square.slack({0.25, 0.5}), 0.25, 1e-12);
+    EXPECT_NEAR(square.slack({-1.0, 0.5}), -1.0, 1e-12);
+}
+
+TEST(Geometry, ChebyshevRadiusMatchesBruteForce)
+{
+    std::mt19937_64 rng(3);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        const auto poly = randomPolygon(rng);
+        const auto ball = poly.chebyshevBall();
+        EXPECT_NEAR(poly.slack(ball.center), ball.radius, 1e-9);
+        // Brute force over a fine grid: no point has more clearance than the LP optimum.
+        const Box2 box = poly.boundingBox();
+        double best = 0.0;
+        const int n = 300;
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; j <= n; ++j)
+            {
+                const Vector2d p = box.min() + Vector2d(box.sizes().x() * i / n, box.sizes().y() * j / n);
+                best = std::max(best, poly.slack(p));
+            }
+        EXPECT_GE(ball.radius, best - 1e-9);
+        EXPECT_LE(ball.radius, best + 0.01 * box.diagonal().norm());
+    }
+    const auto strip = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(10, 2)));
+    EXPECT_NEAR(strip.chebyshevBall().radius, 1.0, 1e-12);
+}
+
+TEST(Geometry, IntersectionIsTheCommonSet)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    for (int trial = 0; trial < 40; ++trial)
+    {
+        const auto a = randomPolygon(rng), b = randomPolygon(rng);
+        const auto c = a.intersection(b);
+        for (int i = 0; i < 300; ++i)
+        {
+            const Vector2d p(u(rng), u(rng));
+            const double s = std::min(a.slack(p), b.slack(p));
+            if (std::abs(s) < 1e-7)
+                continue;
+            EXPECT_EQ(c.contains(p), s > 0.0);
+        }
+        EXPECT_EQ(a.overlaps(b), !c.isEmpty());
+    }
+    const auto left = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(1, 1)));
+    const auto right = ConvexPolygon::fromBox(Box2(Vector2d(1, 0), Vector2d(2, 1)));
+    EXPECT_TRUE(left.intersection(right).isEmpty());  // touching along an edge: no interior
+    EXPECT_FALSE(left.overlaps(right));
+}
+
+TEST(Geometry, FootprintContainmentAgreesWithFcl)
+{
+    // A footprint inside a region iff it does not touch the region's complement; check with FCL against the
+    // four slabs just outside each edge.
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Footprint fp = Footprint::box(0.6, 0.4);
+    const auto region = ConvexPolygon::fromPoints({{-1, -1}, {2, -0.8}, {2.5, 1.2}, {0.3, 1.8}, {-1.2, 0.9}});
+    auto robot = toFcl(fp.polygon(), -0.5, 0.5);
+    int agreed = 0;
+    for (int i = 0; i < 500; ++i)
+    {
+        const Pose2 pose(0.6 + 1.5 * u(rng), 0.4 + 1.2 * u(rng), M_PI * u(rng));
+        const double s = region.footprintSlack(fp, pose);
+        if (std::abs(s) < 1e-6)
+            continue;
+        bool outside = false;
+        for (const auto &h : region.halfPlanes())
+        {
+            // The complement half-plane, as a big box beyond the edge line.
+            const Vector2d c = h.normal * (h.offset + 50.0);
+            auto slab = toFcl(ConvexPolygon::fromOrientedBox(c, {100.0, 200.0}, std::atan2(h.normal.y(), h.normal.x())),
+                              -0.5, 0.5);
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() << pose.x, pose.y, 0.0;
+            tf.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            fcl::CollisionObjectd robotObj(robot, tf), slabObj(slab, fcl::Transform3d::Identity());
+            fcl::CollisionRequestd req;
+            fcl::CollisionResultd res;
+            fcl::collide(&robotObj, &slabObj, req, res);
+            outside = outside || res.isCollision();
+        }
+        EXPECT_EQ(s > 0.0, !outside) << "pose " << pose.x << " " << pose.y << " " << pose.yaw;
+        ++agreed;
+    }
+    EXPECT_GT(agreed, 400);
+}
+
+TEST(Geometry, FootprintMeasures)
+{
+    const Footprint box = Footprint::box(0.6, 0.4);
+    EXPECT_NEAR(box.area(), 0.24, 1e-12);
+    EXPECT_NEAR(box.minimumWidth(), 0.4, 1e-12);
+    EXPECT_NEAR(box.circumscribedRadius(), std::hypot(0.3, 0.2), 1e-12);
+    const Footprint tri({{0, 0}, {1, 0}, {0, 1}});  // min width = altitude onto the hypotenuse
+    EXPECT_NEAR(tri.minimumWidth(), std::sqrt(0.5), 1e-12);
+    const auto at = box.verticesAt(Pose2(1.0, 2.0, M_PI / 2));
+    ASSERT_EQ(at.size(), 4u);
+    for (const auto &v : at)
+    {
+        EXPECT_NEAR(std::abs(v.x() - 1.0), 0.2, 1e-12);
+        EXPECT_NEAR(std::abs(v.y() - 2.0), 0.3, 1e-12);
+    }
+    EXPECT_NEAR(box.polygonAt(Pose2(5, 5, 0.3)).area(), 0.24, 1e-12);
+}
+
+TEST(Geometry, FootprintRejectsBadShapes)
+{
+    std::string why;
+    EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1, 0}, {0.2, 0.2}, {0, 1}}, &why));
+    EXPECT_EQ(why, "footprint is not convex");
+    EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1, 0}, {2, 0}}, &why));
+    EXPECT_EQ(why, "footprint is degenerate (zero area)");
+    EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1, 0}}, &why));
+    EXPECT_EQ(why, "a footprint needs at least 3 vertices");
+    EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1, 0}, {0, std::nan("")}}, &why));
+    EXPECT_EQ(why, "footprint vertices must be finite numbers");
+    EXPECT_THROW(Footprint::box(-1.0, 0.4), std::invalid_argument);
+    EXPECT_TRUE(Footprint::isValidShape({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));  // clockwise is fine
+}
+
+TEST(Geometry, DegenerateInputGivesEmptyNotGarbage)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(ConvexPolygon::fromPoints({}).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromPoints({{1, 1}, {1, 1}, {1, 1}, {1, 1}}).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromPoints({{0, 0}, {1, 1}, {2, 2}, {3, 3}}).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromPoints({{0, 0}, {1, 0}, {nan, 1}}).isEmpty());
+    // Contradictory and parallel half-planes.
+    EXPECT_TRUE(ConvexPolygon::fromHalfPlanes({{{1, 0}, 0.0}, {{-1, 0}, -1.0}}, kBigBox).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromHalfPlanes({{{1, 0}, 0.0}, {{-1, 0}, 0.0}}, kBigBox).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromHalfPlanes({{{0, 0}, -1.0}}, kBigBox).isEmpty());
+    EXPECT_FALSE(ConvexPolygon::fromHalfPlanes({{{0, 0}, 1.0}}, kBigBox).isEmpty());
+    EXPECT_TRUE(ConvexPolygon::fromHalfPlanes({{{nan, 0}, 1.0}}, kBigBox).isEmpty());
+    // Unbounded input is bounded by the explicit box.
+    const auto half = ConvexPolygon::fromHalfPlanes({{{1, 0}, 0.0}}, kBigBox);
+    EXPECT_NEAR(half.area(), 200.0 * 100.0, 1e-6);
+    const ConvexPolygon empty;
+    EXPECT_EQ(empty.area(), 0.0);
+    EXPECT_FALSE(empty.contains({0, 0}));
+    EXPECT_EQ(empty.chebyshevBall().radius, 0.0);
+    EXPECT_TRUE(empty.intersection(half).isEmpty());
+    EXPECT_FALSE(half.contains({nan, 0.0}));
+    EXPECT_TRUE(ConvexPolygon::fromOrientedBox({0, 0}, {0.0, 1.0}, 0.0).isEmpty());
+}
+
+TEST(Geometry, TransformAndAngles)
+{
+    const auto box = ConvexPolygon::fromOrientedBox({1, 1}, {2, 1}, M_PI / 2);
+    const auto bb = box.boundingBox();
+    EXPECT_NEAR(bb.sizes().x(), 1.0, 1e-12);
+    EXPECT_NEAR(bb.sizes().y(), 2.0, 1e-12);
+    EXPECT_NEAR(wrapAngle(3 * M_PI), M_PI, 1e-12);
+    EXPECT_NEAR(angleDifference(-3.0, 3.0), 2 * M_PI - 6.0, 1e-12);
+    const Pose2 a(0, 0, 3.0), b(1, 0, -3.0);
+    EXPECT_NEAR(a.interpolate(b, 0.5).yaw, wrapAngle(3.0 + (2 * M_PI - 6.0) / 2), 1e-12);
+    const Pose2 p(1, 2, 0.7);
+    EXPECT_NEAR((p.inverseTransform(p.transform({0.3, -0.4})) - Vector2d(0.3, -0.4)).norm(), 0.0, 1e-12);
+}
+
+TEST(Geometry, ScanFromPointsSortsByAngleAndDropsFarPoints)
+{
+    const Pose2 pose(1.0, 1.0, M_PI / 2);
+    const Scan scan = Scan::fromPoints(pose, {{1, 3}, {3, 1}, {-1, 1}, {1, 10}}, 5.0);
+    ASSERT_EQ(scan.size(), 3u);
+    for (std::size_t i = 1; i < scan.size(); ++i)
+        EXPECT_LT(scan.angles[i - 1], scan.angles[i]);
+    EXPECT_NEAR(scan.angles[0], -M_PI / 2, 1e-12);  // (3, 1) is to the robot's right
+    for (std::size_t i = 0; i < scan.size(); ++i)
+        EXPECT_NEAR(scan.ranges[i], 2.0, 1e-12);
+    EXPECT_NEAR((scan.endpoint(0) - Vector2d(3, 1)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(scan.hitPoints().size(), 3u);
+}
