@@ -60,7 +60,7 @@ set_target_properties(ompl_frtree PROPERTIES VERSION ${PROJECT_VERSION} SOVERSIO
                                               EXPORT_NAME ompl_frtree)
 target_include_directories(ompl_frtree PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_frtree PUBLIC ${public_libs} PRIVATE ${private_libs})
+target_link_libraries(ompl_frtree PUBLIC ompl_frtree::ompl ${public_libs} PRIVATE ${private_libs})
 
 install(TARGETS ompl_frtree EXPORT ompl_frtreeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
