@@ -8,7 +8,7 @@ packages=(
     libompl-dev ompl-demos
     libeigen3-dev libfcl-dev coinor-libipopt-dev
     libboost-program-options-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
-    libyaml-cpp-dev libcairo2-dev
+    libyaml-cpp-dev libcairo2-dev nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     python3 python3-matplotlib python3-numpy sqlite3
     doxygen graphviz

@@ -1,0 +1,142 @@
+#ifndef OMPL_FRTREE_PLANNER_FRTREE_
+#define OMPL_FRTREE_PLANNER_FRTREE_
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Scenario.h"
+
+namespace ompl_frtree
+{
+    class FreeRegionTree;
+
+    /** \brief What happened at one replanning: for logs, pictures and tests. */
+    struct ReplanRecord
+    {
+        Pose2 pose;                                ///< robot pose when the scan was taken
+        std::vector<Eigen::Vector2d> scanPoints;   ///< end points of the scan's beams (world frame)
+        std::vector<ConvexPolygon> corridor;       ///< the corridor the trajectory was optimized in
+        Eigen::Vector2d intermediateGoal{0, 0};    ///< replan point of the chosen node
+        int chosenNode{-1};                        ///< id of the chosen node (-1: none)
+        std::size_t treeSize{0};                   ///< number of tree nodes after this replanning
+        std::vector<int> nodeStatus;               ///< status of every node after this replanning (tree order)
+        std::size_t pathEnd{0};                    ///< index in the executed path where this cycle's motion ends
+        bool optimizationSucceeded{false};         ///< false: the node was found impassable and marked dead
+    };
+
+    /** \brief Per-run figures (module times are per replanning cycle, in milliseconds). */
+    struct NavigationStats
+    {
+        int replans{0};
+        int treeNodes{0};
+        int deadNodes{0};
+        int optimizationFailures{0};
+        std::vector<double> treeConstructionMs;      ///< Algorithm 1 (features, directions, regions, pruning)
+        std::vector<double> goalSelectionMs;         ///< Algorithm 2
+        std::vector<double> trajectoryOptimizationMs;  ///< Eq. (1) with Ipopt, including the dense check
+        std::vector<double> cycleMs;                 ///< the three above together, per cycle
+        std::vector<double> scanMs;                  ///< sensor time (not planning time)
+        bool reached{false};
+        bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
+    };
+
+    /** \brief Median of \e values (0 when empty). */
+    double median(std::vector<double> values);
+
+    /** \brief FRTree (Li, Song et al., 2024): navigation in an unknown environment with a tree of free regions.
+        From the start pose the robot scans with its Sensor, grows the tree (Algorithm 1), picks an intermediate
+        goal with backtracking (Algorithm 2), optimizes a trajectory that keeps its whole footprint inside the
+        corridor of free regions (Eq. 1), drives it, and repeats until the goal is within tolerance. The solution
+        path is the trajectory the robot drove, densely (<= 1 cm, <= 1 degree between states).
+
+        Works on ompl::base::SE2StateSpace problems whose goal has a position (a GoalSampleableRegion such as
+        GoalState). The world is unknown to the planner: the StateValidityChecker of the SpaceInformation is used
+        only to check the start; the sensor is the only source of obstacle information. */
+    class FRTree : public ompl::base::Planner
+    {
+    public:
+        /** \brief A planner for \e si; set a sensor (setSensor) before solving. */
+        FRTree(const ompl::base::SpaceInformationPtr &si);
+        ~FRTree() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief The sensor that scans the (unknown) world. */
+        void setSensor(const SensorPtr &sensor)
+        {
+            sensor_ = sensor;
+        }
+        /** \brief The sensor in use (may be null). */
+        const SensorPtr &getSensor() const
+        {
+            return sensor_;
+        }
+
+        /** \brief The robot: footprint, motion model, speed and yaw-rate limits. */
+        void setRobot(const RobotDescription &robot);
+        /** \brief The robot in use. */
+        const RobotDescription &getRobot() const;
+
+        /** \brief Perception range limit (m): scan points beyond it are ignored (<= the sensor's range). */
+        void setSensorRange(double range);
+        double getSensorRange() const;
+        /** \brief theta0 of rule 3 (rad): wider free gaps get two directions. */
+        void setTheta0(double theta0);
+        double getTheta0() const;
+        /** \brief alpha (rad): every direction is biased toward free space by this angle. */
+        void setDirectionBias(double alpha);
+        double getDirectionBias() const;
+        /** \brief Directions closer than this are merged (rad). */
+        void setMinDirectionAngle(double angle);
+        double getMinDirectionAngle() const;
+        /** \brief Directions further than this from the travel direction are pruned (rad). */
+        void setBackwardAngle(double angle);
+        double getBackwardAngle() const;
+        /** \brief Maximum speed (m/s). */
+        void setMaxSpeed(double speed);
+        double getMaxSpeed() const;
+        /** \brief Maximum yaw rate (rad/s). */
+        void setMaxYawRate(double rate);
+        double getMaxYawRate() const;
+        /** \brief Knots of each trajectory optimization. */
+        void setKnots(unsigned int knots);
+        unsigned int getKnots() const;
+        /** \brief Distance to the goal position at which the goal counts as reached (m). */
+        void setGoalTolerance(double tolerance);
+        double getGoalTolerance() const;
+        /** \brief Safety margin kept between the footprint and every free-region boundary (m). */
+        void setSafetyMargin(double margin);
+        double getSafetyMargin() const;
+        /** \brief Upper bound on replanning cycles in one solve (a guard; the tree bounds them anyway). */
+        void setMaxReplans(unsigned int replans);
+        unsigned int getMaxReplans() const;
+
+        /** \brief The trajectory driven in the last solve (dense SE(2) poses). */
+        const std::vector<Pose2> &getExecutedPath() const;
+        /** \brief The free region tree of the last solve. */
+        const FreeRegionTree &getTree() const;
+        /** \brief One record per replanning cycle of the last solve. */
+        const std::vector<ReplanRecord> &getReplanHistory() const;
+        /** \brief Figures of the last solve. */
+        const NavigationStats &getStats() const;
+
+    private:
+        struct Impl;
+        std::unique_ptr<Impl> impl_;
+        SensorPtr sensor_;
+        std::atomic<int> progressReplans_{0};
+        std::atomic<int> progressNodes_{0};
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,29 @@
+#ifndef OMPL_FRTREE_WORLD_GROUND_TRUTH_
+#define OMPL_FRTREE_WORLD_GROUND_TRUTH_
+
+#include <cstddef>
+#include <vector>
+
+#include "ompl_frtree/world/CollisionChecker.h"
+
+namespace ompl_frtree
+{
+    /** \brief The verdict of checking a driven path against the true world with the exact footprint. */
+    struct PathCheck
+    {
+        bool collisionFree{true};   ///< no pose and no motion between consecutive poses touches an obstacle or wall
+        std::size_t firstCollision{0};  ///< index of the first pose whose motion (from the previous pose) collides
+        double length{0.0};         ///< length of the path's positions (m)
+        double maxStep{0.0};        ///< largest position step between consecutive poses (m)
+        double maxYawStep{0.0};     ///< largest heading step between consecutive poses (rad)
+    };
+
+    /** \brief Checks \e path densely against the world behind \e checker: every pose, and every motion between
+        consecutive poses (CollisionChecker::motionValid), so the verdict does not depend on how dense the path is. */
+    PathCheck checkPath(const CollisionChecker &checker, const std::vector<Pose2> &path);
+
+    /** \brief Length of the positions of \e path (m). */
+    double pathLength(const std::vector<Pose2> &path);
+}  // namespace ompl_frtree
+
+#endif
