@@ -1,0 +1,117 @@
+#ifndef OMPL_FRTREE_TREE_DYNAMIC_TREE_UPDATE_
+#define OMPL_FRTREE_TREE_DYNAMIC_TREE_UPDATE_
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
+#include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Scan.h"
+#include "ompl_frtree/perception/FeaturePointExtractor.h"
+#include "ompl_frtree/perception/InterestingDirectionExtractor.h"
+#include "ompl_frtree/tree/FreeRegionTree.h"
+#include "ompl_frtree/tree/TreeParams.h"
+
+namespace ompl_frtree
+{
+    /** \brief The outcome of pruning for one child. */
+    struct ChildVerdict
+    {
+        NodeId node{0};                         ///< the child
+        PruneReason reason{PruneReason::None};  ///< None: kept
+    };
+
+    /** \brief What prune() did at a node. */
+    struct PruneReport
+    {
+        /** \brief One verdict per child that was open when pruning started, in child order. */
+        std::vector<ChildVerdict> verdicts;
+
+        /** \brief True iff no child survived and the node was marked dead (its seed region joined D). */
+        bool nodeDead{false};
+
+        /** \brief The ids of the kept children. */
+        std::vector<NodeId> kept() const;
+    };
+
+    /** \brief What expand() did at a node: Algorithm 1 lines 1-8. */
+    struct ExpansionReport
+    {
+        std::vector<FeaturePoint> featurePoints;       ///< line 1
+        std::vector<InterestingDirection> directions;  ///< line 2
+        std::vector<NodeId> children;                  ///< lines 3-4: one child per direction
+        PruneReport prune;                             ///< lines 5-8
+    };
+
+    /** \brief An interesting direction with the region sequence built along it: the material of one child. */
+    using DirectedSequence = std::pair<InterestingDirection, RegionSequence>;
+
+    /** \brief Algorithm 1 of the paper (Dynamic Tree Update): at the node where the robot is, extend a child per
+        interesting direction of the scan, then prune the children this robot cannot traverse (area, narrow
+        passage, region width), that lead back into visited or dead-end regions (history) or backwards (angle),
+        and merge near-duplicate siblings. A node with no surviving child is dead and its seed region joins D. */
+    class DynamicTreeUpdate
+    {
+    public:
+        /** \brief Throws std::invalid_argument naming the parameter when any parameter set is invalid. */
+        explicit DynamicTreeUpdate(const Footprint &footprint, const TreeParams &params = TreeParams(),
+                                   const FeaturePointParams &featureParams = FeaturePointParams(),
+                                   const DirectionParams &directionParams = DirectionParams(),
+                                   const RegionSequenceParams &sequenceParams = RegionSequenceParams());
+
+        /** \brief Algorithm 1 at \e nodeId with the scan taken there: feature points, interesting directions
+            (with \e goal when in line of sight), a region sequence per direction against the scan's visible
+            boundary points, then prune() with the travel direction of travelDirection(). At the root, the seed
+            region of the start joins V first (once). Throws std::out_of_range for a bad id and
+            std::logic_error when the node was already expanded or is not visited (an open or pruned node has
+            not been reached). */
+        ExpansionReport expand(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                               const std::optional<Eigen::Vector2d> &goal = std::nullopt) const;
+
+        /** \brief Algorithm 1 lines 3-4 with given material: add one open child of \e nodeId per element.
+            Returns the new ids in order. */
+        std::vector<NodeId> addChildren(FreeRegionTree &tree, NodeId nodeId,
+                                        const std::vector<DirectedSequence> &children) const;
+
+        /** \brief Algorithm 1 lines 5-8: check every open child of \e nodeId (check()), merge near-duplicate
+            survivors, mark the others pruned; if none is left open, mark the node dead and add the seed region
+            grown at its replan point against \e obstacles (within TreeParams::deadSeedHalfSize) to D. With no
+            \e travelDirection there is no backward-angle pruning. Marks the node expanded. */
+        PruneReport prune(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
+                          const std::vector<Eigen::Vector2d> &obstacles = {}) const;
+
+        /** \brief The first reason, in the order invalid sequence, backward angle, history, area, narrow
+            passage, region width, for which \e child is not traversable; None when it is. */
+        PruneReason check(const FreeRegionTree &tree, const TreeNode &child,
+                          std::optional<double> travelDirection) const;
+
+        /** \brief The robot's travel direction on arrival at \e nodeId: the node's own direction; none at the
+            root (the robot has not travelled yet). */
+        static std::optional<double> travelDirection(const FreeRegionTree &tree, NodeId nodeId);
+
+        /** \brief The robot's shape. */
+        const Footprint &footprint() const { return footprint_; }
+
+        /** \brief The tree parameters in use. */
+        const TreeParams &params() const { return params_; }
+
+        /** \brief The region sequence builder (its decomposition also grows the seed regions of V and D). */
+        const RegionSequenceBuilder &sequenceBuilder() const { return sequenceBuilder_; }
+
+    private:
+        /** \brief The geometric checks (area, narrow passage, region width) on the regions of \e child. */
+        PruneReason checkGeometry(const TreeNode &child) const;
+
+        /** \brief Marks as merged every survivor that points within the merge angle of a preferred survivor. */
+        void mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const;
+
+        Footprint footprint_;
+        TreeParams params_;
+        FeaturePointExtractor featureExtractor_;
+        InterestingDirectionExtractor directionExtractor_;
+        RegionSequenceBuilder sequenceBuilder_;
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,57 @@
+#ifndef OMPL_FRTREE_TREE_TREE_PARAMS_
+#define OMPL_FRTREE_TREE_TREE_PARAMS_
+
+#include <cmath>
+
+namespace ompl_frtree
+{
+    /** \brief Parameters of the tree of free regions: pruning (Algorithm 1) and the visited / dead-end regions
+        V and D that both Algorithm 1 and Algorithm 2 consult. */
+    struct TreeParams
+    {
+        /** \brief A child whose direction deviates from the robot's travel direction by more than this is
+            pruned as backward exploration (rad). 3 pi / 4: the authors drop children within about 45 degrees of
+            reversing the travel direction. */
+        double backwardAngle{3.0 * M_PI / 4.0};
+
+        /** \brief Surviving siblings whose directions are closer than this are merged: only the preferred one
+            (goal direction first, then the longer free length) stays (rad). 0.7227 = acos(0.75), about 41
+            degrees, the authors' threshold. 0 disables merging. */
+        double siblingMergeAngle{0.7227};
+
+        /** \brief Half-size of the square seed region added to V at a chosen node's replan point (clipped to
+            the node's Q_B, which is known free) (m). Small: it marks a place, not an area. */
+        double visitedSeedHalfSize{0.3};
+
+        /** \brief Half-size of the square inside which the seed region of a dead node grows, against the
+            obstacle points seen there, before it joins D (m). Larger than the visited one: it covers the
+            dead-end area around the node. */
+        double deadSeedHalfSize{1.0};
+
+        /** \brief A region or a consecutive intersection with an area below this factor times the footprint's
+            area is too small for the robot (paper: smaller than the robot's volume). */
+        double areaSafetyFactor{1.0};
+
+        /** \brief Extra width, beyond the footprint's minimum width, a narrow passage must offer (m). */
+        double passageClearance{0.0};
+
+        /** \brief Also prune a child when a region or a consecutive intersection is narrower (minimum width
+            between parallel supporting lines) than the footprint's minimum width: a necessary condition for the
+            footprint to fit inside, checked in addition to the paper's area test. */
+        bool pruneByRegionWidth{true};
+
+        /** \brief Spacing of the points filled in along shadow edges and the range arc of a scan
+            (visibleBoundaryPoints) when regions are built from it (m). */
+        double boundarySpacing{0.05};
+
+        /** \brief Numerical tolerance: a vertex of an intersection closer than this to both boundaries is a
+            crossing point of the two boundaries (m). */
+        double boundaryTolerance{1e-7};
+
+        /** \brief Throws std::invalid_argument naming the first invalid field (negative, non-finite, or a
+            backward angle outside (0, pi]). */
+        void validate() const;
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,203 @@
+#include "ompl_frtree/tree/DynamicTreeUpdate.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "ompl_frtree/tree/NarrowPassage.h"
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        // The five sets the robot may have to fit in along a child: Q_A, Q_A ∩ Q_B, Q_B, Q_B ∩ Q_C, Q_C.
+        std::array<const ConvexPolygon *, 5> regionsAndIntersections(const TreeNode &child)
+        {
+            const auto &q = child.sequence.regions;
+            return {&q[0], &child.intersections[0], &q[1], &child.intersections[1], &q[2]};
+        }
+
+        bool isFinite(const Eigen::Vector2d &p)
+        {
+            return std::isfinite(p.x()) && std::isfinite(p.y());
+        }
+
+        // RegionSequence::isValid() on the intersections the node already holds (saves recomputing them).
+        bool hasValidRegions(const TreeNode &child)
+        {
+            for (const ConvexPolygon *set : regionsAndIntersections(child))
+                if (set->isEmpty())
+                    return false;
+            return std::isfinite(child.direction.angle) && isFinite(child.replanPoint);
+        }
+
+        // Siblings are merged in this order of preference: the goal direction, then the longer free length.
+        bool preferred(const TreeNode &a, const TreeNode &b)
+        {
+            const bool aGoal = a.direction.rule == DirectionRule::Goal;
+            const bool bGoal = b.direction.rule == DirectionRule::Goal;
+            if (aGoal != bGoal)
+                return aGoal;
+            if (a.direction.freeLength != b.direction.freeLength)
+                return a.direction.freeLength > b.direction.freeLength;
+            return a.id < b.id;
+        }
+    }  // namespace
+
+    std::vector<NodeId> PruneReport::kept() const
+    {
+        std::vector<NodeId> ids;
+        for (const ChildVerdict &v : verdicts)
+            if (v.reason == PruneReason::None)
+                ids.push_back(v.node);
+        return ids;
+    }
+
+    DynamicTreeUpdate::DynamicTreeUpdate(const Footprint &footprint, const TreeParams &params,
+                                         const FeaturePointParams &featureParams,
+                                         const DirectionParams &directionParams,
+                                         const RegionSequenceParams &sequenceParams)
+        : footprint_(footprint),
+          params_(params),
+          featureExtractor_(featureParams),
+          directionExtractor_(directionParams),
+          sequenceBuilder_(sequenceParams)
+    {
+        params_.validate();
+    }
+
+    std::optional<double> DynamicTreeUpdate::travelDirection(const FreeRegionTree &tree, NodeId nodeId)
+    {
+        const TreeNode &n = tree.node(nodeId);
+        if (n.isRoot())
+            return std::nullopt;
+        return n.direction.angle;
+    }
+
+    ExpansionReport DynamicTreeUpdate::expand(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                              const std::optional<Eigen::Vector2d> &goal) const
+    {
+        {
+            // A reference into the tree would dangle once children are added: check, then let it go.
+            const TreeNode &n = tree.node(nodeId);
+            if (n.expanded)
+                throw std::logic_error("DynamicTreeUpdate::expand: node " + std::to_string(nodeId) +
+                                       " was already expanded");
+            if (n.status != NodeStatus::Visited)
+                throw std::logic_error("DynamicTreeUpdate::expand: node " + std::to_string(nodeId) + " is " +
+                                       toString(n.status) + ", not visited");
+        }
+        ExpansionReport report;
+        report.featurePoints = featureExtractor_.extract(scan);
+        report.directions = directionExtractor_.extract(scan, report.featurePoints, goal);
+        const std::vector<Eigen::Vector2d> obstacles = visibleBoundaryPoints(scan, params_.boundarySpacing);
+        if (nodeId == tree.root())
+            tree.addVisitedRegion(sequenceBuilder_.decomposition().seed(tree.node(nodeId).replanPoint, obstacles,
+                                                                        params_.visitedSeedHalfSize));
+        std::vector<DirectedSequence> material;
+        material.reserve(report.directions.size());
+        for (const InterestingDirection &d : report.directions)
+            material.emplace_back(d, sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
+        report.children = addChildren(tree, nodeId, material);
+        report.prune = prune(tree, nodeId, travelDirection(tree, nodeId), obstacles);
+        return report;
+    }
+
+    std::vector<NodeId> DynamicTreeUpdate::addChildren(FreeRegionTree &tree, NodeId nodeId,
+                                                       const std::vector<DirectedSequence> &children) const
+    {
+        tree.node(nodeId);  // range check even when there is no child to add
+        std::vector<NodeId> ids;
+        ids.reserve(children.size());
+        for (const DirectedSequence &child : children)
+            ids.push_back(tree.addChild(nodeId, child.first, child.second));
+        return ids;
+    }
+
+    PruneReason DynamicTreeUpdate::checkGeometry(const TreeNode &child) const
+    {
+        const auto sets = regionsAndIntersections(child);
+        const double minArea = params_.areaSafetyFactor * footprint_.area();
+        for (const ConvexPolygon *set : sets)
+            if (set->area() < minArea)
+                return PruneReason::Area;
+        const double requiredWidth = footprint_.minimumWidth() + params_.passageClearance;
+        const auto &q = child.sequence.regions;
+        for (std::size_t i = 0; i < 2; ++i)
+            if (narrowPassageWidth(q[i], q[i + 1], child.intersections[i], params_.boundaryTolerance) < requiredWidth)
+                return PruneReason::NarrowPassage;
+        if (params_.pruneByRegionWidth)
+            for (const ConvexPolygon *set : sets)
+                if (minimumWidth(*set) < requiredWidth)
+                    return PruneReason::RegionWidth;
+        return PruneReason::None;
+    }
+
+    PruneReason DynamicTreeUpdate::check(const FreeRegionTree &tree, const TreeNode &child,
+                                         std::optional<double> travelDirection) const
+    {
+        if (!hasValidRegions(child))
+            return PruneReason::InvalidSequence;
+        if (travelDirection &&
+            std::abs(angleDifference(child.direction.angle, *travelDirection)) > params_.backwardAngle)
+            return PruneReason::BackwardAngle;
+        if (tree.inHistory(child.replanPoint))
+            return PruneReason::History;
+        return checkGeometry(child);
+    }
+
+    void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const
+    {
+        std::vector<ChildVerdict *> survivors;
+        for (ChildVerdict &v : verdicts)
+            if (v.reason == PruneReason::None)
+                survivors.push_back(&v);
+        std::sort(survivors.begin(), survivors.end(),
+                  [&tree](const ChildVerdict *a, const ChildVerdict *b)
+                  { return preferred(tree.node(a->node), tree.node(b->node)); });
+        std::vector<double> keptAngles;
+        for (ChildVerdict *v : survivors)
+        {
+            const double angle = tree.node(v->node).direction.angle;
+            const bool duplicate = std::any_of(
+                keptAngles.begin(), keptAngles.end(),
+                [&](double kept) { return std::abs(angleDifference(angle, kept)) < params_.siblingMergeAngle; });
+            if (duplicate)
+                v->reason = PruneReason::MergedWithSibling;
+            else
+                keptAngles.push_back(angle);
+        }
+    }
+
+    PruneReport DynamicTreeUpdate::prune(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
+                                         const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        PruneReport report;
+        for (NodeId c : tree.node(nodeId).children)
+            if (tree.node(c).status == NodeStatus::Open)
+                report.verdicts.push_back({c, check(tree, tree.node(c), travelDirection)});
+        mergeSiblings(tree, report.verdicts);
+        for (const ChildVerdict &v : report.verdicts)
+            if (v.reason != PruneReason::None)
+                tree.markPruned(v.node, v.reason);
+        tree.markExpanded(nodeId);
+
+        const TreeNode &n = tree.node(nodeId);
+        const bool alive = std::any_of(n.children.begin(), n.children.end(),
+                                       [&tree](NodeId c)
+                                       {
+                                           const NodeStatus s = tree.node(c).status;
+                                           return s == NodeStatus::Open || s == NodeStatus::Visited;
+                                       });
+        if (!alive)
+        {
+            if (n.status != NodeStatus::Dead)
+                tree.markDead(
+                    nodeId, sequenceBuilder_.decomposition().seed(n.replanPoint, obstacles, params_.deadSeedHalfSize));
+            report.nodeDead = true;
+        }
+        return report;
+    }
+}  // namespace ompl_frtree
