@@ -35,6 +35,24 @@ namespace ompl_frtree
     /** \brief One obstacle of any supported shape. */
     using Obstacle = std::variant<CircleObstacle, BoxObstacle, PolygonObstacle>;
 
+    /** \brief A disc enclosing an obstacle, for cheap culling. */
+    struct BoundingCircle
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        double radius{0.0};
+    };
+
+    /** \brief The smallest disc around the obstacle's centre (circle: itself; box: its centre and half diagonal;
+        polygon: its centroid and farthest vertex). */
+    BoundingCircle boundingCircle(const Obstacle &obstacle);
+
+    /** \brief A box or polygon obstacle as a convex polygon (world frame). Throws std::invalid_argument for a
+        circle. */
+    ConvexPolygon obstaclePolygon(const Obstacle &obstacle);
+
+    /** \brief Short shape name: "circle", "box" or "polygon". */
+    const char *obstacleKind(const Obstacle &obstacle);
+
     /** \brief An occupancy grid as ROS map_server / Nav2 write it, already thresholded: row 0 is the bottom row
         (world y increasing), cell (row, col) covers [origin + col*res, origin + (col+1)*res) in x, likewise y. */
     struct OccupancyGrid
@@ -68,6 +86,11 @@ namespace ompl_frtree
         /** \brief The occupancy grid, if any. */
         const std::optional<OccupancyGrid> &grid() const { return grid_; }
         void setGrid(OccupancyGrid grid) { grid_ = std::move(grid); }
+
+        /** \brief Throws std::invalid_argument naming the problem if the bounds are empty or not finite, an
+            obstacle has a non-finite coordinate, a non-positive radius or size, or an empty (degenerate) polygon,
+            or the grid's size, resolution or origin is invalid. Used by everything that consumes a World. */
+        void validate() const;
 
     private:
         Box2 bounds_{Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 1.0)};
