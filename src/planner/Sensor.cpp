@@ -3,7 +3,7 @@
 namespace ompl_frtree
 {
     LidarSensor::LidarSensor(std::shared_ptr<const World> world, const LidarParams &params, std::uint64_t seed)
-      : world_(std::move(world)), lidar_(*world_, params), seed_(seed), rng_(seed)
+        : world_(std::move(world)), lidar_(*world_, params), seed_(seed), rng_(seed)
     {
     }
 

@@ -20,15 +20,15 @@ namespace ompl_frtree
     /** \brief What happened at one replanning: for logs, pictures and tests. */
     struct ReplanRecord
     {
-        Pose2 pose;                                ///< robot pose when the scan was taken
-        std::vector<Eigen::Vector2d> scanPoints;   ///< end points of the scan's beams (world frame)
-        std::vector<ConvexPolygon> corridor;       ///< the corridor the trajectory was optimized in
-        Eigen::Vector2d intermediateGoal{0, 0};    ///< replan point of the chosen node
-        int chosenNode{-1};                        ///< id of the chosen node (-1: none)
-        std::size_t treeSize{0};                   ///< number of tree nodes after this replanning
-        std::vector<int> nodeStatus;               ///< status of every node after this replanning (tree order)
-        std::size_t pathEnd{0};                    ///< index in the executed path where this cycle's motion ends
-        bool optimizationSucceeded{false};         ///< false: the node was found impassable and marked dead
+        Pose2 pose;                               ///< robot pose when the scan was taken
+        std::vector<Eigen::Vector2d> scanPoints;  ///< end points of the scan's beams (world frame)
+        std::vector<ConvexPolygon> corridor;      ///< the corridor the trajectory was optimized in
+        Eigen::Vector2d intermediateGoal{0, 0};   ///< replan point of the chosen node
+        int chosenNode{-1};                       ///< id of the chosen node (-1: none)
+        std::size_t treeSize{0};                  ///< number of tree nodes after this replanning
+        std::vector<int> nodeStatus;              ///< status of every node after this replanning (tree order)
+        std::size_t pathEnd{0};                   ///< index in the executed path where this cycle's motion ends
+        bool optimizationSucceeded{false};        ///< false: the node was found impassable and marked dead
     };
 
     /** \brief Per-run figures (module times are per replanning cycle, in milliseconds). */
@@ -38,11 +38,11 @@ namespace ompl_frtree
         int treeNodes{0};
         int deadNodes{0};
         int optimizationFailures{0};
-        std::vector<double> treeConstructionMs;      ///< Algorithm 1 (features, directions, regions, pruning)
-        std::vector<double> goalSelectionMs;         ///< Algorithm 2
+        std::vector<double> treeConstructionMs;        ///< Algorithm 1 (features, directions, regions, pruning)
+        std::vector<double> goalSelectionMs;           ///< Algorithm 2
         std::vector<double> trajectoryOptimizationMs;  ///< Eq. (1) with Ipopt, including the dense check
-        std::vector<double> cycleMs;                 ///< the three above together, per cycle
-        std::vector<double> scanMs;                  ///< sensor time (not planning time)
+        std::vector<double> cycleMs;                   ///< the three above together, per cycle
+        std::vector<double> scanMs;                    ///< sensor time (not planning time)
         bool reached{false};
         bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
     };
@@ -72,15 +72,9 @@ namespace ompl_frtree
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** \brief The sensor that scans the (unknown) world. */
-        void setSensor(const SensorPtr &sensor)
-        {
-            sensor_ = sensor;
-        }
+        void setSensor(const SensorPtr &sensor) { sensor_ = sensor; }
         /** \brief The sensor in use (may be null). */
-        const SensorPtr &getSensor() const
-        {
-            return sensor_;
-        }
+        const SensorPtr &getSensor() const { return sensor_; }
 
         /** \brief The robot: footprint, motion model, speed and yaw-rate limits. */
         void setRobot(const RobotDescription &robot);
@@ -131,6 +125,8 @@ namespace ompl_frtree
         const NavigationStats &getStats() const;
 
     private:
+        void freeDataStates();
+
         struct Impl;
         std::unique_ptr<Impl> impl_;
         SensorPtr sensor_;

@@ -24,9 +24,7 @@ namespace ompl_frtree
         virtual double range() const = 0;
 
         /** \brief Forget per-run state (e.g. reseed noise) before a new navigation. */
-        virtual void reset()
-        {
-        }
+        virtual void reset() {}
     };
 
     /** \brief Shared handle to a sensor. */
@@ -41,15 +39,9 @@ namespace ompl_frtree
 
         Scan scan(const Pose2 &pose) override;
 
-        double range() const override
-        {
-            return lidar_.params().range;
-        }
+        double range() const override { return lidar_.params().range; }
 
-        void reset() override
-        {
-            rng_.seed(seed_);
-        }
+        void reset() override { rng_.seed(seed_); }
 
     private:
         std::shared_ptr<const World> world_;

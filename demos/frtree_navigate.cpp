@@ -1,0 +1,197 @@
+// frtree_navigate: one navigation with FRTree on a scenario file, checked against the true world.
+// Exit 0: reached and collision-free; 1: not reached (or a collision); 2: bad input.
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/world/GroundTruth.h"
+#include "ompl_frtree/world/Scenario.h"
+
+namespace ob = ompl::base;
+namespace po = boost::program_options;
+using namespace ompl_frtree;
+
+namespace
+{
+    struct Options
+    {
+        std::string scenario, json, png, svg, frames;
+        std::uint64_t seed{1};
+        double timeLimit{60.0};
+        bool verbose{false};
+    };
+
+    // Parses the command line; returns false (after printing why) on bad input.
+    bool parseOptions(int argc, char **argv, Options &o)
+    {
+        po::options_description desc("frtree_navigate: navigate a scenario with FRTree");
+        desc.add_options()("help,h", "show this help")("scenario", po::value(&o.scenario)->required(),
+                                                       "scenario file (YAML, see docs/scenario-format.md)")(
+            "json", po::value(&o.json), "write the run as JSON to this file")(
+            "seed", po::value(&o.seed)->default_value(1), "seed of the sensor noise")(
+            "time-limit", po::value(&o.timeLimit)->default_value(60.0), "planner time limit (s)")(
+            "png", po::value(&o.png), "write a picture of the run (PNG)")("svg", po::value(&o.svg),
+                                                                          "write a picture of the run (SVG)")(
+            "frames", po::value(&o.frames), "write one PNG per replanning into this folder")(
+            "verbose", po::bool_switch(&o.verbose), "OMPL's informational messages");
+        try
+        {
+            po::variables_map vm;
+            po::store(po::parse_command_line(argc, argv, desc), vm);
+            if (vm.count("help"))
+            {
+                std::cout << desc << "\n";
+                std::exit(0);
+            }
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            std::cerr << "frtree_navigate: " << e.what() << "\n" << desc << "\n";
+            return false;
+        }
+        if (!(o.timeLimit > 0.0))
+        {
+            std::cerr << "frtree_navigate: --time-limit must be positive\n";
+            return false;
+        }
+        return true;
+    }
+
+    ob::ScopedState<ob::SE2StateSpace> toState(const ob::StateSpacePtr &space, const Pose2 &pose)
+    {
+        ob::ScopedState<ob::SE2StateSpace> s(space);
+        s->setXY(pose.x, pose.y);
+        s->setYaw(pose.yaw);
+        return s;
+    }
+
+    nlohmann::json runJson(const Scenario &scenario, const FRTree &planner, const ob::PlannerStatus &status,
+                           const PathCheck &check, double planningTime)
+    {
+        const NavigationStats &stats = planner.getStats();
+        const double straight = (scenario.goal - scenario.start.position()).norm();
+        nlohmann::json j;
+        j["scenario"] = scenario.name;
+        j["reached"] = stats.reached;
+        j["collision_free"] = check.collisionFree;
+        j["path_length"] = check.length;
+        j["straight_line_distance"] = straight;
+        j["length_scale"] = straight > 0.0 ? check.length / straight : 0.0;
+        j["replans"] = stats.replans;
+        j["tree_nodes"] = stats.treeNodes;
+        j["dead_nodes"] = stats.deadNodes;
+        j["planning_time_s"] = planningTime;
+        j["tree_construction_ms"] = median(stats.treeConstructionMs);
+        j["goal_selection_ms"] = median(stats.goalSelectionMs);
+        j["trajectory_optimization_ms"] = median(stats.trajectoryOptimizationMs);
+        j["replanning_cycle_ms"] = median(stats.cycleMs);
+        j["scan_ms"] = median(stats.scanMs);
+        j["status"] = status.asString();
+        j["max_step_m"] = check.maxStep;
+        j["max_yaw_step_rad"] = check.maxYawStep;
+        nlohmann::json path = nlohmann::json::array();
+        for (const auto &p : planner.getExecutedPath())
+            path.push_back({p.x, p.y, p.yaw});
+        j["path"] = std::move(path);
+        return j;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options options;
+    if (!parseOptions(argc, argv, options))
+        return 2;
+    Scenario scenario;
+    try
+    {
+        scenario = loadScenario(options.scenario);
+    }
+    catch (const ScenarioError &e)
+    {
+        std::cerr << "frtree_navigate: " << e.what() << "\n";
+        return 2;
+    }
+    ompl::msg::setLogLevel(options.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+
+    auto world = std::make_shared<const World>(scenario.world);
+    const CollisionChecker truth(*world, scenario.robot.footprint);
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, world->bounds().min().x());
+    bounds.setLow(1, world->bounds().min().y());
+    bounds.setHigh(0, world->bounds().max().x());
+    bounds.setHigh(1, world->bounds().max().y());
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    // FRTree does not see the world; this checker only confirms the start pose, as any OMPL pipeline would.
+    si->setStateValidityChecker(
+        [&truth](const ob::State *s)
+        {
+            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            return !truth.inCollision(Pose2(se2->getX(), se2->getY(), se2->getYaw()));
+        });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(toState(space, scenario.start), toState(space, Pose2(scenario.goal, 0.0)),
+                                scenario.goalTolerance);
+
+    auto planner = std::make_shared<FRTree>(si);
+    planner->setRobot(scenario.robot);
+    planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, options.seed));
+    planner->setSensorRange(scenario.sensor.range);
+    planner->setGoalTolerance(scenario.goalTolerance);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus status = planner->ob::Planner::solve(options.timeLimit);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    const PathCheck check = checkPath(truth, planner->getExecutedPath());
+    const NavigationStats &stats = planner->getStats();
+    double scanSeconds = 0.0;
+    for (double ms : stats.scanMs)
+        scanSeconds += ms / 1000.0;
+    const nlohmann::json j = runJson(scenario, *planner, status, check, wall - scanSeconds);
+
+    std::cout << std::fixed << std::setprecision(2) << "scenario " << scenario.name << ": "
+              << (stats.reached ? "reached the goal" : "did NOT reach the goal") << ", "
+              << (check.collisionFree ? "collision-free" : "COLLISION") << " (checked against the true world)\n"
+              << "  path " << check.length << " m, length scale " << j["length_scale"].get<double>() << ", "
+              << stats.replans << " replans, " << stats.treeNodes << " tree nodes (" << stats.deadNodes
+              << " dead), status " << status.asString() << "\n"
+              << std::setprecision(3) << "  median per cycle: tree construction "
+              << j["tree_construction_ms"].get<double>() << " ms, goal selection "
+              << j["goal_selection_ms"].get<double>() << " ms, trajectory optimization "
+              << j["trajectory_optimization_ms"].get<double>() << " ms, whole cycle "
+              << j["replanning_cycle_ms"].get<double>() << " ms\n";
+
+    try
+    {
+        if (!options.json.empty())
+        {
+            std::ofstream out(options.json);
+            if (!out)
+                throw std::runtime_error("cannot write " + options.json);
+            out << j.dump(1) << "\n";
+        }
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "frtree_navigate: " << e.what() << "\n";
+        return 2;
+    }
+    return stats.reached && check.collisionFree ? 0 : 1;
+}
