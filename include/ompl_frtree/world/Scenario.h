@@ -29,13 +29,16 @@ namespace ompl_frtree
     /** \brief A navigation problem: world, robot, sensor, start pose and goal position. */
     struct Scenario
     {
-        std::string name;
-        World world;
-        RobotDescription robot;
-        LidarParams sensor;
-        Pose2 start;
-        Eigen::Vector2d goal{0.0, 0.0};
-        double goalTolerance{0.3};
+        std::string name;                ///< defaults to the file's stem when loaded
+        World world;                     ///< bounds, obstacles and the map's grid (if any)
+        RobotDescription robot;          ///< footprint, model, limits
+        LidarParams sensor;              ///< range, fov_deg, beams (noise is not part of the file)
+        Pose2 start;                     ///< x, y, yaw (rad)
+        Eigen::Vector2d goal{0.0, 0.0};  ///< x, y
+        double goalTolerance{0.3};       ///< m
+        /** \brief The map_server YAML the grid came from (as resolved when loading: the scenario's directory joined
+            with the file's `map:` value); empty if none. saveScenario writes it relative to the output file. */
+        std::string mapFile;
     };
 
     /** \brief A problem in a scenario file. what() reads "FILE:LINE: FIELD: message" (LINE is 1-based; omitted
@@ -54,11 +57,19 @@ namespace ompl_frtree
         std::string field_;
     };
 
-    /** \brief Load and validate a scenario file (the schema in docs/scenario-format.md). Throws ScenarioError. */
+    /** \brief Load and validate a scenario file (the schema in docs/scenario-format.md), including its map_server
+        map (YAML + PGM image) if it names one. Throws ScenarioError for: an unreadable file or a YAML syntax
+        error; an unknown or duplicate key; a value of the wrong type; a missing required field; a non-convex or
+        degenerate polygon or footprint; a non-positive radius, size or limit; start or goal outside the bounds;
+        the start pose in collision; an unreadable or invalid map YAML or image. */
     Scenario loadScenario(const std::string &path);
 
-    /** \brief Write \e scenario in the same schema (obstacles only; a grid is not written). */
-    void saveScenario(const Scenario &scenario, const std::string &path);
+    /** \brief Write \e scenario in the same schema, numbers in shortest round-trip form, so loading the file gives
+        the same scenario back. The grid itself is not written: the `map:` entry refers to Scenario::mapFile.
+        The map path is written relative to the output file unless that would climb to the filesystem root.
+        \e comment (may span lines) is written first as '#' lines. Throws ScenarioError if the file cannot be
+        written. */
+    void saveScenario(const Scenario &scenario, const std::string &path, const std::string &comment = "");
 
     /** \brief Human summary: name, bounds, obstacle counts, robot, sensor, start, goal. */
     std::string describeScenario(const Scenario &scenario);

@@ -1,0 +1,2 @@
+# Command-line tools over the world layer (scenario files and generators), each in build/bin.
+frtree_executable(frtree_scenario_info SOURCES frtree_scenario_info.cpp LAYERS world LIBS Boost::program_options)
