@@ -1,0 +1,167 @@
+#ifndef OMPL_FRTREE_OPTIMIZATION_CORRIDOR_OPTIMIZER_
+#define OMPL_FRTREE_OPTIMIZATION_CORRIDOR_OPTIMIZER_
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Pose2.h"
+#include "ompl_frtree/optimization/CorridorNlp.h"
+#include "ompl_frtree/optimization/Trajectory.h"
+#include "ompl_frtree/world/Scenario.h"
+
+namespace ompl_frtree
+{
+    /** \brief Parameters of the corridor trajectory optimization (defaults tuned for 0.5-1 m wide forest corridors
+        and Debian's Ipopt 3.11 with MUMPS, see the optimization notes). */
+    struct OptimizerParams
+    {
+        /** \brief Knot count: N = ceil(reference length / knotSpacing + reference rotation / knotYawSpacing),
+            clamped to [minSteps, maxSteps] and raised to what the corridor needs (one step per region, one more
+            with a fixed goal). Knots are 0..N. */
+        double knotSpacing{0.2};     ///< m of reference path per step
+        double knotYawSpacing{0.4};  ///< rad of reference rotation per step
+        int minSteps{10};            ///< lower bound on N
+        int maxSteps{30};            ///< upper bound on N
+
+        /** \brief Horizon rule: each reference segment gets the longer of its length at nominalSpeedRatio *
+            maxSpeed and its rotation at nominalYawRateRatio * maxYawRate; T = max(minHorizon, sum), dt = T / N.
+            Knots are distributed over the regions in the same proportions. */
+        double nominalSpeedRatio{0.5};
+        double nominalYawRateRatio{0.5};
+        double minHorizon{1.0};  ///< s
+
+        /** \brief Cost weights. */
+        CostWeights weights;
+
+        /** \brief Every containment row is tightened by margin (m); after a failed dense check the margin grows
+            by marginGrowth and the problem is re-solved from the last solution, at most maxRetries times (the same
+            budget also covers re-solves after an omitted row turned out violated). */
+        double margin{0.01};
+        double marginGrowth{0.01};
+        int maxRetries{3};
+
+        /** \brief A (knot, region row, footprint vertex) containment constraint is used only if the vertex's
+            slack, estimated at the knot's initial position with the heading free within +-filterYawWindow of the
+            initial heading, is at most rowFilterDistance: constraints farther away cannot bind. After each solve
+            every row of every assigned region is checked at every knot, and violated ones are added (re-solve). */
+        double rowFilterDistance{0.3};  ///< m
+        double filterYawWindow{0.6};    ///< rad
+
+        /** \brief Dense check resolution: position (m) and yaw (rad) steps between checked poses. */
+        double denseStep{0.01};
+        double denseYawStep{M_PI / 180.0};
+
+        /** \brief Unicycle only: allow negative forward speed. */
+        bool allowReverse{true};
+
+        /** \brief Ipopt: iteration limit, tolerances, CPU-time limit (s), print level, MUMPS pivot order (0 = AMD,
+            cheapest here), and the initial barrier parameter when starting from a previous solution. */
+        int maxIterations{100};
+        double tolerance{1e-4};
+        double acceptableTolerance{1e-2};
+        double constraintTolerance{1e-6};
+        double maxCpuTime{0.5};
+        int printLevel{0};
+        int mumpsPivotOrder{0};
+        double warmStartMu{1e-3};
+    };
+
+    /** \brief One corridor optimization problem (paper Eq. 1). */
+    struct CorridorProblem
+    {
+        /** \brief Fixed start pose q_0. */
+        Pose2 start;
+
+        /** \brief Current body-frame velocity (vx, vy, yaw rate): the smoothness cost starts from it. */
+        Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};
+
+        /** \brief The ordered convex regions Q_0..Q_{m-1}; consecutive regions must overlap. */
+        std::vector<ConvexPolygon> corridor;
+
+        /** \brief The target (intermediate goal) position: only in the cost (it may itself be unsafe). */
+        Eigen::Vector2d target{0.0, 0.0};
+
+        /** \brief Optional fixed final pose (path post-processing: the path must still end at its goal state); it
+            must lie in the last region. */
+        std::optional<Pose2> goal;
+    };
+
+    /** \brief Outcome of CorridorOptimizer::solve(). */
+    struct OptimizationResult
+    {
+        /** \brief True iff a trajectory was found and passed the dense corridor check. */
+        bool success{false};
+
+        /** \brief The trajectory (empty unless success). */
+        Trajectory trajectory;
+
+        /** \brief "solved" on success, else what went wrong (bad input names the field and region). */
+        std::string message;
+
+        /** \brief Ipopt iterations over all solves of this call. */
+        int iterations{0};
+
+        /** \brief Wall time of the whole call (ms). */
+        double solveTimeMs{0.0};
+
+        /** \brief Certified containment slack of the trajectory (CorridorCheck::minSlack, m); -infinity if none. */
+        double minSlack{-INFINITY};
+
+        /** \brief Number of Ipopt solves (1 + re-solves). */
+        int solves{0};
+
+        /** \brief Constraints of the last NLP solved (dynamics, speed, containment). */
+        int constraints{0};
+    };
+
+    /** \brief Geometry-aware trajectory optimization through a corridor of convex regions with Ipopt (exact
+        Hessian): the whole footprint, not a point, stays inside the regions (see CorridorNlp for the NLP).
+
+        Knots are assigned monotonically to the regions in proportion to the reference's nominal time in each;
+        hand-over knots lie in both neighbouring regions, so consecutive knots always share one convex region.
+        After every solve the motion is checked densely (checkInCorridor); success is never reported for a
+        trajectory that leaves the corridor.
+
+        Bad input (empty corridor, an empty region, disjoint consecutive regions, the start footprint outside the
+        first region, a goal outside the last, NaN anywhere) never throws: solve() returns success = false with a
+        message naming the problem, so a planner can call it in its loop. Only the constructor throws
+        (std::invalid_argument) for invalid limits or parameters. One instance is not safe for concurrent solve()
+        calls (it keeps one Ipopt application); use one per thread. */
+    class CorridorOptimizer
+    {
+    public:
+        /** \brief Throws std::invalid_argument naming the parameter when a limit or parameter is invalid. */
+        CorridorOptimizer(const Footprint &footprint, RobotModel model, double maxSpeed, double maxYawRate,
+                          const OptimizerParams &params = OptimizerParams());
+        ~CorridorOptimizer();
+        CorridorOptimizer(const CorridorOptimizer &) = delete;
+        CorridorOptimizer &operator=(const CorridorOptimizer &) = delete;
+
+        /** \brief Optimize a trajectory for \e problem; start from \e warmStart (a previous solution, shifted in
+            time to the knot nearest the new start) when given, else from the corridor reference. */
+        OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart = nullptr);
+
+        /** \brief The reason \e problem cannot be solved as posed (empty when it is well formed). */
+        std::string validate(const CorridorProblem &problem) const;
+
+        /** \brief The footprint. */
+        const Footprint &footprint() const;
+
+        /** \brief The robot model. */
+        RobotModel model() const;
+
+        /** \brief The parameters. */
+        const OptimizerParams &params() const;
+
+    private:
+        struct Impl;
+        std::unique_ptr<Impl> impl_;
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,64 @@
+#ifndef OMPL_FRTREE_OPTIMIZATION_CORRIDOR_REFERENCE_
+#define OMPL_FRTREE_OPTIMIZATION_CORRIDOR_REFERENCE_
+
+#include <optional>
+#include <vector>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Pose2.h"
+#include "ompl_frtree/optimization/Trajectory.h"
+
+namespace ompl_frtree
+{
+    /** \brief The reference path through a corridor Q_0..Q_{m-1} that seeds the optimization: the polyline
+        start -> C(Q_0 n Q_1) -> ... -> C(Q_{m-2} n Q_{m-1}) -> end, where end is the goal position when one is
+        fixed, else the target if it lies in Q_{m-1} with the given clearance, else the point where the segment
+        towards the target leaves Q_{m-1} shrunk by that clearance. Segment i lies in Q_i (both of its end points
+        do, and Q_i is convex), so the whole reference stays in the corridor. Each point carries an anchor heading:
+        the start yaw, the bisector of the adjacent segment directions at hand-overs, the last direction (or the
+        goal yaw) at the end, unwrapped so that consecutive anchors differ by the smallest rotation (for a
+        reversible robot, directions may be flipped by pi to avoid turning round). */
+    class CorridorReference
+    {
+    public:
+        /** \brief Build the reference; the corridor must be non-empty with overlapping consecutive regions
+            (CorridorOptimizer checks this first). */
+        CorridorReference(const Pose2 &start, const std::vector<ConvexPolygon> &corridor, const Eigen::Vector2d &target,
+                          const std::optional<Pose2> &goal, bool reversible, double endClearance);
+
+        /** \brief The polyline points (m + 1 of them for m regions). */
+        const std::vector<Eigen::Vector2d> &points() const { return points_; }
+
+        /** \brief Anchor yaw at each point (unwrapped). */
+        const std::vector<double> &anchorYaws() const { return anchorYaws_; }
+
+        /** \brief Total length (m). */
+        double length() const;
+
+        /** \brief Total absolute heading change between anchors (rad). */
+        double totalRotation() const;
+
+        /** \brief Nominal time of segment i: the longer of its length at \e speed and its anchor rotation at
+            \e yawRate (s). */
+        std::vector<double> segmentDurations(double speed, double yawRate) const;
+
+        /** \brief Hand-over knots h_1 < ... < h_{m-1} for N = \e steps: knot h_i lies in Q_{i-1} and Q_i. Knots
+            are distributed over the regions in proportion to \e durations (segmentDurations()), with
+            1 <= h_1 and h_{m-1} <= N (N-1 when \e lastKnotFixed, since a fixed goal need not lie in Q_{m-2}).
+            Needs steps >= m (m + 1 with a fixed last knot). */
+        std::vector<int> handOverKnots(const std::vector<double> &durations, int steps, bool lastKnotFixed) const;
+
+        /** \brief Region assignment of knots 0..N for the given hand-over knots. */
+        static std::vector<RegionAssignment> assignment(const std::vector<int> &handOvers, int steps);
+
+        /** \brief The reference sampled at knots 0..N: hand-over knot h_i at point i, the knots between two
+            hand-overs evenly along the segment joining them; yaw interpolated linearly between anchors. */
+        std::vector<Pose2> knots(const std::vector<int> &handOvers, int steps) const;
+
+    private:
+        std::vector<Eigen::Vector2d> points_;
+        std::vector<double> anchorYaws_;
+    };
+}  // namespace ompl_frtree
+
+#endif

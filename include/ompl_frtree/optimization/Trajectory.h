@@ -1,0 +1,82 @@
+#ifndef OMPL_FRTREE_OPTIMIZATION_TRAJECTORY_
+#define OMPL_FRTREE_OPTIMIZATION_TRAJECTORY_
+
+#include <cmath>
+#include <vector>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Pose2.h"
+
+namespace ompl_frtree
+{
+    /** \brief The corridor regions a knot must lie in: first..last (indices into the corridor). An ordinary knot
+        has first == last; a hand-over knot lies in the intersection of two consecutive regions (last = first+1). */
+    struct RegionAssignment
+    {
+        int first{0};
+        int last{0};
+
+        /** \brief True iff the knot is a hand-over knot. */
+        bool isHandOver() const { return last > first; }
+    };
+
+    /** \brief A time-discretised SE(2) trajectory: knots k = 0..N at times k dt, body-frame controls between them,
+        and the corridor region(s) each knot was constrained to. Between knots the motion is the linear
+        interpolation in position with the shortest rotation in yaw (Pose2::interpolate); every check and
+        densify() use that interpolation. */
+    struct Trajectory
+    {
+        /** \brief Knot poses (yaw wrapped to (-pi, pi]). */
+        std::vector<Pose2> knots;
+
+        /** \brief Controls u_k applied from knot k to k+1: body-frame (vx, vy, yaw rate); vy = 0 for a unicycle. */
+        std::vector<Eigen::Vector3d> controls;
+
+        /** \brief Time step (s). */
+        double dt{0.0};
+
+        /** \brief Region assignment per knot (same size as knots). */
+        std::vector<RegionAssignment> regions;
+
+        /** \brief True iff there are no knots. */
+        bool empty() const { return knots.empty(); }
+
+        /** \brief Total time (s). */
+        double duration() const { return knots.empty() ? 0.0 : dt * static_cast<double>(knots.size() - 1); }
+
+        /** \brief The interpolated pose at time \e t (clamped to [0, duration()]). */
+        Pose2 poseAt(double t) const;
+
+        /** \brief The knots with poses inserted between them so that consecutive poses are at most \e maxStep
+            apart in position and \e maxYawStep apart in yaw (both knots included). */
+        std::vector<Pose2> densify(double maxStep = 0.01, double maxYawStep = M_PI / 180.0) const;
+
+        /** \brief Length of the position path (m). */
+        double length() const;
+    };
+
+    /** \brief Outcome of the dense corridor check of a trajectory. */
+    struct CorridorCheck
+    {
+        /** \brief True iff the footprint stays inside the corridor for the whole continuous motion. */
+        bool inside{false};
+
+        /** \brief A lower bound on the containment slack over the whole motion (m): at each dense pose the best
+            slack over its allowed regions, minus half the largest footprint-vertex displacement to its
+            neighbouring dense poses (so a positive value certifies the motion between the dense poses too). */
+        double minSlack{-INFINITY};
+
+        /** \brief The knot interval [k, k+1] where minSlack occurs (-1 if the trajectory is empty). */
+        int worstInterval{-1};
+    };
+
+    /** \brief The dense check: between knots k and k+1, every pose of the densified motion must have the whole
+        footprint inside one region assigned to knot k or k+1, with the slack that certifies the motion up to the
+        neighbouring dense poses. \e maxStep and \e maxYawStep as in Trajectory::densify(). A trajectory whose
+        region indices do not fit the corridor fails. */
+    CorridorCheck checkInCorridor(const Trajectory &trajectory, const std::vector<ConvexPolygon> &corridor,
+                                  const Footprint &footprint, double maxStep = 0.01, double maxYawStep = M_PI / 180.0);
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,146 @@
+#include "ompl_frtree/optimization/CorridorReference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        /** \brief Segments shorter than this have no direction (m). */
+        constexpr double kMinSegment = 1e-6;
+
+        /** \brief \e angle plus the multiple of \e period that brings it closest to \e reference. */
+        double unwrapNear(double angle, double reference, double period)
+        {
+            return angle + period * std::round((reference - angle) / period);
+        }
+
+        /** \brief Largest t in [0, 1] with \e from + t (\e to - \e from) inside \e region with slack \e clearance
+            (0 if \e from itself is not). */
+        double clipFraction(const ConvexPolygon &region, const Eigen::Vector2d &from, const Eigen::Vector2d &to,
+                            double clearance)
+        {
+            if (region.slack(from) < clearance)
+                return 0.0;
+            const Eigen::Vector2d d = to - from;
+            double t = 1.0;
+            for (const HalfPlane &h : region.halfPlanes())
+            {
+                const double rate = h.normal.dot(d);
+                if (rate > 0.0)
+                    t = std::min(t, (h.slack(from) - clearance) / rate);
+            }
+            return std::max(0.0, t);
+        }
+    }  // namespace
+
+    CorridorReference::CorridorReference(const Pose2 &start, const std::vector<ConvexPolygon> &corridor,
+                                         const Eigen::Vector2d &target, const std::optional<Pose2> &goal,
+                                         bool reversible, double endClearance)
+    {
+        points_.push_back(start.position());
+        for (std::size_t i = 0; i + 1 < corridor.size(); ++i)
+            points_.push_back(corridor[i].intersection(corridor[i + 1]).centroid());
+        const Eigen::Vector2d last = points_.back();
+        if (goal)
+            points_.push_back(goal->position());
+        else
+            points_.push_back(last + clipFraction(corridor.back(), last, target, endClearance) * (target - last));
+
+        // Anchor headings: segment directions (lines when reversible), bisected at hand-overs.
+        const double period = reversible ? M_PI : 2.0 * M_PI;
+        anchorYaws_.push_back(start.yaw);
+        double previousDirection = start.yaw;
+        std::vector<double> directions;
+        for (std::size_t i = 0; i + 1 < points_.size(); ++i)
+        {
+            const Eigen::Vector2d d = points_[i + 1] - points_[i];
+            if (d.norm() > kMinSegment)
+                previousDirection = unwrapNear(std::atan2(d.y(), d.x()), previousDirection, period);
+            directions.push_back(previousDirection);
+        }
+        for (std::size_t i = 1; i + 1 < points_.size(); ++i)
+            anchorYaws_.push_back(0.5 * (directions[i - 1] + directions[i]));
+        anchorYaws_.push_back(goal ? unwrapNear(goal->yaw, directions.back(), 2.0 * M_PI) : directions.back());
+    }
+
+    double CorridorReference::length() const
+    {
+        double total = 0.0;
+        for (std::size_t i = 0; i + 1 < points_.size(); ++i)
+            total += (points_[i + 1] - points_[i]).norm();
+        return total;
+    }
+
+    double CorridorReference::totalRotation() const
+    {
+        double total = 0.0;
+        for (std::size_t i = 0; i + 1 < anchorYaws_.size(); ++i)
+            total += std::abs(anchorYaws_[i + 1] - anchorYaws_[i]);
+        return total;
+    }
+
+    std::vector<double> CorridorReference::segmentDurations(double speed, double yawRate) const
+    {
+        std::vector<double> durations;
+        for (std::size_t i = 0; i + 1 < points_.size(); ++i)
+            durations.push_back(std::max((points_[i + 1] - points_[i]).norm() / speed,
+                                         std::abs(anchorYaws_[i + 1] - anchorYaws_[i]) / yawRate));
+        return durations;
+    }
+
+    std::vector<int> CorridorReference::handOverKnots(const std::vector<double> &durations, int steps,
+                                                      bool lastKnotFixed) const
+    {
+        const int handOverCount = static_cast<int>(durations.size()) - 1;
+        double total = 0.0;
+        for (double d : durations)
+            total += d;
+        const int maxLast = lastKnotFixed ? steps - 1 : steps;
+        std::vector<int> handOvers;
+        double elapsed = 0.0;
+        for (int i = 0; i < handOverCount; ++i)
+        {
+            elapsed += durations[i];
+            const double fraction = total > 0.0 ? elapsed / total : (i + 1.0) / (handOverCount + 1.0);
+            const int lo = handOvers.empty() ? 1 : handOvers.back() + 1;
+            const int hi = maxLast - (handOverCount - 1 - i);
+            handOvers.push_back(std::clamp(static_cast<int>(std::lround(fraction * steps)), lo, std::max(lo, hi)));
+        }
+        return handOvers;
+    }
+
+    std::vector<RegionAssignment> CorridorReference::assignment(const std::vector<int> &handOvers, int steps)
+    {
+        std::vector<RegionAssignment> regions(steps + 1);
+        for (int k = 0; k <= steps; ++k)
+        {
+            const int before =
+                static_cast<int>(std::count_if(handOvers.begin(), handOvers.end(), [k](int h) { return h < k; }));
+            const bool handOver = std::find(handOvers.begin(), handOvers.end(), k) != handOvers.end();
+            regions[k] = {before, before + (handOver ? 1 : 0)};
+        }
+        return regions;
+    }
+
+    std::vector<Pose2> CorridorReference::knots(const std::vector<int> &handOvers, int steps) const
+    {
+        std::vector<int> anchorsAt{0};
+        anchorsAt.insert(anchorsAt.end(), handOvers.begin(), handOvers.end());
+        anchorsAt.push_back(steps);
+        std::vector<Pose2> knots(steps + 1);
+        for (std::size_t i = 0; i + 1 < anchorsAt.size(); ++i)
+        {
+            const int from = anchorsAt[i], to = anchorsAt[i + 1];
+            // A segment without knots of its own (the last hand-over is the last knot) keeps its start point.
+            for (int k = from; k <= to && to > from; ++k)
+            {
+                const double t = static_cast<double>(k - from) / (to - from);
+                knots[k] = Pose2(points_[i] + t * (points_[i + 1] - points_[i]),
+                                 anchorYaws_[i] + t * (anchorYaws_[i + 1] - anchorYaws_[i]));
+            }
+        }
+        return knots;
+    }
+}  // namespace ompl_frtree

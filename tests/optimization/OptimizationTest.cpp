@@ -1,0 +1,405 @@
+// CorridorOptimizer and CorridorNlp: exact derivatives against finite differences (both robot models), corridors
+// that need the whole footprint (an L-shaped 0.6 m corridor with a body turn, a gap narrower than the robot's
+// length), reported failures (too narrow, no room to turn) and bad input with its exact message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ompl_frtree/optimization/CorridorNlp.h"
+#include "ompl_frtree/optimization/CorridorOptimizer.h"
+#include "ompl_frtree/optimization/CorridorReference.h"
+#include "ompl_frtree/world/CollisionChecker.h"
+#include "ompl_frtree/world/GroundTruth.h"
+
+using namespace ompl_frtree;
+using Eigen::Vector2d;
+
+namespace
+{
+    const Footprint kRobot = Footprint::box(0.6, 0.4);
+    constexpr double kMaxSpeed = 1.0;
+    constexpr double kMaxYawRate = 1.5;
+
+    ConvexPolygon box(double x0, double y0, double x1, double y1)
+    {
+        return ConvexPolygon::fromBox(Box2(Vector2d(x0, y0), Vector2d(x1, y1)));
+    }
+
+    // ---------------------------------------------------------------------------------------------------------
+    // Finite-difference checks of CorridorNlp.
+
+    CorridorNlpSetup randomSetup(RobotModel model, bool withGoal, std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        CorridorNlpSetup setup;
+        setup.model = model;
+        setup.footprintVertices = kRobot.vertices();
+        setup.steps = 6;
+        setup.dt = 0.3;
+        setup.start = Pose2(0.1, -0.2, 0.3);
+        setup.startVelocity = {0.2, -0.1, 0.4};
+        setup.target = {2.0, 1.0};
+        if (withGoal)
+            setup.goal = Pose2(1.5, 0.5, 1.0);
+        setup.margin = 0.02;
+        for (int k = 0; k <= setup.steps; ++k)
+            for (int j = 0; j < 3; ++j)
+            {
+                const HalfPlane row{Vector2d(unit(rng), unit(rng)).normalized(), 1.0 + unit(rng)};
+                for (int v = 0; v < 4; ++v)
+                    setup.containment.push_back({k, row, v});
+            }
+        return setup;
+    }
+
+    Eigen::VectorXd randomPoint(const CorridorNlp &nlp, std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        Eigen::VectorXd z(nlp.numVariables());
+        for (int i = 0; i < z.size(); ++i)
+            z[i] = unit(rng);
+        return z;
+    }
+
+    Eigen::MatrixXd denseJacobian(const CorridorNlp &nlp, const Eigen::VectorXd &z)
+    {
+        std::vector<double> values(nlp.jacobianRows().size());
+        nlp.jacobianValues(z.data(), values.data());
+        Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(nlp.numConstraints(), nlp.numVariables());
+        for (std::size_t e = 0; e < values.size(); ++e)
+            jac(nlp.jacobianRows()[e], nlp.jacobianCols()[e]) += values[e];
+        return jac;
+    }
+
+    Eigen::VectorXd lagrangianGradient(const CorridorNlp &nlp, const Eigen::VectorXd &z, double sigma,
+                                       const Eigen::VectorXd &lambda)
+    {
+        Eigen::VectorXd grad(nlp.numVariables());
+        nlp.gradient(z.data(), grad.data());
+        return sigma * grad + denseJacobian(nlp, z).transpose() * lambda;
+    }
+
+    void checkDerivatives(RobotModel model, bool withGoal)
+    {
+        std::mt19937_64 rng(7);
+        const CorridorNlp nlp(randomSetup(model, withGoal, rng));
+        const int n = nlp.numVariables(), m = nlp.numConstraints();
+        ASSERT_GT(nlp.numContainmentConstraints(), 0);
+        const double h = 1e-6;
+        for (int trial = 0; trial < 3; ++trial)
+        {
+            const Eigen::VectorXd z = randomPoint(nlp, rng);
+            Eigen::VectorXd lambda(m);
+            for (int i = 0; i < m; ++i)
+                lambda[i] = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+            const double sigma = 0.7;
+
+            Eigen::VectorXd grad(n);
+            nlp.gradient(z.data(), grad.data());
+            const Eigen::MatrixXd jac = denseJacobian(nlp, z);
+            Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n, n);
+            std::vector<double> hv(nlp.hessianRows().size());
+            nlp.hessianValues(z.data(), sigma, lambda.data(), hv.data());
+            for (std::size_t e = 0; e < hv.size(); ++e)
+            {
+                const int i = nlp.hessianRows()[e], j = nlp.hessianCols()[e];
+                ASSERT_GE(i, j) << "Hessian entries must be in the lower triangle";
+                hess(i, j) += hv[e];
+                if (i != j)
+                    hess(j, i) += hv[e];
+            }
+            for (int i = 0; i < n; ++i)
+            {
+                Eigen::VectorXd plus = z, minus = z;
+                plus[i] += h;
+                minus[i] -= h;
+                const double fd = (nlp.objective(plus.data()) - nlp.objective(minus.data())) / (2 * h);
+                EXPECT_NEAR(grad[i], fd, 1e-5 * (1 + std::abs(fd))) << "gradient, variable " << i;
+                Eigen::VectorXd gp(m), gm(m);
+                nlp.constraints(plus.data(), gp.data());
+                nlp.constraints(minus.data(), gm.data());
+                const Eigen::VectorXd jacFd = (gp - gm) / (2 * h);
+                EXPECT_LT((jac.col(i) - jacFd).cwiseAbs().maxCoeff(), 1e-6) << "Jacobian, variable " << i;
+                const Eigen::VectorXd hessFd =
+                    (lagrangianGradient(nlp, plus, sigma, lambda) - lagrangianGradient(nlp, minus, sigma, lambda)) /
+                    (2 * h);
+                EXPECT_LT((hess.col(i) - hessFd).cwiseAbs().maxCoeff(), 1e-5) << "Hessian, variable " << i;
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------------------------
+    // Corridors and their worlds.
+
+    // An L: the arm y in [0, 0.6] along x in [0, 2], then up x in [1.4, 2] to y = 2. The world's bounds are the
+    // outer walls, one box fills the inside of the L.
+    World lWorld()
+    {
+        World world(Box2(Vector2d(0, 0), Vector2d(2.0, 2.0)));
+        world.addObstacle(BoxObstacle{{0.7, 1.3}, {1.4, 1.4}, 0.0});
+        return world;
+    }
+
+    // Both arms and the corner region {x - y >= 0.8} (inside the L: y > 0.6 forces x > 1.4), where the robot
+    // has room to turn: a 0.6 x 0.4 box cannot turn inside either 0.6 m arm.
+    std::vector<ConvexPolygon> lCorridor(bool withCorner)
+    {
+        std::vector<ConvexPolygon> corridor{box(0.0, 0.0, 2.0, 0.6)};
+        if (withCorner)
+            corridor.push_back(ConvexPolygon::fromHalfPlanes({HalfPlane{Vector2d(-1, 1), -0.8}},
+                                                             Box2(Vector2d(0.8, 0.0), Vector2d(2.0, 1.2))));
+        corridor.push_back(box(1.4, 0.0, 2.0, 2.0));
+        return corridor;
+    }
+
+    // A wall at x in [1.8, 2.2] across y in [-1, 1] with a gap |y| < gap / 2.
+    World gapWorld(double gap)
+    {
+        World world(Box2(Vector2d(0, -1), Vector2d(4, 1)));
+        const double half = 0.5 * gap, length = 1.0 - half;
+        world.addObstacle(BoxObstacle{{2.0, half + 0.5 * length}, {0.4, length}, 0.0});
+        world.addObstacle(BoxObstacle{{2.0, -half - 0.5 * length}, {0.4, length}, 0.0});
+        return world;
+    }
+
+    std::vector<ConvexPolygon> gapCorridor(double gap)
+    {
+        return {box(0.0, -1.0, 1.8, 1.0), box(1.0, -0.5 * gap, 3.0, 0.5 * gap), box(2.2, -1.0, 4.0, 1.0)};
+    }
+
+    // Every dense pose has the whole footprint inside some region of the corridor (checked independently of the
+    // optimizer's own dense check).
+    void expectInsideCorridor(const Trajectory &trajectory, const std::vector<ConvexPolygon> &corridor)
+    {
+        const std::vector<Pose2> dense = trajectory.densify(0.01, M_PI / 180.0);
+        ASSERT_GT(dense.size(), trajectory.knots.size());
+        for (std::size_t i = 0; i < dense.size(); ++i)
+        {
+            bool inside = false;
+            for (const ConvexPolygon &region : corridor)
+                inside = inside || region.containsFootprint(kRobot, dense[i], 0.0);
+            ASSERT_TRUE(inside) << "dense pose " << i << " (" << dense[i].x << ", " << dense[i].y << ", "
+                                << dense[i].yaw << ") leaves the corridor";
+        }
+        for (std::size_t i = 1; i < dense.size(); ++i)
+        {
+            ASSERT_LE((dense[i].position() - dense[i - 1].position()).norm(), 0.01 + 1e-12);
+            ASSERT_LE(std::abs(angleDifference(dense[i].yaw, dense[i - 1].yaw)), M_PI / 180.0 + 1e-12);
+        }
+    }
+
+    void expectCollisionFree(const Trajectory &trajectory, const World &world)
+    {
+        const CollisionChecker checker(world, kRobot);
+        const PathCheck check = checkPath(checker, trajectory.densify());
+        EXPECT_TRUE(check.collisionFree) << "first collision at dense pose " << check.firstCollision;
+    }
+
+    CorridorProblem problem(const Pose2 &start, std::vector<ConvexPolygon> corridor, const Vector2d &target)
+    {
+        CorridorProblem p;
+        p.start = start;
+        p.corridor = std::move(corridor);
+        p.target = target;
+        return p;
+    }
+}  // namespace
+
+TEST(Optimization, DerivativesOmnidirectional)
+{
+    checkDerivatives(RobotModel::Omnidirectional, false);
+}
+
+TEST(Optimization, DerivativesUnicycle)
+{
+    checkDerivatives(RobotModel::Unicycle, false);
+}
+
+TEST(Optimization, DerivativesWithFixedGoal)
+{
+    checkDerivatives(RobotModel::Omnidirectional, true);
+    checkDerivatives(RobotModel::Unicycle, true);
+}
+
+TEST(Optimization, DynamicsAreTheMidpointScheme)
+{
+    // Knots produced by integrating controls with the documented scheme satisfy the dynamics constraints, and
+    // inverseDynamics recovers the controls.
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        std::mt19937_64 rng(3);
+        CorridorNlpSetup setup = randomSetup(model, false, rng);
+        const CorridorNlp nlp(setup);
+        std::vector<Pose2> knots{setup.start};
+        std::vector<Eigen::Vector3d> controls;
+        for (int k = 0; k < setup.steps; ++k)
+        {
+            const Eigen::Vector3d u(0.3 + 0.05 * k, model == RobotModel::Omnidirectional ? -0.2 : 0.0, 0.5 - 0.1 * k);
+            const double phi = knots.back().yaw + 0.5 * setup.dt * u.z();
+            const Vector2d velocity = Eigen::Rotation2Dd(phi) * Vector2d(u.x(), u.y());
+            knots.emplace_back(knots.back().position() + setup.dt * velocity, knots.back().yaw + setup.dt * u.z());
+            controls.push_back(u);
+        }
+        const std::vector<double> z = nlp.pack(knots, controls);
+        std::vector<double> g(nlp.numConstraints());
+        nlp.constraints(z.data(), g.data());
+        for (int i = 0; i < 3 * setup.steps; ++i)
+            EXPECT_NEAR(g[i], 0.0, 1e-12);
+        const std::vector<Eigen::Vector3d> recovered = nlp.inverseDynamics(knots);
+        for (int k = 0; k < setup.steps; ++k)
+            EXPECT_LT((recovered[k] - controls[k]).norm(), 1e-9);
+    }
+}
+
+TEST(Optimization, LCorridorTurnsTheBody)
+{
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        CorridorOptimizer optimizer(kRobot, model, kMaxSpeed, kMaxYawRate);
+        const std::vector<ConvexPolygon> corridor = lCorridor(true);
+        const OptimizationResult result = optimizer.solve(problem(Pose2(0.4, 0.3, 0.0), corridor, {1.7, 1.7}));
+        ASSERT_TRUE(result.success) << result.message;
+        EXPECT_EQ(result.message, "solved");
+        EXPECT_GE(result.minSlack, 0.0);
+        expectInsideCorridor(result.trajectory, corridor);
+        expectCollisionFree(result.trajectory, lWorld());
+        // It reached up the vertical arm, where only a nearly vertical body fits (within 22.6 degrees).
+        const Pose2 &last = result.trajectory.knots.back();
+        EXPECT_GT(last.y, 1.2);
+        EXPECT_GT(std::abs(std::sin(last.yaw)), std::cos(22.7 * M_PI / 180.0));
+        // The start is fixed.
+        EXPECT_EQ(result.trajectory.knots.front().x, 0.4);
+        EXPECT_EQ(result.trajectory.knots.front().yaw, 0.0);
+    }
+}
+
+TEST(Optimization, LCorridorWithoutRoomToTurnFails)
+{
+    // Without the corner region the hand-over knot must fit the 0.6 m corner square, which the 0.6 x 0.4 box
+    // (diagonal 0.72 m) cannot at any heading once the margin is added.
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
+    const OptimizationResult result = optimizer.solve(problem(Pose2(0.4, 0.3, 0.0), lCorridor(false), {1.7, 1.7}));
+    EXPECT_FALSE(result.success);
+    EXPECT_TRUE(result.trajectory.empty());
+    EXPECT_FALSE(result.message.empty());
+}
+
+TEST(Optimization, GapNarrowerThanLengthPassesWithSuitableHeading)
+{
+    const double gap = 0.5;
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        CorridorOptimizer optimizer(kRobot, model, kMaxSpeed, kMaxYawRate);
+        // The robot starts sideways: its 0.6 m length across the 0.5 m gap.
+        const OptimizationResult result =
+            optimizer.solve(problem(Pose2(0.6, 0.0, M_PI / 2), gapCorridor(gap), {3.5, 0.0}));
+        ASSERT_TRUE(result.success) << result.message;
+        expectInsideCorridor(result.trajectory, gapCorridor(gap));
+        expectCollisionFree(result.trajectory, gapWorld(gap));
+        EXPECT_GT(result.trajectory.knots.back().x, 2.6);
+        bool passed = false;
+        for (const Pose2 &pose : result.trajectory.densify())
+            if (std::abs(pose.x - 2.0) < 0.2)
+            {
+                passed = true;
+                // Across y the body spans 0.6 |sin| + 0.4 |cos|, which is below 0.5 only when nearly aligned.
+                EXPECT_LT(0.6 * std::abs(std::sin(pose.yaw)) + 0.4 * std::abs(std::cos(pose.yaw)), gap);
+            }
+        EXPECT_TRUE(passed);
+    }
+}
+
+TEST(Optimization, CorridorNarrowerThanRobotFails)
+{
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
+    const OptimizationResult result = optimizer.solve(problem(Pose2(0.6, 0.0, 0.0), gapCorridor(0.35), {3.5, 0.0}));
+    EXPECT_FALSE(result.success);
+    EXPECT_TRUE(result.trajectory.empty());
+    EXPECT_EQ(result.message,
+              "corridor region 1 is narrower (0.350 m) than the robot's minimum width plus margins (0.420 m)");
+}
+
+TEST(Optimization, BadInputIsReported)
+{
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
+    const Pose2 start(0.6, 0.0, 0.0);
+    auto message = [&](const CorridorProblem &p)
+    {
+        const OptimizationResult r = optimizer.solve(p);
+        EXPECT_FALSE(r.success);
+        EXPECT_TRUE(r.trajectory.empty());
+        return r.message;
+    };
+    EXPECT_EQ(message(problem(start, {}, {3.5, 0.0})), "corridor is empty");
+    EXPECT_EQ(message(problem(start, {box(0, -1, 1.8, 1), box(2.2, -1, 4, 1)}, {3.5, 0.0})),
+              "corridor regions 0 and 1 do not overlap");
+    EXPECT_EQ(message(problem(Pose2(1.75, 0.0, 0.0), gapCorridor(0.5), {3.5, 0.0})),
+              "start footprint is outside corridor region 0");
+    EXPECT_EQ(message(problem(start, {box(0, -1, 1.8, 1), ConvexPolygon()}, {3.5, 0.0})), "corridor region 1 is empty");
+    const double nan = std::nan("");
+    EXPECT_EQ(message(problem(Pose2(nan, 0.0, 0.0), gapCorridor(0.5), {3.5, 0.0})), "start pose is not finite");
+    EXPECT_EQ(message(problem(Pose2(0.6, 0.0, nan), gapCorridor(0.5), {3.5, 0.0})), "start pose is not finite");
+    EXPECT_EQ(message(problem(start, gapCorridor(0.5), {nan, 0.0})), "target is not finite");
+    CorridorProblem p = problem(start, gapCorridor(0.5), {3.5, 0.0});
+    p.startVelocity.z() = nan;
+    EXPECT_EQ(message(p), "start velocity is not finite");
+    p = problem(start, gapCorridor(0.5), {3.5, 0.0});
+    p.goal = Pose2(3.5, nan, 0.0);
+    EXPECT_EQ(message(p), "goal pose is not finite");
+    p.goal = Pose2(2.0, 0.7, 0.0);
+    EXPECT_EQ(message(p), "goal footprint is outside corridor region 2");
+    EXPECT_EQ(message(problem(start, {box(0, -1, 1.8, 1), box(1, nan, 3, 0.25)}, {3.5, 0.0})),
+              "corridor region 1 is empty");
+    Trajectory badWarm;
+    badWarm.knots = {start, Pose2(nan, 0, 0)};
+    badWarm.dt = 0.1;
+    EXPECT_EQ(optimizer.solve(problem(start, gapCorridor(0.5), {3.5, 0.0}), &badWarm).message,
+              "warm start trajectory is not finite");
+}
+
+TEST(Optimization, InvalidParametersThrow)
+{
+    EXPECT_THROW(CorridorOptimizer(kRobot, RobotModel::Unicycle, 0.0, 1.0), std::invalid_argument);
+    EXPECT_THROW(CorridorOptimizer(kRobot, RobotModel::Unicycle, 1.0, std::nan("")), std::invalid_argument);
+    OptimizerParams params;
+    params.maxSteps = 2;
+    try
+    {
+        CorridorOptimizer(kRobot, RobotModel::Unicycle, 1.0, 1.0, params);
+        FAIL() << "expected std::invalid_argument";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "CorridorOptimizer: OptimizerParams::maxSteps must be at least minSteps");
+    }
+}
+
+TEST(Optimization, FixedGoalIsReachedExactly)
+{
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
+    CorridorProblem p = problem(Pose2(0.4, 0.3, 0.0), lCorridor(true), {1.7, 1.7});
+    p.goal = Pose2(1.7, 1.6, M_PI / 2);
+    const OptimizationResult result = optimizer.solve(p);
+    ASSERT_TRUE(result.success) << result.message;
+    const Pose2 &last = result.trajectory.knots.back();
+    EXPECT_NEAR(last.x, 1.7, 1e-9);
+    EXPECT_NEAR(last.y, 1.6, 1e-9);
+    EXPECT_NEAR(angleDifference(last.yaw, M_PI / 2), 0.0, 1e-9);
+    expectInsideCorridor(result.trajectory, p.corridor);
+}
+
+TEST(Optimization, WarmStartFromShiftedSolution)
+{
+    CorridorOptimizer optimizer(kRobot, RobotModel::Unicycle, kMaxSpeed, kMaxYawRate);
+    const std::vector<ConvexPolygon> corridor = lCorridor(true);
+    const OptimizationResult cold = optimizer.solve(problem(Pose2(0.4, 0.3, 0.0), corridor, {1.7, 1.7}));
+    ASSERT_TRUE(cold.success) << cold.message;
+    // Replan from the third knot of the previous solution, warm-started from it.
+    CorridorProblem next = problem(cold.trajectory.knots[2], corridor, {1.7, 1.7});
+    next.startVelocity = cold.trajectory.controls[2];
+    const OptimizationResult warm = optimizer.solve(next, &cold.trajectory);
+    ASSERT_TRUE(warm.success) << warm.message;
+    expectInsideCorridor(warm.trajectory, corridor);
+    EXPECT_GT(warm.trajectory.knots.back().y, 1.2);
+}
