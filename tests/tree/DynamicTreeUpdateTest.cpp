@@ -1,0 +1,365 @@
+#include <gtest/gtest.h>
+
+#include "TreeTestUtils.h"
+#include "ompl_frtree/tree/DynamicTreeUpdate.h"
+#include "ompl_frtree/tree/NarrowPassage.h"
+
+using namespace ompl_frtree;
+using namespace ompl_frtree::test;
+
+namespace
+{
+    const Eigen::Vector2d kOrigin(0.0, 0.0);
+
+    // Regions on either side of a thin wall along x = 0 with a gap |y| < gap / 2, as a decomposition against the
+    // wall points would make them: Q_A tapers from 1.2 m wide at x = -3 to the gap's edges at x = 0 and reaches
+    // 0.6 m beyond; Q_B is its mirror image; Q_C is a box further on. No wall point is inside any of them.
+    RegionSequence wallGap(double gap)
+    {
+        const double slope = (0.6 - 0.5 * gap) / 3.0;  // the taper of Q_A's long sides
+        const double tip = 0.5 * gap - 0.6 * slope;    // half-width of Q_A at x = 0.6
+        RegionSequence s;
+        s.regions[0] = ConvexPolygon::fromPoints({{-3.0, -0.6}, {0.6, -tip}, {0.6, tip}, {-3.0, 0.6}});
+        s.regions[1] = ConvexPolygon::fromPoints({{3.0, -0.6}, {3.0, 0.6}, {-0.6, tip}, {-0.6, -tip}});
+        s.regions[2] = ConvexPolygon::fromBox(Box2(Eigen::Vector2d(2.0, -0.6), Eigen::Vector2d(4.0, 0.6)));
+        s.replanPoint = s.regions[1].centroid();
+        return s;
+    }
+
+    RegionSequence boxes(const Box2 &a, const Box2 &b, const Box2 &c)
+    {
+        RegionSequence s;
+        s.regions = {ConvexPolygon::fromBox(a), ConvexPolygon::fromBox(b), ConvexPolygon::fromBox(c)};
+        s.replanPoint = s.regions[1].centroid();
+        return s;
+    }
+
+    Box2 box(double x0, double y0, double x1, double y1)
+    {
+        return Box2(Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y1));
+    }
+
+    // The verdict for each child, in child order.
+    std::vector<PruneReason> reasons(const PruneReport &report)
+    {
+        std::vector<PruneReason> r;
+        for (const ChildVerdict &v : report.verdicts)
+            r.push_back(v.reason);
+        return r;
+    }
+}  // namespace
+
+TEST(DynamicTreeUpdate, NarrowPassageWidthOfAWallGap)
+{
+    for (double gap : {0.35, 0.45, 0.5})
+    {
+        const RegionSequence s = wallGap(gap);
+        const ConvexPolygon overlap = s.regions[0].intersection(s.regions[1]);
+        // The boundaries of Q_A and Q_B cross exactly at the gap's edges (0, +-gap/2).
+        EXPECT_NEAR(narrowPassageWidth(s.regions[0], s.regions[1], overlap, 1e-7), gap, 1e-9) << gap;
+        // The wall points are outside both regions' interiors.
+        for (double y : {0.5 * gap, -0.5 * gap, 0.5, -0.5})
+            for (int k = 0; k < 3; ++k)
+                EXPECT_FALSE(s.regions[k].containsStrictly(Eigen::Vector2d(0.0, y), 1e-9)) << gap << " " << y;
+    }
+}
+
+TEST(DynamicTreeUpdate, WallGapPrunedOnlyWhenNarrowerThanTheFootprint)
+{
+    const Footprint robot = paperBox();
+    ASSERT_NEAR(robot.minimumWidth(), 0.4, 1e-12);
+    const DynamicTreeUpdate update(robot);
+    for (const auto &[gap, expected] : {std::pair<double, PruneReason>{0.35, PruneReason::NarrowPassage},
+                                        {0.45, PruneReason::None},
+                                        {0.50, PruneReason::None}})
+    {
+        FreeRegionTree tree(Eigen::Vector2d(-3.5, 0.0));
+        update.addChildren(tree, tree.root(), {{direction(0.0, 6.0), wallGap(gap)}});
+        const PruneReport report = update.prune(tree, tree.root(), std::nullopt);
+        ASSERT_EQ(report.verdicts.size(), 1u);
+        EXPECT_EQ(report.verdicts[0].reason, expected) << gap;
+        EXPECT_EQ(report.nodeDead, expected != PruneReason::None) << gap;
+        EXPECT_EQ(tree.node(1).status, expected == PruneReason::None ? NodeStatus::Open : NodeStatus::Pruned);
+    }
+    // 0.45 m passes straight (the 0.4 m side across the gap), never sideways (0.6 m): across the gap the box
+    // with yaw 0 spans 0.4 m, with yaw pi/2 it spans 0.6 m.
+    const auto across = [&](double yaw) { return robot.polygonAt(Pose2(0.0, 0.0, yaw)).boundingBox().sizes().y(); };
+    EXPECT_LT(across(0.0), 0.45);
+    EXPECT_GT(across(M_PI / 2.0), 0.45);
+}
+
+TEST(DynamicTreeUpdate, NarrowPassageBetweenBoxesAndFromQBToQC)
+{
+    // A 1 m wide corridor: the separating segment is the corridor's cross-section.
+    const ConvexPolygon a = ConvexPolygon::fromBox(box(0.0, 0.0, 2.0, 1.0));
+    const ConvexPolygon b = ConvexPolygon::fromBox(box(1.0, 0.0, 3.0, 1.0));
+    EXPECT_NEAR(narrowPassageWidth(a, b, a.intersection(b), 1e-7), 1.0, 1e-9);
+    // One region inside the other: no constriction.
+    const ConvexPolygon big = ConvexPolygon::fromBox(box(0.0, 0.0, 4.0, 2.0));
+    const ConvexPolygon small = ConvexPolygon::fromBox(box(1.0, 0.5, 2.0, 1.5));
+    EXPECT_EQ(narrowPassageWidth(big, small, big.intersection(small), 1e-7), std::numeric_limits<double>::infinity());
+    // Disjoint regions: no passage at all.
+    const ConvexPolygon far = ConvexPolygon::fromBox(box(5.0, 0.0, 6.0, 1.0));
+    EXPECT_EQ(narrowPassageWidth(a, far, a.intersection(far), 1e-7), 0.0);
+
+    // Q_A -> Q_B wide, Q_B -> Q_C through a 0.35 m slot: the second passage prunes the child. (The slot is long
+    // enough that its area passes the area test.)
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(Eigen::Vector2d(0.2, 0.5));
+    const RegionSequence slot = boxes(box(0.0, -0.5, 2.0, 1.5), box(1.0, -0.5, 3.0, 1.5), box(2.0, 0.3, 5.0, 0.65));
+    const RegionSequence open = boxes(box(0.0, -0.5, 2.0, 1.5), box(1.0, -0.5, 3.0, 1.5), box(2.0, 0.0, 5.0, 1.0));
+    update.addChildren(tree, tree.root(), {{direction(0.0, 5.0), slot}});
+    update.addChildren(tree, tree.root(), {{direction(1.5, 5.0), open}});
+    const PruneReport report = update.prune(tree, tree.root(), std::nullopt);
+    EXPECT_EQ(reasons(report), (std::vector<PruneReason>{PruneReason::NarrowPassage, PruneReason::None}));
+}
+
+TEST(DynamicTreeUpdate, AreaPruning)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(Eigen::Vector2d(0.2, 0.0));
+    // Q_C of 0.5 x 0.45 = 0.225 m^2 < 0.24 m^2 (the box robot's area).
+    const RegionSequence smallQC = boxes(box(0.0, -1, 2, 1), box(1, -1, 3, 1), box(2.5, -0.25, 3.0, 0.2));
+    // Q_A ∩ Q_B of 0.1 x 2 = 0.2 m^2.
+    const RegionSequence thinOverlap = boxes(box(0.0, -1, 2, 1), box(1.9, -1, 3, 1), box(2.5, -1, 4, 1));
+    const RegionSequence fine = boxes(box(0.0, -1, 2, 1), box(1, -1, 3, 1), box(2.5, -1, 4, 1));
+    update.addChildren(
+        tree, tree.root(),
+        {{direction(0.0, 3.0), smallQC}, {direction(1.0, 3.0), thinOverlap}, {direction(2.0, 3.0), fine}});
+    const PruneReport report = update.prune(tree, tree.root(), std::nullopt);
+    EXPECT_EQ(reasons(report), (std::vector<PruneReason>{PruneReason::Area, PruneReason::Area, PruneReason::None}));
+    EXPECT_EQ(report.kept(), std::vector<NodeId>{3});
+    // A safety factor raises the bar: a 0.6 x 0.65 m Q_C (0.39 m^2) passes with 1x the footprint's area and fails
+    // with 2x.
+    const RegionSequence smallish = boxes(box(0, -1, 2, 1), box(1, -1, 3, 1), box(2.4, -0.3, 3.0, 0.35));
+    for (double factor : {1.0, 2.0})
+    {
+        TreeParams params;
+        params.areaSafetyFactor = factor;
+        const DynamicTreeUpdate scaled(paperBox(), params);
+        FreeRegionTree other(Eigen::Vector2d(0.2, 0.0));
+        scaled.addChildren(other, other.root(), {{direction(0.0, 3.0), smallish}});
+        EXPECT_EQ(reasons(scaled.prune(other, other.root(), std::nullopt)),
+                  std::vector<PruneReason>{factor > 1.0 ? PruneReason::Area : PruneReason::None});
+    }
+}
+
+TEST(DynamicTreeUpdate, RegionWidthPruningOfASliver)
+{
+    // Q_A ∩ Q_B is 0.15 m long and 2 m across: area 0.3 m^2 and a 2 m separating segment pass, but no
+    // posture of a 0.4 m wide robot fits in it, so it cannot pass from Q_A to Q_B.
+    const RegionSequence sliver = boxes(box(0.0, -1, 1.5, 1), box(1.35, -1, 3, 1), box(2.5, -1, 4, 1));
+    ASSERT_NEAR(sliver.regions[0].intersection(sliver.regions[1]).area(), 0.3, 1e-9);
+    EXPECT_NEAR(minimumWidth(sliver.regions[0].intersection(sliver.regions[1])), 0.15, 1e-9);
+    for (bool check : {true, false})
+    {
+        TreeParams params;
+        params.pruneByRegionWidth = check;
+        const DynamicTreeUpdate update(paperBox(), params);
+        FreeRegionTree tree(Eigen::Vector2d(0.2, 0.0));
+        update.addChildren(tree, tree.root(), {{direction(0.0, 3.0), sliver}});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
+                  std::vector<PruneReason>{check ? PruneReason::RegionWidth : PruneReason::None});
+    }
+}
+
+TEST(DynamicTreeUpdate, MinimumWidthOfPolygons)
+{
+    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromBox(box(0, 0, 2, 1))), 1.0, 1e-12);
+    // A 3-4-5 right triangle: the smallest altitude, 2 * area / 5 = 2.4.
+    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromPoints({{0, 0}, {4, 0}, {0, 3}})), 2.4, 1e-12);
+    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromOrientedBox({1, 1}, {0.6, 0.4}, 0.7)), 0.4, 1e-12);
+    EXPECT_EQ(minimumWidth(ConvexPolygon()), 0.0);
+}
+
+TEST(DynamicTreeUpdate, HistoryPruning)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    const NodeId visited = tree.addChild(tree.root(), direction(-2.0, 3.0), rayRectangles(kOrigin, -2.0, 3.0));
+    tree.markVisited(visited, ConvexPolygon::fromBox(Box2(replanAlong(kOrigin, 0.0, 3.0) - Eigen::Vector2d(0.3, 0.3),
+                                                          replanAlong(kOrigin, 0.0, 3.0) + Eigen::Vector2d(0.3, 0.3))));
+    tree.markDead(tree.addChild(tree.root(), direction(-1.0, 3.0), rayRectangles(kOrigin, -1.0, 3.0)),
+                  ConvexPolygon::fromBox(Box2(replanAlong(kOrigin, 1.5, 3.0) - Eigen::Vector2d(0.5, 0.5),
+                                              replanAlong(kOrigin, 1.5, 3.0) + Eigen::Vector2d(0.5, 0.5))));
+    // Replan points inside V, inside D, and in neither.
+    update.addChildren(tree, tree.root(),
+                       {along(kOrigin, 0.0, 3.0), along(kOrigin, 1.5, 3.0), along(kOrigin, 3.0, 3.0)});
+    const PruneReport report = update.prune(tree, tree.root(), std::nullopt);
+    EXPECT_EQ(reasons(report),
+              (std::vector<PruneReason>{PruneReason::History, PruneReason::History, PruneReason::None}));
+    EXPECT_FALSE(report.nodeDead);
+}
+
+TEST(DynamicTreeUpdate, BackwardAnglePruningRelativeToTheTravelDirection)
+{
+    const DynamicTreeUpdate update(paperBox());
+    ASSERT_NEAR(update.params().backwardAngle, 3.0 * M_PI / 4.0, 1e-12);
+    {
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(),
+                           {along(kOrigin, 0.0, 3.0), along(kOrigin, 2.2, 3.0), along(kOrigin, -2.5, 3.0)});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), 0.0)),
+                  (std::vector<PruneReason>{PruneReason::None, PruneReason::None, PruneReason::BackwardAngle}));
+    }
+    {
+        // Across the +-pi wrap: -3.0 is 0.28 rad from 3.0, 0.5 is 2.5 rad away.
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(), {along(kOrigin, -3.0, 3.0), along(kOrigin, 0.5, 3.0)});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), 3.0)),
+                  (std::vector<PruneReason>{PruneReason::None, PruneReason::BackwardAngle}));
+    }
+    {
+        // No travel direction (the start): nothing is backward.
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(), {along(kOrigin, -2.5, 3.0), along(kOrigin, 0.5, 3.0)});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
+                  (std::vector<PruneReason>{PruneReason::None, PruneReason::None}));
+    }
+    // The travel direction on arrival is the direction the node explored; none at the root.
+    FreeRegionTree tree(kOrigin);
+    const NodeId id = update.addChildren(tree, tree.root(), {along(kOrigin, 0.8, 3.0)}).front();
+    EXPECT_EQ(DynamicTreeUpdate::travelDirection(tree, tree.root()), std::nullopt);
+    EXPECT_EQ(DynamicTreeUpdate::travelDirection(tree, id), std::optional<double>(0.8));
+}
+
+TEST(DynamicTreeUpdate, SiblingsInNearlyTheSameDirectionAreMerged)
+{
+    const auto goalDirection = [](double angle, double length)
+    {
+        DirectedSequence d = along(kOrigin, angle, length);
+        d.first.rule = DirectionRule::Goal;
+        return d;
+    };
+    const std::vector<DirectedSequence> children{along(kOrigin, 0.0, 2.0), along(kOrigin, 0.3, 3.0),
+                                                 along(kOrigin, 1.5, 2.0), goalDirection(1.7, 1.5)};
+    {
+        const DynamicTreeUpdate update(paperBox());
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(), children);
+        // The goal direction wins over the longer 1.5; 0.3 (longer) over 0.0.
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
+                  (std::vector<PruneReason>{PruneReason::MergedWithSibling, PruneReason::None,
+                                            PruneReason::MergedWithSibling, PruneReason::None}));
+    }
+    TreeParams noMerging;
+    noMerging.siblingMergeAngle = 0.0;
+    const DynamicTreeUpdate update(paperBox(), noMerging);
+    FreeRegionTree tree(kOrigin);
+    update.addChildren(tree, tree.root(), children);
+    EXPECT_EQ(update.prune(tree, tree.root(), std::nullopt).kept().size(), 4u);
+}
+
+TEST(DynamicTreeUpdate, InvalidSequencesArePruned)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    RegionSequence noQC = rayRectangles(kOrigin, 0.0, 3.0);
+    noQC.regions[2] = ConvexPolygon();
+    RegionSequence apart = rayRectangles(kOrigin, 1.5, 3.0);
+    apart.regions[1] = rectangleAlong(kOrigin, 1.5, 2.0, 2.5, 1.0);  // no overlap with Q_A = [0, 1.8]
+    DirectedSequence nanAngle = along(kOrigin, 3.0, 3.0);
+    nanAngle.first.angle = std::nan("");
+    update.addChildren(tree, tree.root(), {{direction(0.0, 3.0), noQC}, {direction(1.5, 3.0), apart}, nanAngle});
+    EXPECT_EQ(reasons(update.prune(tree, tree.root(), 0.0)),
+              (std::vector<PruneReason>(3, PruneReason::InvalidSequence)));
+}
+
+TEST(DynamicTreeUpdate, NodeWithNoDirectionsIsDeadAndItsRegionJoinsD)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    const NodeId id = update.addChildren(tree, tree.root(), {along(kOrigin, 0.0, 3.0)}).front();
+    EXPECT_TRUE(update.addChildren(tree, id, {}).empty());
+    const PruneReport report = update.prune(tree, id, 0.0);
+    EXPECT_TRUE(report.verdicts.empty());
+    EXPECT_TRUE(report.nodeDead);
+    EXPECT_EQ(tree.node(id).status, NodeStatus::Dead);
+    EXPECT_TRUE(tree.node(id).expanded);
+    ASSERT_EQ(tree.deadRegions().size(), 1u);
+    EXPECT_TRUE(tree.inDeadRegion(tree.node(id).replanPoint));
+    // Without obstacles the seed region fills its square of half-size deadSeedHalfSize (up to the margin).
+    const double half = update.params().deadSeedHalfSize;
+    EXPECT_TRUE(tree.inDeadRegion(tree.node(id).replanPoint + Eigen::Vector2d(0.8 * half, 0.8 * half)));
+    EXPECT_FALSE(tree.inDeadRegion(tree.node(id).replanPoint + Eigen::Vector2d(1.1 * half, 0.0)));
+    // Pruning again neither re-adds the region nor revives the node.
+    EXPECT_TRUE(update.prune(tree, id, 0.0).nodeDead);
+    EXPECT_EQ(tree.deadRegions().size(), 1u);
+}
+
+TEST(DynamicTreeUpdate, AllChildrenPrunedMakesTheNodeDeadWithItsRegionShapedByObstacles)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    const NodeId id = update.addChildren(tree, tree.root(), {along(kOrigin, 0.0, 3.0)}).front();
+    const Eigen::Vector2d p = tree.node(id).replanPoint;
+    // One child points backwards, one runs into a 0.2 m wide strip.
+    update.addChildren(tree, id, {along(p, M_PI, 3.0), along(p, 0.0, 3.0, 0.2)});
+    // A wall 0.4 m above the node bounds its dead-end region.
+    const std::vector<Eigen::Vector2d> wall = wallPoints(p + Eigen::Vector2d(-1.5, 0.4), p + Eigen::Vector2d(1.5, 0.4));
+    const PruneReport report = update.prune(tree, id, 0.0, wall);
+    EXPECT_EQ(report.verdicts.size(), 2u);
+    EXPECT_EQ(report.verdicts[0].reason, PruneReason::BackwardAngle);
+    EXPECT_NE(report.verdicts[1].reason, PruneReason::None);
+    EXPECT_TRUE(report.nodeDead);
+    ASSERT_EQ(tree.deadRegions().size(), 1u);
+    EXPECT_TRUE(tree.inDeadRegion(p));
+    EXPECT_TRUE(tree.inDeadRegion(p + Eigen::Vector2d(0.0, -0.8)));
+    EXPECT_FALSE(tree.inDeadRegion(p + Eigen::Vector2d(0.0, 0.5)));  // beyond the wall
+}
+
+TEST(DynamicTreeUpdate, PrunedChildrenAreNotEvaluatedAgain)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    update.addChildren(tree, tree.root(), {along(kOrigin, 0.0, 3.0), along(kOrigin, 2.0, 3.0, 0.2)});
+    EXPECT_EQ(update.prune(tree, tree.root(), std::nullopt).verdicts.size(), 2u);
+    const PruneReport again = update.prune(tree, tree.root(), std::nullopt);
+    ASSERT_EQ(again.verdicts.size(), 1u);
+    EXPECT_EQ(again.verdicts[0].node, 1u);
+    EXPECT_EQ(again.verdicts[0].reason, PruneReason::None);
+}
+
+TEST(DynamicTreeUpdate, RejectsBadInput)
+{
+    TreeParams params;
+    params.backwardAngle = 4.0;
+    try
+    {
+        DynamicTreeUpdate update(paperBox(), params);
+        FAIL() << "expected std::invalid_argument";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "TreeParams: backwardAngle must be at most pi, got 4.000000");
+    }
+    params = TreeParams();
+    params.deadSeedHalfSize = -1.0;
+    EXPECT_THROW(DynamicTreeUpdate(paperBox(), params), std::invalid_argument);
+
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    const NodeId open = update.addChildren(tree, tree.root(), {along(kOrigin, 0.0, 3.0)}).front();
+    Scan scan;
+    try
+    {
+        update.expand(tree, open, scan);
+        FAIL() << "expected std::logic_error";
+    }
+    catch (const std::logic_error &e)
+    {
+        EXPECT_STREQ(e.what(), "DynamicTreeUpdate::expand: node 1 is open, not visited");
+    }
+    update.prune(tree, tree.root(), std::nullopt);
+    try
+    {
+        update.expand(tree, tree.root(), scan);
+        FAIL() << "expected std::logic_error";
+    }
+    catch (const std::logic_error &e)
+    {
+        EXPECT_STREQ(e.what(), "DynamicTreeUpdate::expand: node 0 was already expanded");
+    }
+    EXPECT_THROW(update.prune(tree, 42, std::nullopt), std::out_of_range);
+    EXPECT_THROW(update.addChildren(tree, 42, {}), std::out_of_range);
+}
