@@ -29,6 +29,8 @@ namespace ompl_frtree
         /** \brief Opacity of the scan ray legend swatch: one faint ray would be invisible there, while in the
             map many rays overlap. */
         constexpr double rayLegendAlpha = 0.35;
+        /** \brief Marker size of pruned nodes relative to the others. */
+        constexpr double prunedScale = 0.6;
         /** \brief Inner to outer radius of the star marker. */
         constexpr double starInnerRatio = 0.45;
 
@@ -213,6 +215,8 @@ namespace ompl_frtree
                     return palette.visited;
                 case RenderNodeStatus::Dead:
                     return palette.dead;
+                case RenderNodeStatus::Pruned:
+                    return palette.pruned;
                 case RenderNodeStatus::Open:
                     break;
             }
@@ -227,6 +231,7 @@ namespace ompl_frtree
                     return Marker::Square;
                 case RenderNodeStatus::Dead:
                     return Marker::Cross;
+                case RenderNodeStatus::Pruned:
                 case RenderNodeStatus::Open:
                     break;
             }
@@ -333,11 +338,12 @@ namespace ompl_frtree
         {
             cairo_new_path(p.cr);
             for (const RenderScan &scan : scans)
-                for (const Point &q : scan.points)
-                {
-                    moveTo(p, scan.origin);
-                    lineTo(p, q);
-                }
+                for (const auto *ends : {&scan.points, &scan.misses})
+                    for (const Point &q : *ends)
+                    {
+                        moveTo(p, scan.origin);
+                        lineTo(p, q);
+                    }
             stroke(p, p.options.palette.scanRay, p.options.outlineWidth, false);
         }
 
@@ -353,6 +359,27 @@ namespace ompl_frtree
 
         // ---------------------------------------------------------------- the tree
 
+        /** \brief How the edge to a node of \e status is stroked: open and visited solid, dead dashed, pruned thin
+            and dashed. */
+        struct EdgeStyle
+        {
+            RenderColour colour;
+            double width;
+            bool dashed;
+        };
+
+        EdgeStyle edgeStyle(const RenderOptions &o, RenderNodeStatus status)
+        {
+            const bool pruned = status == RenderNodeStatus::Pruned;
+            return {statusColour(o.palette, status), pruned ? o.outlineWidth : o.edgeWidth,
+                    status == RenderNodeStatus::Dead || pruned};
+        }
+
+        double nodeRadius(const RenderOptions &o, RenderNodeStatus status)
+        {
+            return (status == RenderNodeStatus::Pruned ? prunedScale : 1.0) * o.nodeRadius;
+        }
+
         void drawEdge(const Painter &p, const std::vector<RenderNode> &nodes, const RenderNode &node)
         {
             cairo_new_path(p.cr);
@@ -363,23 +390,31 @@ namespace ompl_frtree
             }
             else
                 tracePoints(p, node.edge, false);
-            stroke(p, statusColour(p.options.palette, node.status), p.options.edgeWidth,
-                   node.status == RenderNodeStatus::Dead);
+            const EdgeStyle style = edgeStyle(p.options, node.status);
+            stroke(p, style.colour, style.width, style.dashed);
+        }
+
+        bool shown(const Painter &p, const RenderNode &node)
+        {
+            return node.status != RenderNodeStatus::Pruned || p.options.drawPruned;
         }
 
         void drawTreeEdges(const Painter &p, const std::vector<RenderNode> &nodes)
         {
-            for (const RenderNode &node : nodes)
-                if (node.parent >= 0)
-                    drawEdge(p, nodes, node);
+            // Pruned edges first: they must not hide the kept ones.
+            for (const bool pruned : {true, false})
+                for (const RenderNode &node : nodes)
+                    if (node.parent >= 0 && shown(p, node) && (node.status == RenderNodeStatus::Pruned) == pruned)
+                        drawEdge(p, nodes, node);
         }
 
         /** \brief Node markers, drawn above the trajectory: visited replan points lie on it. */
         void drawTreeNodes(const Painter &p, const std::vector<RenderNode> &nodes)
         {
             for (const RenderNode &node : nodes)
-                drawMarker(p, statusMarker(node.status), node.point, p.options.nodeRadius,
-                           statusColour(p.options.palette, node.status));
+                if (shown(p, node))
+                    drawMarker(p, statusMarker(node.status), node.point, nodeRadius(p.options, node.status),
+                               statusColour(p.options.palette, node.status));
         }
 
         // ---------------------------------------------------------------- the robot
@@ -566,9 +601,10 @@ namespace ompl_frtree
         std::function<void(const Painter &, const Point &, double)> statusSwatch(RenderNodeStatus status,
                                                                                  const RenderOptions &o)
         {
-            const auto line =
-                lineSwatch(statusColour(o.palette, status), o.edgeWidth, status == RenderNodeStatus::Dead);
-            const auto marker = markerSwatch(statusMarker(status), statusColour(o.palette, status), o.nodeRadius);
+            const EdgeStyle style = edgeStyle(o, status);
+            const auto line = lineSwatch(style.colour, style.width, style.dashed);
+            const auto marker =
+                markerSwatch(statusMarker(status), statusColour(o.palette, status), nodeRadius(o, status));
             return [line, marker](const Painter &p, const Point &c, double h)
             {
                 line(p, c, h);
@@ -610,6 +646,8 @@ namespace ompl_frtree
                                         {"start", areaSwatch(startFill, c.start)},
                                         {"goal", markerSwatch(Marker::Star, c.goal, o.markerRadius)},
                                         {"goal tolerance", lineSwatch(c.goal, 2.0 * o.outlineWidth, true)}};
+            if (o.drawPruned)
+                rows.insert(rows.begin() + 6, {"pruned node", statusSwatch(RenderNodeStatus::Pruned, o)});
             if (o.drawRays && !scene.scans.empty())
             {
                 RenderColour rays = c.scanRay;
@@ -691,6 +729,8 @@ namespace ompl_frtree
                 requireFinite(scan.origin, "scans.origin");
                 for (const Point &q : scan.points)
                     requireFinite(q, "scans.points");
+                for (const Point &q : scan.misses)
+                    requireFinite(q, "scans.misses");
             }
         }
 

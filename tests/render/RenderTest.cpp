@@ -61,9 +61,10 @@ namespace
             scene.regions = {ConvexPolygon::fromBox(Box2(Point(0.5, 0.3), Point(4.8, 3.0))),
                              ConvexPolygon::fromOrientedBox({6.0, 2.6}, {3.5, 1.2}, 0.15)};
             scene.corridor = {ConvexPolygon::fromOrientedBox({8.4, 3.8}, {1.0, 2.6}, 0.0)};
-            scene.nodes = {node({1.0, 1.0}, -1, RenderNodeStatus::Visited),
-                           node({2.0, 2.8}, 0, RenderNodeStatus::Visited), node({5.2, 4.6}, 1, RenderNodeStatus::Dead),
-                           node({8.8, 1.2}, 1, RenderNodeStatus::Open), node({1.5, 3.4}, 1, RenderNodeStatus::Open)};
+            scene.nodes = {
+                node({1.0, 1.0}, -1, RenderNodeStatus::Visited), node({2.0, 2.8}, 0, RenderNodeStatus::Visited),
+                node({5.2, 4.6}, 1, RenderNodeStatus::Dead),     node({8.8, 1.2}, 1, RenderNodeStatus::Open),
+                node({1.5, 3.4}, 1, RenderNodeStatus::Open),     node({3.5, 0.15}, 1, RenderNodeStatus::Pruned)};
             scene.nodes[3].edge = {{2.0, 2.8}, {6.0, 0.4}, {8.8, 1.2}};
             RenderScan scan;
             scan.origin = waypoints[1];
@@ -293,7 +294,7 @@ TEST(Render, PngDecodesAndShowsEveryElement)
     }
     EXPECT_GT(pathSamples, 20);
     // Nodes: the marker centre has the status colour.
-    for (std::size_t i = 1; i < t.scene.nodes.size(); ++i)
+    for (std::size_t i = 1; i + 1 < t.scene.nodes.size(); ++i)
     {
         const RenderNode &n = t.scene.nodes[i];
         const RenderColour &want = n.status == RenderNodeStatus::Open   ? c.open
@@ -301,10 +302,25 @@ TEST(Render, PngDecodesAndShowsEveryElement)
                                                                         : c.visited;
         EXPECT_TRUE(image.near(at(n.point), want)) << "node " << i;
     }
+    // Pruned nodes are hidden by default.
+    EXPECT_TRUE(image.near(at(t.scene.nodes.back().point), c.worldFloor));
     // The bent edge of node 3 passes through its middle vertex.
     EXPECT_TRUE(image.nearby(at({6.0, 0.4}), c.open, 1));
     // The goal star's centre.
     EXPECT_TRUE(image.near(at(t.scenario.goal), c.goal));
+}
+
+TEST(Render, PrunedNodesAreDrawnOnRequest)
+{
+    const TestScene t;
+    RenderOptions options;
+    options.drawPruned = true;
+    const std::filesystem::path file = tempDir("pruned") / "pruned.png";
+    renderPng(t.scene, file.string(), options);
+    const Image image(file.string());
+    const RenderColour &p = options.palette.pruned, &f = options.palette.worldFloor;
+    const RenderColour blended{p.a * p.r + (1 - p.a) * f.r, p.a * p.g + (1 - p.a) * f.g, p.a * p.b + (1 - p.a) * f.b};
+    EXPECT_TRUE(image.near(imageFrame(t.scene, options).toImage(t.scene.nodes.back().point), blended));
 }
 
 TEST(Render, SvgIsWellFormedWithTheSameLayout)

@@ -28,6 +28,7 @@ namespace ompl_frtree
         RenderColour open{0.10, 0.65, 0.20, 1.0};            ///< open tree nodes and their edges
         RenderColour visited{0.10, 0.35, 0.85, 1.0};         ///< visited tree nodes and their edges
         RenderColour dead{0.85, 0.12, 0.12, 1.0};            ///< dead tree nodes and their edges
+        RenderColour pruned{0.55, 0.55, 0.55, 0.8};          ///< pruned tree nodes and their edges (when drawn)
         RenderColour intermediateGoal{1.0, 0.50, 0.0, 1.0};  ///< intermediate goal markers
         RenderColour path{0.05, 0.05, 0.05, 1.0};            ///< the executed trajectory
         RenderColour footprint{0.50, 0.25, 0.70, 0.85};      ///< footprint outlines along the trajectory
@@ -49,6 +50,7 @@ namespace ompl_frtree
         int legendWidth{230};          ///< width of the legend panel right of the map (>= 0; 0: no legend)
         double fontSize{14.0};         ///< legend and scale bar text (> 0); the title is 1.3 times larger
         bool drawRays{false};          ///< draw every scan beam as a faint ray from its origin
+        bool drawPruned{false};        ///< draw pruned tree nodes (grey, small, dotted edges)
         double footprintSpacing{1.0};  ///< metres of trajectory between drawn footprints (<= 0: none)
         double pathWidth{2.5};         ///< trajectory line width
         double edgeWidth{2.0};         ///< tree edge line width

@@ -16,7 +16,8 @@ namespace ompl_frtree
     {
         Open,     ///< a candidate not yet driven to
         Visited,  ///< the robot reached its replan point
-        Dead      ///< found impassable (optimization failed) or a dead end
+        Dead,     ///< found impassable (optimization failed) or a dead end
+        Pruned    ///< removed by pruning; drawn only with RenderOptions::drawPruned
     };
 
     /** \brief One tree node to draw: its replan point, its parent and the edge that leads to it. */
@@ -37,8 +38,10 @@ namespace ompl_frtree
     {
         /** \brief Sensor position (world frame). */
         Eigen::Vector2d origin{0.0, 0.0};
-        /** \brief Beam end points (world frame). */
+        /** \brief End points of the beams that hit something (world frame), drawn as dots. */
         std::vector<Eigen::Vector2d> points;
+        /** \brief End points of the beams without a return (at the range limit): only their rays are drawn. */
+        std::vector<Eigen::Vector2d> misses;
     };
 
     /** \brief Everything one picture shows, as plain data, independent of the planner (an adapter such as

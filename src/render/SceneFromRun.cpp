@@ -1,0 +1,144 @@
+#include "ompl_frtree/render/SceneFromRun.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_frtree/tree/FreeRegionTree.h"
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        /** \brief Relative slack below the perception range at which a beam end counts as a no-return. */
+        constexpr double missTolerance = 1e-9;
+
+        RenderNodeStatus renderStatus(NodeStatus status)
+        {
+            switch (status)
+            {
+                case NodeStatus::Visited:
+                    return RenderNodeStatus::Visited;
+                case NodeStatus::Dead:
+                    return RenderNodeStatus::Dead;
+                case NodeStatus::Pruned:
+                    return RenderNodeStatus::Pruned;
+                case NodeStatus::Open:
+                    break;
+            }
+            return RenderNodeStatus::Open;
+        }
+
+        /** \brief The first \e count nodes of \e tree with \e statuses (the tree's own when empty), and the
+            free regions of the nodes that were not pruned. */
+        void addTree(RenderScene &scene, const FreeRegionTree &tree, std::size_t count,
+                     const std::vector<int> &statuses)
+        {
+            count = std::min(count, tree.size());
+            for (NodeId id = 0; id < count; ++id)
+            {
+                const TreeNode &n = tree.node(id);
+                RenderNode node;
+                node.point = n.replanPoint;
+                node.parent = n.isRoot() ? -1 : static_cast<int>(n.parent);
+                node.status = renderStatus(id < statuses.size() ? static_cast<NodeStatus>(statuses[id]) : n.status);
+                node.edge = n.edge;
+                scene.nodes.push_back(node);
+                if (node.status == RenderNodeStatus::Pruned)
+                    continue;
+                for (const ConvexPolygon &region : n.sequence.regions)
+                    if (!region.isEmpty())
+                        scene.regions.push_back(region);
+            }
+        }
+
+        /** \brief A replanning's scan: end points nearer than \e range are hits, the others no-returns. */
+        RenderScan renderScan(const ReplanRecord &record, double range)
+        {
+            RenderScan scan;
+            scan.origin = record.pose.position();
+            for (const Eigen::Vector2d &q : record.scanPoints)
+            {
+                const bool miss = (q - scan.origin).norm() >= range * (1.0 - missTolerance);
+                (miss ? scan.misses : scan.points).push_back(q);
+            }
+            return scan;
+        }
+
+        double pathLength(const std::vector<Pose2> &path)
+        {
+            double length = 0.0;
+            for (std::size_t i = 1; i < path.size(); ++i)
+                length += (path[i].position() - path[i - 1].position()).norm();
+            return length;
+        }
+
+        /** \brief Text lines: replannings shown, node counts by status, path length. */
+        std::vector<std::string> notes(const RenderScene &scene, std::size_t replans)
+        {
+            std::size_t open = 0, visited = 0, dead = 0;
+            for (const RenderNode &n : scene.nodes)
+            {
+                open += n.status == RenderNodeStatus::Open;
+                visited += n.status == RenderNodeStatus::Visited;
+                dead += n.status == RenderNodeStatus::Dead;
+            }
+            std::ostringstream length;
+            length << std::fixed << std::setprecision(1) << pathLength(scene.path) << " m";
+            return {"replannings: " + std::to_string(replans),
+                    "tree: " + std::to_string(open + visited + dead) + " nodes (" + std::to_string(open) + " open, " +
+                        std::to_string(visited) + " visited, " + std::to_string(dead) + " dead)",
+                    "path length: " + length.str()};
+        }
+    }  // namespace
+
+    RenderScene sceneFromRun(const Scenario &scenario, const FRTree &planner, std::size_t uptoReplan)
+    {
+        const std::vector<ReplanRecord> &history = planner.getReplanHistory();
+        const FreeRegionTree &tree = planner.getTree();
+        const bool whole = uptoReplan == WHOLE_RUN;
+        if (!whole && uptoReplan >= history.size())
+            throw std::out_of_range("sceneFromRun: uptoReplan = " + std::to_string(uptoReplan) + " but the run has " +
+                                    std::to_string(history.size()) + " replannings");
+        const std::size_t last = whole ? history.size() : uptoReplan + 1;  // records shown: [0, last)
+        const double range = std::min(scenario.sensor.range, planner.getSensorRange());
+        const std::vector<Pose2> &path = planner.getExecutedPath();
+
+        RenderScene scene;
+        scene.scenario = &scenario;
+        if (whole)
+        {
+            addTree(scene, tree, tree.size(), {});
+            scene.path = path;
+        }
+        else
+        {
+            const ReplanRecord &r = history[uptoReplan];
+            addTree(scene, tree, r.treeSize, r.nodeStatus);
+            scene.path.assign(path.begin(),
+                              path.begin() + static_cast<std::ptrdiff_t>(std::min(r.pathEnd, path.size())));
+            scene.corridor = r.corridor;
+            scene.robot = r.pose;
+            scene.title = scenario.name + ": replanning " + std::to_string(uptoReplan + 1) + " of " +
+                          std::to_string(history.size());
+        }
+        for (std::size_t k = 0; k < last; ++k)
+        {
+            if (whole || k == uptoReplan)
+                scene.scans.push_back(renderScan(history[k], range));
+            if (history[k].chosenNode >= 0)
+                scene.intermediateGoals.push_back(history[k].intermediateGoal);
+        }
+        scene.notes = notes(scene, last);
+        return scene;
+    }
+
+    std::vector<RenderScene> framesFromRun(const Scenario &scenario, const FRTree &planner)
+    {
+        std::vector<RenderScene> frames;
+        for (std::size_t k = 0; k < planner.getReplanHistory().size(); ++k)
+            frames.push_back(sceneFromRun(scenario, planner, k));
+        return frames;
+    }
+}  // namespace ompl_frtree
