@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
+#include "ompl_frtree/decomposition/VisibleBoundary.h"
 #include "ompl_frtree/geometry/Scan.h"
 
 namespace ompl_frtree
@@ -19,11 +20,23 @@ namespace ompl_frtree
         bool isValid() const;
     };
 
-    /** \brief Parameters of the region sequence along a direction. */
+    /** \brief Parameters of the region sequence along a direction.
+
+        Region k is the line-segment decomposition of the sub-segment [fractions[k][0] d, fractions[k][1] d] of the
+        ray, d = min(free length, maxLength). The defaults are the authors' ([0.05, 0.45], [0.40, 0.70],
+        [0.65, 0.90] of at most 3 m): consecutive sub-segments share 5% of d (0.15 m at 3 m), which both regions
+        contain strictly when the ray is free, so their intersection has an interior; Q_C stops 10% short of the
+        free length, clear of whatever ended it. */
     struct RegionSequenceParams
     {
-        double maxLength{3.0};  ///< the sub-segments are fractions of d = min(free length, maxLength)
+        double maxLength{3.0};  ///< the sub-segments are fractions of d = min(free length, maxLength) (m)
+        /** \brief Sub-segments as fractions of d: each in [0, 1], start < end, and each start before the previous
+            end (overlap) and after the previous start. */
         std::array<std::array<double, 2>, 3> fractions{{{0.05, 0.45}, {0.40, 0.70}, {0.65, 0.90}}};
+        /** \brief When two consecutive regions do not overlap (a point between them), the later sub-segment's
+            start moves halfway back to the previous start, at most this many times, before the sequence is left
+            invalid. */
+        int maxRepairs{3};
         DecompositionParams decomposition;  ///< for each region
     };
 
@@ -35,7 +48,11 @@ namespace ompl_frtree
         explicit RegionSequenceBuilder(const RegionSequenceParams &params = RegionSequenceParams());
 
         /** \brief The sequence along the ray from \e origin at world angle \e angle with free length \e length,
-            excluding \e obstacles (see visibleBoundaryPoints()). */
+            excluding \e obstacles (see visibleBoundaryPoints()). Consecutive regions are repaired to overlap
+            (see RegionSequenceParams::maxRepairs); a sequence that still has an empty region or overlap is
+            returned with isValid() false, for the tree to prune. The replan point is C(Q_B), or the middle of
+            Q_B's sub-segment when Q_B is empty. Throws std::invalid_argument for a non-finite origin or angle,
+            or a length that is NaN or negative. */
         RegionSequence build(const Eigen::Vector2d &origin, double angle, double length,
                              const std::vector<Eigen::Vector2d> &obstacles) const;
 
@@ -50,12 +67,6 @@ namespace ompl_frtree
         LineSegmentDecomposition decomposition_;
     };
 
-    /** \brief The obstacle points that bound what \e scan saw free: every hit point, the end point at maximum
-        range of every no-return beam, and points filled in along each shadow edge (a range discontinuity between
-        neighbouring beams) and along the max-range arc, no more than \e spacing apart. A region that excludes
-        them all stays (up to the spacing) inside the scan's visible free space, so an obstacle hidden in a
-        shadow is never inside a free region. */
-    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing = 0.05);
 }  // namespace ompl_frtree
 
 #endif

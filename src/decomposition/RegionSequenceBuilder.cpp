@@ -1,0 +1,110 @@
+#include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        // Strict-containment tolerance of the cheap overlap test (m).
+        constexpr double kInteriorTolerance = 1e-9;
+
+        [[noreturn]] void fail(const std::string &message)
+        {
+            throw std::invalid_argument(message);
+        }
+
+        std::string fractionName(std::size_t k)
+        {
+            return "RegionSequenceParams::fractions[" + std::to_string(k) + "]";
+        }
+
+        // True iff consecutive regions share an interior. Cheap first: both strictly contain the middle of the
+        // shared part of their sub-segments [s0, e0] and [s1, e1] along the ray p(t) = origin + t u.
+        bool overlapping(const ConvexPolygon &first, const ConvexPolygon &second, const Eigen::Vector2d &origin,
+                         const Eigen::Vector2d &u, double e0, double s1)
+        {
+            if (first.isEmpty() || second.isEmpty())
+                return false;
+            if (s1 < e0)
+            {
+                const Eigen::Vector2d shared = origin + 0.5 * (s1 + e0) * u;
+                if (first.containsStrictly(shared, kInteriorTolerance) &&
+                    second.containsStrictly(shared, kInteriorTolerance))
+                    return true;
+            }
+            return first.overlaps(second);
+        }
+    }  // namespace
+
+    bool RegionSequence::isValid() const
+    {
+        for (std::size_t k = 0; k < regions.size(); ++k)
+        {
+            if (regions[k].isEmpty())
+                return false;
+            if (k > 0 && !regions[k - 1].overlaps(regions[k]))
+                return false;
+        }
+        return true;
+    }
+
+    RegionSequenceBuilder::RegionSequenceBuilder(const RegionSequenceParams &params)
+        : params_(params), decomposition_(params.decomposition)
+    {
+        if (!(params.maxLength > 0.0) || !std::isfinite(params.maxLength))
+            fail("RegionSequenceParams::maxLength must be positive and finite (got " +
+                 std::to_string(params.maxLength) + ")");
+        for (std::size_t k = 0; k < params.fractions.size(); ++k)
+        {
+            const auto &f = params.fractions[k];
+            if (!(f[0] >= 0.0 && f[0] < f[1] && f[1] <= 1.0))
+                fail(fractionName(k) + " must satisfy 0 <= start < end <= 1");
+            if (k > 0 && !(f[0] > params.fractions[k - 1][0] && f[0] < params.fractions[k - 1][1]))
+                fail(fractionName(k) + " must start inside " + fractionName(k - 1) +
+                     " (after its start, before its end)");
+        }
+        if (params.maxRepairs < 0)
+            fail("RegionSequenceParams::maxRepairs must be >= 0 (got " + std::to_string(params.maxRepairs) + ")");
+    }
+
+    RegionSequence RegionSequenceBuilder::build(const Eigen::Vector2d &origin, double angle, double length,
+                                                const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        if (!std::isfinite(origin.x()) || !std::isfinite(origin.y()))
+            fail("RegionSequenceBuilder::build: origin must be finite");
+        if (!std::isfinite(angle))
+            fail("RegionSequenceBuilder::build: angle must be finite");
+        if (!(length >= 0.0))
+            fail("RegionSequenceBuilder::build: length must be >= 0 (got " + std::to_string(length) + ")");
+        const double d = std::min(length, params_.maxLength);
+        const Eigen::Vector2d u = unitVector(angle);
+        RegionSequence sequence;
+        double previousStart = 0.0, previousEnd = 0.0;
+        for (std::size_t k = 0; k < sequence.regions.size(); ++k)
+        {
+            double start = params_.fractions[k][0] * d;
+            const double end = params_.fractions[k][1] * d;
+            ConvexPolygon &region = sequence.regions[k];
+            region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
+            // Repair: reach back toward the previous sub-segment until the two regions overlap.
+            for (int attempt = 0; k > 0 && attempt < params_.maxRepairs &&
+                                  !overlapping(sequence.regions[k - 1], region, origin, u, previousEnd, start);
+                 ++attempt)
+            {
+                start = 0.5 * (start + previousStart);
+                region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
+            }
+            previousStart = start;
+            previousEnd = end;
+        }
+        const ConvexPolygon &middle = sequence.regions[1];
+        sequence.replanPoint =
+            middle.isEmpty()
+                ? Eigen::Vector2d(origin + 0.5 * (params_.fractions[1][0] + params_.fractions[1][1]) * d * u)
+                : middle.centroid();
+        return sequence;
+    }
+}  // namespace ompl_frtree

@@ -1,0 +1,484 @@
+// Decomposition: line-segment and seed decomposition, region sequences along a direction, and the visible boundary
+// that keeps regions inside what a scan saw free. Property tests over seeded random clouds, checked against
+// independent computations (point-segment distances, polygon distances, ground-truth obstacles).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "../support/AnalyticScan.h"
+#include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
+#include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
+#include "ompl_frtree/decomposition/VisibleBoundary.h"
+
+using namespace ompl_frtree;
+using namespace ompl_frtree::testing;
+using Eigen::Vector2d;
+
+namespace
+{
+    constexpr double kDeg = M_PI / 180.0;
+    constexpr int kTrials = 1000;
+    constexpr double kTol = 1e-9;
+
+    double pointSegmentDistance(const Vector2d &p, const Vector2d &a, const Vector2d &b)
+    {
+        const Vector2d e = b - a;
+        const double l2 = e.squaredNorm();
+        const double t = l2 > 0.0 ? std::clamp((p - a).dot(e) / l2, 0.0, 1.0) : 0.0;
+        return (a + t * e - p).norm();
+    }
+
+    // Euclidean distance from p to the polygon (0 inside, infinite when empty), from its vertices only.
+    double distanceToPolygon(const ConvexPolygon &poly, const Vector2d &p)
+    {
+        const auto &v = poly.vertices();
+        if (poly.isEmpty())
+            return std::numeric_limits<double>::infinity();
+        bool inside = true;
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < v.size(); ++i)
+        {
+            const Vector2d &a = v[i], &b = v[(i + 1) % v.size()];
+            const Vector2d e = b - a, d = p - a;
+            if (e.x() * d.y() - e.y() * d.x() < 0.0)
+                inside = false;
+            best = std::min(best, pointSegmentDistance(p, a, b));
+        }
+        return inside ? 0.0 : best;
+    }
+
+    double clearance(const std::vector<Vector2d> &points, const Vector2d &a, const Vector2d &b)
+    {
+        double c = std::numeric_limits<double>::infinity();
+        for (const auto &p : points)
+            c = std::min(c, pointSegmentDistance(p, a, b));
+        return c;
+    }
+
+    std::vector<Vector2d> randomCloud(std::mt19937_64 &rng, int count, double half)
+    {
+        std::uniform_real_distribution<double> u(-half, half);
+        std::vector<Vector2d> pts;
+        for (int i = 0; i < count; ++i)
+            pts.emplace_back(u(rng), u(rng));
+        return pts;
+    }
+
+    // Vertices inside the local box of segment a -> b (frame at its midpoint).
+    void expectInsideLocalBox(const ConvexPolygon &poly, const Vector2d &a, const Vector2d &b,
+                              const DecompositionParams &params)
+    {
+        const double l = (b - a).norm();
+        const Vector2d t = l > 0.0 ? Vector2d((b - a) / l) : Vector2d(1.0, 0.0);
+        const Vector2d n(-t.y(), t.x()), c = 0.5 * (a + b);
+        for (const auto &v : poly.vertices())
+        {
+            EXPECT_LE(std::abs((v - c).dot(t)), 0.5 * l + params.extension + 1e-7);
+            EXPECT_LE(std::abs((v - c).dot(n)), params.halfWidth + 1e-7);
+        }
+    }
+
+    // Points spread over a convex polygon: vertices, centroid, and points between them.
+    std::vector<Vector2d> samplesOf(const ConvexPolygon &poly)
+    {
+        std::vector<Vector2d> s;
+        if (poly.isEmpty())
+            return s;
+        const Vector2d c = poly.centroid();
+        s.push_back(c);
+        const auto &v = poly.vertices();
+        for (std::size_t i = 0; i < v.size(); ++i)
+        {
+            const Vector2d &a = v[i], &b = v[(i + 1) % v.size()];
+            for (double f : {0.0, 0.25, 0.5, 0.75})
+            {
+                const Vector2d e = a + f * (b - a);
+                for (double g : {1.0, 0.7, 0.4})
+                    s.push_back(c + g * (e - c));
+            }
+        }
+        return s;
+    }
+
+    // The free distance from the scan toward an angle: the smallest range within +-halfAngle.
+    double freeRange(const Scan &scan, double angle, double halfAngle)
+    {
+        double r = scan.maxRange;
+        for (std::size_t i = 0; i < scan.size(); ++i)
+            if (std::abs(angleDifference(scan.worldAngle(i), angle)) <= halfAngle && scan.hit(i))
+                r = std::min(r, scan.ranges[i]);
+        return r;
+    }
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------------
+// Line-segment decomposition
+
+TEST(Decomposition, ExcludesEveryPoint)
+{
+    std::mt19937_64 rng(1);
+    std::uniform_int_distribution<int> count(0, 300);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    const double margins[] = {0.0, 0.03, 0.1};
+    int nonEmpty = 0;
+    for (int trial = 0; trial < kTrials; ++trial)
+    {
+        DecompositionParams params;
+        params.margin = margins[trial % 3];
+        const LineSegmentDecomposition decomposition(params);
+        const auto points = randomCloud(rng, count(rng), 3.0);
+        const Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
+        const ConvexPolygon region = decomposition.decompose(a, b, points);
+        nonEmpty += region.isEmpty() ? 0 : 1;
+        for (const auto &p : points)
+        {
+            ASSERT_FALSE(region.containsStrictly(p)) << "trial " << trial;
+            // Every point keeps the margin from the region.
+            ASSERT_GE(distanceToPolygon(region, p), params.margin - 1e-7) << "trial " << trial;
+        }
+    }
+    EXPECT_GT(nonEmpty, kTrials / 2);
+}
+
+TEST(Decomposition, ContainsAFreeSegmentAndStaysInItsLocalBox)
+{
+    std::mt19937_64 rng(2);
+    std::uniform_int_distribution<int> count(0, 60);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    const LineSegmentDecomposition decomposition;
+    const auto &params = decomposition.params();
+    int free = 0;
+    for (int trial = 0; trial < kTrials; ++trial)
+    {
+        const auto points = randomCloud(rng, count(rng), 3.0);
+        const Vector2d a(u(rng), u(rng)), b = a + Vector2d(u(rng), u(rng)) * 0.5;
+        const ConvexPolygon region = decomposition.decompose(a, b, points);
+        expectInsideLocalBox(region, a, b, params);
+        EXPECT_LE(region.area(), ((b - a).norm() + 2.0 * params.extension) * 2.0 * params.halfWidth + 1e-9);
+        if (clearance(points, a, b) < params.margin)
+            continue;
+        ++free;
+        ASSERT_FALSE(region.isEmpty()) << "trial " << trial;
+        EXPECT_TRUE(region.contains(a, kTol)) << "trial " << trial;
+        EXPECT_TRUE(region.contains(b, kTol)) << "trial " << trial;
+        EXPECT_TRUE(region.contains(0.5 * (a + b), kTol)) << "trial " << trial;
+    }
+    EXPECT_GT(free, kTrials / 4);
+}
+
+TEST(Decomposition, EmptySurroundingsGiveTheLocalBox)
+{
+    const LineSegmentDecomposition decomposition;
+    const auto &p = decomposition.params();
+    const ConvexPolygon region = decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, {});
+    EXPECT_NEAR(region.area(), (2.0 + 2.0 * p.extension) * 2.0 * p.halfWidth, 1e-9);
+    // A point beside the segment cuts one side only.
+    const ConvexPolygon cut = decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, {{1.0, 0.5}});
+    EXPECT_FALSE(cut.containsStrictly({1.0, 0.5}));
+    EXPECT_TRUE(cut.containsStrictly({1.0, 0.5 - p.margin - 0.01}));
+    EXPECT_TRUE(cut.containsStrictly({1.0, -0.9}));
+    EXPECT_NEAR(cut.slack({1.0, 0.0}), 0.5 - p.margin, 1e-9);
+}
+
+TEST(Decomposition, TangentHalfPlaneThatWouldCutTheSegmentIsTurned)
+{
+    // A point just beyond the segment's end, on the shrunk ellipse's tangent there: the plain tangent line,
+    // pulled in by the margin, would cut the end point off although the point is 3.5 cm from it.
+    DecompositionParams params;
+    params.margin = 0.03;
+    const LineSegmentDecomposition decomposition(params);
+    const std::vector<Vector2d> points = {{1.0, 0.2}, {2.0, 0.035}};
+    const ConvexPolygon region = decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, points);
+    EXPECT_TRUE(region.contains({2.0, 0.0}, kTol));
+    EXPECT_TRUE(region.contains({0.0, 0.0}, kTol));
+    for (const auto &p : points)
+        EXPECT_GE(distanceToPolygon(region, p), params.margin - 1e-9);
+}
+
+TEST(Decomposition, DegenerateInputsDoNotBreakIt)
+{
+    const LineSegmentDecomposition decomposition;
+    // Zero-length segment: a region around the point.
+    const ConvexPolygon dot = decomposition.decompose({1.0, 1.0}, {1.0, 1.0}, {{1.5, 1.0}});
+    ASSERT_FALSE(dot.isEmpty());
+    EXPECT_TRUE(dot.contains({1.0, 1.0}));
+    EXPECT_FALSE(dot.containsStrictly({1.5, 1.0}));
+    // A point on the segment (its midpoint): excluded, no NaN.
+    const ConvexPolygon blocked = decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, {{1.0, 0.0}});
+    EXPECT_FALSE(blocked.containsStrictly({1.0, 0.0}));
+    for (const auto &v : blocked.vertices())
+        EXPECT_TRUE(std::isfinite(v.x()) && std::isfinite(v.y()));
+    // Non-finite obstacle points are ignored; non-finite end points are an error.
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const ConvexPolygon ignoring = decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, {{nan, 0.0}, {1.0, inf}});
+    EXPECT_NEAR(ignoring.area(), decomposition.decompose({0.0, 0.0}, {2.0, 0.0}, {}).area(), 1e-12);
+    try
+    {
+        decomposition.decompose({nan, 0.0}, {1.0, 0.0}, {});
+        FAIL() << "NaN accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "LineSegmentDecomposition::decompose: p1 and p2 must be finite");
+    }
+    DecompositionParams bad;
+    bad.halfWidth = 0.0;
+    try
+    {
+        LineSegmentDecomposition d(bad);
+        FAIL() << "halfWidth 0 accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "DecompositionParams::halfWidth must be positive and finite (got 0.000000)");
+    }
+    bad = DecompositionParams();
+    bad.margin = -0.1;
+    EXPECT_THROW(LineSegmentDecomposition{bad}, std::invalid_argument);
+    EXPECT_THROW(decomposition.seed({0.0, 0.0}, {}, 0.0), std::invalid_argument);
+}
+
+TEST(Decomposition, SeedRegionExcludesPointsAndHoldsTheFreeDisc)
+{
+    std::mt19937_64 rng(3);
+    std::uniform_int_distribution<int> count(1, 200);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.2, 1.5);
+    const LineSegmentDecomposition decomposition;
+    const double margin = decomposition.params().margin;
+    for (int trial = 0; trial < kTrials; ++trial)
+    {
+        const auto points = randomCloud(rng, count(rng), 2.0);
+        const Vector2d p(u(rng), u(rng));
+        const double half = size(rng);
+        const ConvexPolygon region = decomposition.seed(p, points, half);
+        for (const auto &q : points)
+        {
+            ASSERT_FALSE(region.containsStrictly(q)) << "trial " << trial;
+            ASSERT_GE(distanceToPolygon(region, q), margin - 1e-7) << "trial " << trial;
+        }
+        for (const auto &v : region.vertices())
+            EXPECT_LE((v - p).lpNorm<Eigen::Infinity>(), half + 1e-9);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto &q : points)
+            nearest = std::min(nearest, (q - p).norm());
+        const double radius = std::min(nearest - margin, half);
+        if (radius <= 0.0)
+            continue;
+        for (int k = 0; k < 16; ++k)
+            EXPECT_TRUE(region.contains(p + radius * unitVector(k * M_PI / 8.0), 1e-7)) << "trial " << trial;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Region sequences
+
+TEST(RegionSequence, ConsecutiveRegionsOverlapAlongAFreeRay)
+{
+    std::mt19937_64 rng(4);
+    std::uniform_int_distribution<int> count(0, 150);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), angle(-M_PI, M_PI);
+    const RegionSequenceBuilder builder;
+    const auto &f = builder.params().fractions;
+    int checked = 0;
+    for (int trial = 0; trial < kTrials; ++trial)
+    {
+        const auto points = randomCloud(rng, count(rng), 4.0);
+        const Vector2d origin(u(rng), u(rng));
+        const double a = angle(rng);
+        const Vector2d dir = unitVector(a);
+        // The free length: until the ray passes within 0.1 m of a point.
+        double length = 5.0;
+        for (const auto &p : points)
+        {
+            const double along = (p - origin).dot(dir),
+                         across = std::abs((p - origin).dot(Vector2d(-dir.y(), dir.x())));
+            if (across < 0.1)
+                length = std::min(length, std::max(0.0, along - std::sqrt(0.01 - across * across)));
+        }
+        if (clearance(points, origin, origin) < 0.1 || length < 0.3)
+            continue;
+        ++checked;
+        const RegionSequence seq = builder.build(origin, a, length, points);
+        ASSERT_TRUE(seq.isValid()) << "trial " << trial;
+        const double d = std::min(length, builder.params().maxLength);
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+            const ConvexPolygon &r = seq.regions[k];
+            EXPECT_TRUE(r.contains(origin + f[k][0] * d * dir, kTol)) << "trial " << trial << " region " << k;
+            EXPECT_TRUE(r.contains(origin + f[k][1] * d * dir, kTol)) << "trial " << trial << " region " << k;
+            for (const auto &p : points)
+                ASSERT_FALSE(r.containsStrictly(p)) << "trial " << trial;
+            if (k > 0)
+            {
+                EXPECT_GT(seq.regions[k - 1].intersection(r).area(), 1e-6) << "trial " << trial;
+            }
+        }
+        EXPECT_TRUE(seq.replanPoint.isApprox(seq.regions[1].centroid()));
+    }
+    EXPECT_GT(checked, kTrials / 4);
+}
+
+TEST(RegionSequence, AnyRayGivesPointFreeRegionsAndHonestValidity)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<int> count(0, 300);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), angle(-M_PI, M_PI), len(0.0, 6.0);
+    const RegionSequenceBuilder builder;
+    int invalid = 0;
+    for (int trial = 0; trial < kTrials; ++trial)
+    {
+        const auto points = randomCloud(rng, count(rng), 3.0);
+        const RegionSequence seq = builder.build({u(rng), u(rng)}, angle(rng), len(rng), points);
+        bool overlaps = true;
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+            for (const auto &p : points)
+                ASSERT_FALSE(seq.regions[k].containsStrictly(p)) << "trial " << trial;
+            overlaps = overlaps && !seq.regions[k].isEmpty() &&
+                       (k == 0 || seq.regions[k - 1].intersection(seq.regions[k]).area() > 1e-9);
+        }
+        EXPECT_EQ(seq.isValid(), overlaps) << "trial " << trial;
+        invalid += seq.isValid() ? 0 : 1;
+    }
+    EXPECT_LT(invalid, kTrials);
+}
+
+TEST(RegionSequence, WallBetweenSubSegmentsMakesItInvalid)
+{
+    // A dense row of points across the ray at 1.3 m, inside the shared part of Q_A and Q_B ([1.2, 1.35] m):
+    // no repair can make them overlap.
+    std::vector<Vector2d> wall;
+    for (double y = -2.0; y <= 2.0; y += 0.02)
+        wall.emplace_back(1.3, y);
+    const RegionSequenceBuilder builder;
+    const RegionSequence seq = builder.build({0.0, 0.0}, 0.0, 3.0, wall);
+    EXPECT_FALSE(seq.isValid());
+    for (const auto &r : seq.regions)
+        for (const auto &p : wall)
+            EXPECT_FALSE(r.containsStrictly(p));
+    // Free: valid, replan point C(Q_B) on the ray between 1.2 m and 2.1 m.
+    const RegionSequence open = builder.build({0.0, 0.0}, 0.0, 3.0, {});
+    ASSERT_TRUE(open.isValid());
+    EXPECT_NEAR(open.replanPoint.x(), 1.65, 1e-9);
+    EXPECT_NEAR(open.replanPoint.y(), 0.0, 1e-9);
+}
+
+TEST(RegionSequence, InvalidParametersAreRejected)
+{
+    RegionSequenceParams p;
+    p.fractions[1] = {0.5, 0.7};  // starts after Q_A's end: no overlap
+    try
+    {
+        RegionSequenceBuilder b(p);
+        FAIL() << "non-overlapping fractions accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(),
+                     "RegionSequenceParams::fractions[1] must start inside RegionSequenceParams::fractions[0] "
+                     "(after its start, before its end)");
+    }
+    p = RegionSequenceParams();
+    p.maxLength = 0.0;
+    EXPECT_THROW(RegionSequenceBuilder{p}, std::invalid_argument);
+    EXPECT_THROW(RegionSequenceBuilder().build({0.0, 0.0}, 0.0, -1.0, {}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Visible boundary
+
+TEST(VisibleBoundary, PointsCloseTheVisibilityPolygon)
+{
+    std::mt19937_64 rng(6);
+    const double spacing = 0.05;
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        Scene s;
+        s.circles = randomForest(rng, 30, {-6.0, -6.0}, {6.0, 6.0}, 0.1, 0.4, {0.0, 0.0}, 0.3);
+        const Scan scan = castScan(s, Pose2(0.0, 0.0, 0.3), 5.0);
+        const auto points = visibleBoundaryPoints(scan, spacing);
+        ASSERT_GE(points.size(), scan.size());
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            ASSERT_LE((points[i] - points[(i + 1) % points.size()]).norm(), spacing + 1e-9) << "trial " << trial;
+            ASSERT_LE(points[i].norm(), scan.maxRange + 1e-9);
+        }
+        // Every beam's end point is among them.
+        for (std::size_t i = 0; i < scan.size(); i += 37)
+            EXPECT_NE(std::find(points.begin(), points.end(), scan.endpoint(i)), points.end());
+    }
+    EXPECT_THROW(visibleBoundaryPoints(Scan(), 0.0), std::invalid_argument);
+    EXPECT_TRUE(visibleBoundaryPoints(Scan()).empty());
+}
+
+TEST(VisibleBoundary, HiddenObstacleIsNeverInsideARegion)
+{
+    // A near circle; a second one entirely in its shadow, never seen by the scan.
+    Scene s;
+    s.circles.push_back({{1.0, 0.0}, 0.3});
+    const Circle hidden{{2.6, 0.0}, 0.2};
+    Scene world = s;
+    world.circles.push_back(hidden);
+    const Scan scan = castScan(world, Pose2(0.0, 0.0, 0.0), 5.0);
+    for (std::size_t i = 0; i < scan.size(); ++i)
+        ASSERT_FALSE(scan.hit(i) && (scan.endpoint(i) - hidden.center).norm() < hidden.radius + 1e-6)
+            << "the hidden circle must not be seen";
+
+    const RegionSequenceBuilder builder;
+    auto hiddenInside = [&](const std::vector<Vector2d> &obstacles)
+    {
+        int inside = 0;
+        for (int k = -30; k <= 30; ++k)
+        {
+            const double a = k * kDeg;
+            // Directions beside the near circle, as far as the scan saw free, or the range.
+            const RegionSequence seq = builder.build({0.0, 0.0}, a, freeRange(scan, a, 0.05), obstacles);
+            for (const auto &r : seq.regions)
+                for (const auto &p : samplesOf(r))
+                    inside += (p - hidden.center).norm() <= hidden.radius ? 1 : 0;
+        }
+        return inside;
+    };
+    EXPECT_EQ(hiddenInside(visibleBoundaryPoints(scan, 0.05)), 0);
+    // Built from the hit points alone, the regions reach into the shadow and over the hidden circle.
+    EXPECT_GT(hiddenInside(scan.hitPoints()), 0);
+}
+
+TEST(VisibleBoundary, RegionsStayInSeenFreeSpace)
+{
+    // Random forests (some trees hidden behind others, some beyond the range) in a walled 12 x 12 m box; regions
+    // along directions around the sensor, as far as the scan saw free: no sampled region point is ever inside a
+    // real obstacle.
+    std::mt19937_64 rng(7);
+    const RegionSequenceBuilder builder;
+    long samples = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        Scene s;
+        s.circles = randomForest(rng, 40, {-6.0, -6.0}, {6.0, 6.0}, 0.1, 0.35, {0.0, 0.0}, 0.4);
+        s.walls = boxWalls({-6.0, -6.0}, {6.0, 6.0});
+        const bool limited = trial % 4 == 3;
+        const Pose2 pose(0.0, 0.0, trial * 0.1);
+        const Scan scan = limited ? castScan(s, pose, 5.0, 361, M_PI) : castScan(s, pose, 5.0);
+        const auto boundary = visibleBoundaryPoints(scan, 0.05);
+        for (int k = 0; k < 24; ++k)
+        {
+            const double a = pose.yaw + (limited ? -80.0 + k * 160.0 / 23.0 : k * 15.0) * kDeg;
+            const RegionSequence seq = builder.build({0.0, 0.0}, a, freeRange(scan, a, 0.05), boundary);
+            for (const auto &r : seq.regions)
+                for (const auto &p : samplesOf(r))
+                {
+                    ++samples;
+                    ASSERT_FALSE(s.occupied(p)) << "trial " << trial << " direction " << k;
+                    if (limited)  // never behind a 180 deg sensor by more than the spacing
+                    {
+                        ASSERT_GE(p.dot(unitVector(pose.yaw)), -0.05) << "trial " << trial;
+                    }
+                }
+        }
+    }
+    EXPECT_GT(samples, 100000);
+}
