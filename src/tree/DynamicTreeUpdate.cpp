@@ -12,7 +12,7 @@ namespace ompl_frtree
 {
     namespace
     {
-        // The five sets the robot may have to fit in along a child: Q_A, Q_A ∩ Q_B, Q_B, Q_B ∩ Q_C, Q_C.
+        // The regions of a child and their consecutive intersections: Q_A, Q_A ∩ Q_B, Q_B, Q_B ∩ Q_C, Q_C.
         std::array<const ConvexPolygon *, 5> regionsAndIntersections(const TreeNode &child)
         {
             const auto &q = child.sequence.regions;
@@ -118,10 +118,13 @@ namespace ompl_frtree
 
     PruneReason DynamicTreeUpdate::checkGeometry(const TreeNode &child) const
     {
+        // The sets the footprint must fit in (see TreeParams::pruneByFurthestIntersection).
         const auto sets = regionsAndIntersections(child);
+        const auto mustHoldRobot = [&](const ConvexPolygon *set)
+        { return set != &child.intersections[1] || params_.pruneByFurthestIntersection; };
         const double minArea = params_.areaSafetyFactor * footprint_.area();
         for (const ConvexPolygon *set : sets)
-            if (set->area() < minArea)
+            if (mustHoldRobot(set) && set->area() < minArea)
                 return PruneReason::Area;
         const double requiredWidth = footprint_.minimumWidth() + params_.passageClearance;
         const auto &q = child.sequence.regions;
@@ -130,7 +133,7 @@ namespace ompl_frtree
                 return PruneReason::NarrowPassage;
         if (params_.pruneByRegionWidth)
             for (const ConvexPolygon *set : sets)
-                if (minimumWidth(*set) < requiredWidth)
+                if (mustHoldRobot(set) && minimumWidth(*set) < requiredWidth)
                     return PruneReason::RegionWidth;
         return PruneReason::None;
     }

@@ -3,6 +3,7 @@
 #include "TreeTestUtils.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/NarrowPassage.h"
+#include "ompl_frtree/world/Lidar.h"
 
 using namespace ompl_frtree;
 using namespace ompl_frtree::test;
@@ -141,6 +142,22 @@ TEST(DynamicTreeUpdate, AreaPruning)
         scaled.addChildren(other, other.root(), {{direction(0.0, 3.0), smallish}});
         EXPECT_EQ(reasons(scaled.prune(other, other.root(), std::nullopt)),
                   std::vector<PruneReason>{factor > 1.0 ? PruneReason::Area : PruneReason::None});
+    }
+}
+
+TEST(DynamicTreeUpdate, QBAndQCNeedNotHoldTheRobotUnlessAsked)
+{
+    // Q_B ∩ Q_C of 0.1 x 2 m: too small for the robot, but the passage from Q_B into Q_C is 2 m wide.
+    const RegionSequence shortOverlap = boxes(box(0, -1, 2, 1), box(1, -1, 3, 1), box(2.9, -1, 5, 1));
+    for (bool literal : {false, true})
+    {
+        TreeParams params;
+        params.pruneByFurthestIntersection = literal;
+        const DynamicTreeUpdate update(paperBox(), params);
+        FreeRegionTree tree(Eigen::Vector2d(0.2, 0.0));
+        update.addChildren(tree, tree.root(), {{direction(0.0, 5.0), shortOverlap}});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
+                  std::vector<PruneReason>{literal ? PruneReason::Area : PruneReason::None});
     }
 }
 
@@ -362,4 +379,61 @@ TEST(DynamicTreeUpdate, RejectsBadInput)
     }
     EXPECT_THROW(update.prune(tree, 42, std::nullopt), std::out_of_range);
     EXPECT_THROW(update.addChildren(tree, 42, {}), std::out_of_range);
+}
+
+namespace
+{
+    // A world with a 0.1 m thick wall along x = 2 with a gap |y| < gap / 2, and the root at the origin.
+    World wallWithGap(double gap)
+    {
+        World world(Box2(Eigen::Vector2d(-2.0, -4.0), Eigen::Vector2d(8.0, 4.0)));
+        const double half = 0.5 * gap, length = 4.0 - half;
+        world.addObstacle(BoxObstacle{{2.05, half + 0.5 * length}, {0.1, length}, 0.0});
+        world.addObstacle(BoxObstacle{{2.05, -half - 0.5 * length}, {0.1, length}, 0.0});
+        return world;
+    }
+}  // namespace
+
+// Algorithm 1 end to end on a lidar scan of a wall with a gap 2 m ahead and the goal behind it: the goal
+// direction's regions squeeze through the gap between Q_B and Q_C. The decomposition pulls every half-plane in by
+// its margin, so the passage the regions leave is about gap - 2 margin - 0.02 m: with the 0.03 m default a 0.45 m
+// gap leaves 0.37 m (< 0.4 m, pruned), with 0.01 m it leaves 0.41 m (kept).
+TEST(DynamicTreeUpdate, ExpandsAScanOfAWallGap)
+{
+    struct Case
+    {
+        double gap, margin;
+        bool kept;
+    };
+    for (const Case &c : {Case{0.35, 0.03, false}, Case{0.50, 0.03, true}, Case{0.60, 0.03, true},
+                          Case{0.45, 0.03, false}, Case{0.45, 0.01, true}, Case{0.35, 0.01, false}})
+    {
+        const World world = wallWithGap(c.gap);
+        const Scan scan = Lidar(world, LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+        RegionSequenceParams sequence;
+        sequence.decomposition.margin = c.margin;
+        const DynamicTreeUpdate update(paperBox(), TreeParams(), FeaturePointParams(), DirectionParams(), sequence);
+        FreeRegionTree tree(Eigen::Vector2d::Zero());
+        const ExpansionReport report = update.expand(tree, tree.root(), scan, Eigen::Vector2d(5.0, 0.0));
+        const std::string label = "gap " + std::to_string(c.gap) + " margin " + std::to_string(c.margin);
+        EXPECT_FALSE(report.featurePoints.empty()) << label;
+        EXPECT_EQ(report.children.size(), report.directions.size()) << label;
+        EXPECT_TRUE(tree.node(tree.root()).expanded);
+        // The start's seed region joined V.
+        ASSERT_EQ(tree.visitedRegions().size(), 1u) << label;
+        EXPECT_TRUE(tree.inVisitedRegion(Eigen::Vector2d::Zero())) << label;
+        // The goal is in line of sight through the gap: its direction is a child, kept iff the robot fits.
+        const auto goalChild = std::find_if(report.prune.verdicts.begin(), report.prune.verdicts.end(),
+                                            [&](const ChildVerdict &v)
+                                            { return tree.node(v.node).direction.rule == DirectionRule::Goal; });
+        ASSERT_NE(goalChild, report.prune.verdicts.end()) << label;
+        EXPECT_NEAR(tree.node(goalChild->node).direction.angle, 0.0, 1e-9) << label;
+        EXPECT_EQ(goalChild->reason, c.kept ? PruneReason::None : PruneReason::NarrowPassage) << label;
+        // Every region stays clear of the wall: no obstacle corner is inside.
+        for (const ChildVerdict &v : report.prune.verdicts)
+            for (const ConvexPolygon &q : tree.node(v.node).sequence.regions)
+                for (double y : {0.5 * c.gap, -0.5 * c.gap})
+                    for (double x : {2.0, 2.1})
+                        EXPECT_FALSE(q.containsStrictly(Eigen::Vector2d(x, y))) << label;
+    }
 }

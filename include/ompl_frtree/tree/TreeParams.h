@@ -32,6 +32,14 @@ namespace ompl_frtree
             area is too small for the robot (paper: smaller than the robot's volume). */
         double areaSafetyFactor{1.0};
 
+        /** \brief Also apply the area and region width tests to Q_B ∩ Q_C (the paper's literal rule). Off by
+            default: the motion of a cycle ends at C(Q_B), so the robot must fit in Q_A, Q_A ∩ Q_B and Q_B; beyond
+            that, Q_C must have room for it and the passage from Q_B into Q_C must be wide enough, but Q_B ∩ Q_C
+            itself need not hold the footprint, because the next cycle builds new regions from C(Q_B). With a wall
+            gap just ahead, Q_B ∩ Q_C is short along the way (Q_B stops at the wall) though the gap is passable:
+            a 0.6 m gap 2 m ahead gives it 0.22 m^2, less than the 0.24 m^2 of a 0.6 x 0.4 m robot. */
+        bool pruneByFurthestIntersection{false};
+
         /** \brief Extra width, beyond the footprint's minimum width, a narrow passage must offer (m). */
         double passageClearance{0.0};
 
