@@ -235,6 +235,17 @@ namespace ompl_frtree
             return std::string(buffer, result.ptr);
         }
 
+        // Millimetre rounding for the human summary.
+        double rounded(double v)
+        {
+            return std::round(v * 1000.0) / 1000.0;
+        }
+
+        Vector2d rounded(const Vector2d &v)
+        {
+            return {rounded(v.x()), rounded(v.y())};
+        }
+
         std::string point(const Vector2d &p)
         {
             return "[" + num(p.x()) + ", " + num(p.y()) + "]";
@@ -379,10 +390,10 @@ namespace ompl_frtree
             << num(s.robot.maxSpeed) << " m/s, max yaw rate " << num(s.robot.maxYawRate) << " rad/s\n";
         out << "  sensor:    range " << num(s.sensor.range) << " m, fov " << num(s.sensor.fovDeg) << " deg, "
             << s.sensor.beams << " beams\n";
-        out << "  start:     " << point(s.start.position()) << ", yaw " << num(s.start.yaw) << " rad ("
-            << num(std::round(s.start.yaw / kDegToRad * 10.0) / 10.0) << " deg)\n";
-        out << "  goal:      " << point(s.goal) << ", tolerance " << num(s.goalTolerance) << " m, "
-            << num(std::round((s.goal - s.start.position()).norm() * 100.0) / 100.0) << " m from the start\n";
+        out << "  start:     " << point(rounded(s.start.position())) << ", yaw " << num(rounded(s.start.yaw))
+            << " rad (" << num(std::round(s.start.yaw / kDegToRad * 10.0) / 10.0) << " deg)\n";
+        out << "  goal:      " << point(rounded(s.goal)) << ", tolerance " << num(s.goalTolerance) << " m, "
+            << num(rounded((s.goal - s.start.position()).norm())) << " m from the start\n";
         return out.str();
     }
 }  // namespace ompl_frtree

@@ -92,7 +92,7 @@ TEST(Scenario, LoadsEveryShippedScenario)
         EXPECT_FALSE(CollisionChecker(s.world, s.robot.footprint).inCollision(s.start));
         EXPECT_FALSE(describeScenario(s).empty());
     }
-    for (const char *expected : {"narrow_gap", "office"})
+    for (const char *expected : {"forest_sparse", "forest_moderate", "forest_dense", "maze", "narrow_gap", "office"})
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
 }
 
