@@ -1,0 +1,35 @@
+#ifndef OMPL_FRTREE_PLANNER_STATE_POSE_
+#define OMPL_FRTREE_PLANNER_STATE_POSE_
+
+#include <vector>
+
+#include <ompl/base/StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Pose2.h"
+
+namespace ompl_frtree
+{
+    /** \brief The pose held by an ompl::base::SE2StateSpace state. */
+    Pose2 stateToPose(const ompl::base::State *state);
+
+    /** \brief Writes \e pose into an ompl::base::SE2StateSpace state. */
+    void poseToState(const Pose2 &pose, ompl::base::State *state);
+
+    /** \brief An SE2StateSpace whose position bounds are \e bounds (e.g. a World's bounds). */
+    ompl::base::StateSpacePtr makeSE2StateSpace(const Box2 &bounds);
+
+    /** \brief The poses of an SE(2) path, in order. */
+    std::vector<Pose2> pathPoses(const ompl::geometric::PathGeometric &path);
+
+    /** \brief Appends the poses of \e poses to \e path (states allocated by the path's SpaceInformation). */
+    void appendPoses(const std::vector<Pose2> &poses, ompl::geometric::PathGeometric &path);
+
+    /** \brief \e poses with states inserted so that consecutive positions are at most \e maxStep apart and
+        consecutive headings at most \e maxYawStep (linear position, shortest-arc heading). Throws
+        std::invalid_argument if a step bound is not positive and finite. */
+    std::vector<Pose2> densify(const std::vector<Pose2> &poses, double maxStep, double maxYawStep);
+}  // namespace ompl_frtree
+
+#endif

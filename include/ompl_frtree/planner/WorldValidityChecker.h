@@ -1,0 +1,45 @@
+#ifndef OMPL_FRTREE_PLANNER_WORLD_VALIDITY_CHECKER_
+#define OMPL_FRTREE_PLANNER_WORLD_VALIDITY_CHECKER_
+
+#include <memory>
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include "ompl_frtree/world/CollisionChecker.h"
+
+namespace ompl_frtree
+{
+    /** \brief Full knowledge of the map: an SE(2) state is valid iff the robot's exact footprint at it is collision
+        free in the true World (FCL, bounds are walls). This is what the "known map" baselines (RRTstar, RRTXstatic)
+        plan with, and what the benchmark's reference paths are checked with. Thread-safe (CollisionChecker's const
+        queries are). Pair it with a FootprintMotionValidator for dense motion checks. */
+    class WorldValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        /** \brief Checks states of \e si (an SE2StateSpace) against \e world (kept alive here) with \e footprint.
+            Throws std::invalid_argument if \e world is null or invalid. */
+        WorldValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const World> world,
+                             const Footprint &footprint, const CollisionParams &params = {});
+
+        /** \brief True iff the footprint at the state touches no obstacle and stays inside the bounds. */
+        bool isValid(const ompl::base::State *state) const override;
+
+        /** \brief As isValid(state), and \e dist receives the signed distance (clearance). */
+        bool isValid(const ompl::base::State *state, double &dist) const override;
+
+        /** \brief Signed distance from the footprint to the nearest obstacle or wall (negative in collision). */
+        double clearance(const ompl::base::State *state) const override;
+
+        /** \brief The exact collision checker (also used for ground-truth path checks). */
+        const CollisionChecker &checker() const { return *checker_; }
+
+        /** \brief The world checked against. */
+        const std::shared_ptr<const World> &world() const { return world_; }
+
+    private:
+        std::shared_ptr<const World> world_;
+        std::unique_ptr<CollisionChecker> checker_;
+    };
+}  // namespace ompl_frtree
+
+#endif

@@ -1,0 +1,239 @@
+#include "ompl_frtree/planner/LatticeSearch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        /** \brief One lattice move: grid offset and heading steps. */
+        struct Move
+        {
+            int dx;
+            int dy;
+            int dk;
+            float cost;
+        };
+
+        /** \brief A candidate edge parent -> node on the open list (lazy: checked when popped). */
+        struct Entry
+        {
+            float f;
+            float g;
+            std::uint32_t node;
+            std::uint32_t parent;
+            bool operator>(const Entry &o) const { return f > o.f || (f == o.f && g < o.g); }
+        };
+
+        constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+        constexpr float kInf = std::numeric_limits<float>::infinity();
+        enum PoseState : std::uint8_t
+        {
+            Unknown = 0,
+            Free = 1,
+            Blocked = 2,
+            Closed = 3
+        };
+
+        std::vector<Move> makeMoves(const LatticeParams &p)
+        {
+            const int offsets[16][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1},   {-1, 1},  {-1, -1}, {1, -1},
+                                        {2, 1}, {1, 2}, {-1, 2}, {-2, 1}, {-2, -1}, {-1, -2}, {1, -2},  {2, -1}};
+            const double turn = 2.0 * M_PI / p.headings;
+            std::vector<Move> moves;
+            for (const auto &o : offsets)
+                for (int dk = -1; dk <= 1; ++dk)
+                    moves.push_back({o[0], o[1], dk,
+                                     static_cast<float>(p.resolution * std::hypot(o[0], o[1]) +
+                                                        p.rotationCost * turn * std::abs(dk))});
+            for (int dk : {-1, 1})
+                moves.push_back({0, 0, dk, static_cast<float>(p.rotationCost * turn)});
+            return moves;
+        }
+
+        /** \brief The lattice geometry and the per-node search state of one query. */
+        class Lattice
+        {
+        public:
+            Lattice(const CollisionChecker &checker, const LatticeParams &p, const Pose2 &start)
+                : checker_(checker), p_(p), start_(start)
+            {
+                const Box2 &b = checker.world().bounds();
+                if (!b.contains(start.position()))
+                    throw std::invalid_argument("LatticeSearch: the start lies outside the world bounds");
+                ix0_ = static_cast<long>(std::floor((start.x - b.min().x()) / p.resolution));
+                iy0_ = static_cast<long>(std::floor((start.y - b.min().y()) / p.resolution));
+                nx_ = ix0_ + static_cast<long>(std::floor((b.max().x() - start.x) / p.resolution)) + 1;
+                ny_ = iy0_ + static_cast<long>(std::floor((b.max().y() - start.y) / p.resolution)) + 1;
+                const double nodes = static_cast<double>(nx_) * ny_ * p.headings;
+                if (nodes > static_cast<double>(p.maxNodes))
+                    throw std::invalid_argument("LatticeSearch: the lattice would have " +
+                                                std::to_string(static_cast<long long>(nodes)) +
+                                                " nodes, more than maxNodes");
+                state_.assign(static_cast<std::size_t>(nodes), Unknown);
+                g_.assign(state_.size(), kInf);
+                parent_.assign(state_.size(), kNone);
+            }
+
+            std::uint32_t startNode() const { return index(ix0_, iy0_, 0); }
+
+            std::uint32_t index(long ix, long iy, long k) const
+            {
+                return static_cast<std::uint32_t>((iy * nx_ + ix) * p_.headings + k);
+            }
+
+            /** \brief The node reached from \e node by \e m (sign -1: the reverse move), or kNone off the grid. */
+            std::uint32_t neighbour(std::uint32_t node, const Move &m, int sign) const
+            {
+                const long k = node % p_.headings;
+                const long cell = node / p_.headings;
+                const long ix = cell % nx_ + sign * m.dx;
+                const long iy = cell / nx_ + sign * m.dy;
+                if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_)
+                    return kNone;
+                const long h = static_cast<long>(p_.headings);
+                return index(ix, iy, ((k + sign * m.dk) % h + h) % h);
+            }
+
+            Pose2 pose(std::uint32_t node) const
+            {
+                const long k = node % p_.headings;
+                const long cell = node / p_.headings;
+                return {start_.x + (cell % nx_ - ix0_) * p_.resolution, start_.y + (cell / nx_ - iy0_) * p_.resolution,
+                        wrapAngle(start_.yaw + 2.0 * M_PI * k / p_.headings)};
+            }
+
+            /** \brief True iff the pose of \e node is collision free (cached). */
+            bool free(std::uint32_t node)
+            {
+                std::uint8_t &s = state_[node];
+                if (s == Unknown)
+                    s = checker_.inCollision(pose(node)) ? Blocked : Free;
+                return s != Blocked;
+            }
+
+            bool closed(std::uint32_t node) const { return state_[node] == Closed; }
+
+            void close(std::uint32_t node, std::uint32_t parent, float g)
+            {
+                state_[node] = Closed;
+                parent_[node] = parent;
+                g_[node] = g;
+            }
+
+            bool edgeValid(std::uint32_t from, std::uint32_t to) const
+            {
+                return checker_.motionValid(pose(from), pose(to), p_.motionResolution);
+            }
+
+            std::vector<Pose2> trace(std::uint32_t node) const
+            {
+                std::vector<Pose2> poses;
+                for (std::uint32_t n = node; n != kNone; n = parent_[n])
+                    poses.push_back(pose(n));
+                std::reverse(poses.begin(), poses.end());
+                poses.front() = start_;
+                return poses;
+            }
+
+            std::vector<float> &g() { return g_; }
+
+        private:
+            const CollisionChecker &checker_;
+            const LatticeParams &p_;
+            Pose2 start_;
+            long ix0_, iy0_, nx_, ny_;
+            std::vector<std::uint8_t> state_;
+            std::vector<float> g_;  ///< best cost pushed so far (final once closed)
+            std::vector<std::uint32_t> parent_;
+        };
+    }  // namespace
+
+    LatticeSearch::LatticeSearch(const CollisionChecker &checker, const LatticeParams &params)
+        : checker_(checker), params_(params)
+    {
+        if (!(params.resolution > 0.0 && std::isfinite(params.resolution)))
+            throw std::invalid_argument("LatticeSearch: resolution must be positive and finite");
+        if (params.headings < 4)
+            throw std::invalid_argument("LatticeSearch: headings must be at least 4");
+        if (!(params.motionResolution > 0.0 && std::isfinite(params.motionResolution)))
+            throw std::invalid_argument("LatticeSearch: motionResolution must be positive and finite");
+    }
+
+    LatticePath LatticeSearch::search(const Pose2 &start, const Eigen::Vector2d &goal, double tolerance) const
+    {
+        LatticePath result;
+        Lattice lattice(checker_, params_, start);
+        if (checker_.inCollision(start))
+            return result;
+        const std::vector<Move> moves = makeMoves(params_);
+        auto h = [&](std::uint32_t n)
+        { return static_cast<float>(std::max(0.0, (lattice.pose(n).position() - goal).norm() - tolerance)); };
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+        std::unordered_set<std::uint64_t> failed;  // edges found in collision (parent << 32 | node)
+        auto edgeKey = [](std::uint32_t a, std::uint32_t b) { return (static_cast<std::uint64_t>(a) << 32) | b; };
+        std::vector<float> &g = lattice.g();
+
+        const std::uint32_t s = lattice.startNode();
+        g[s] = 0.0f;
+        open.push({h(s), 0.0f, s, kNone});
+        while (!open.empty())
+        {
+            const Entry e = open.top();
+            open.pop();
+            if (lattice.closed(e.node) || e.g > g[e.node])
+                continue;  // done already, or a better candidate is pending
+            if (e.parent != kNone)
+            {
+                ++result.edgeChecks;
+                if (!lattice.edgeValid(e.parent, e.node))
+                {
+                    // The best candidate edge failed: offer the node again from every closed neighbour.
+                    failed.insert(edgeKey(e.parent, e.node));
+                    g[e.node] = kInf;
+                    for (const Move &m : moves)
+                    {
+                        const std::uint32_t q = lattice.neighbour(e.node, m, -1);
+                        if (q == kNone || !lattice.closed(q) || failed.count(edgeKey(q, e.node)))
+                            continue;
+                        const float gq = g[q] + m.cost;
+                        if (gq < g[e.node])
+                        {
+                            g[e.node] = gq;
+                            open.push({gq + h(e.node), gq, e.node, q});
+                        }
+                    }
+                    continue;
+                }
+            }
+            lattice.close(e.node, e.parent, e.g);
+            ++result.expansions;
+            if ((lattice.pose(e.node).position() - goal).norm() <= tolerance)
+            {
+                result.found = true;
+                result.poses = lattice.trace(e.node);
+                for (std::size_t i = 1; i < result.poses.size(); ++i)
+                    result.length += (result.poses[i].position() - result.poses[i - 1].position()).norm();
+                return result;
+            }
+            for (const Move &m : moves)
+            {
+                const std::uint32_t n = lattice.neighbour(e.node, m, +1);
+                if (n == kNone || lattice.closed(n) || !lattice.free(n))
+                    continue;
+                const float gn = e.g + m.cost;
+                if (gn < g[n])
+                {
+                    g[n] = gn;
+                    open.push({gn + h(n), gn, n, e.node});
+                }
+            }
+        }
+        return result;
+    }
+}  // namespace ompl_frtree

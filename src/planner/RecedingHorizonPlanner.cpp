@@ -1,0 +1,356 @@
+#include "ompl_frtree/planner/RecedingHorizonPlanner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/planner/PositionGoal.h"
+#include "ompl_frtree/planner/StatePose.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_frtree
+{
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+
+        double secondsSince(Clock::time_point start)
+        {
+            return std::chrono::duration<double>(Clock::now() - start).count();
+        }
+
+        void requirePositive(double value, const char *field)
+        {
+            if (!(value > 0.0 && std::isfinite(value)))
+                throw std::invalid_argument(std::string("RecedingHorizonPlanner: ") + field +
+                                            " must be positive and finite");
+        }
+
+        void requireNonNegative(double value, const char *field)
+        {
+            if (!(value >= 0.0 && std::isfinite(value)))
+                throw std::invalid_argument(std::string("RecedingHorizonPlanner: ") + field +
+                                            " must be non-negative and finite");
+        }
+
+        void validate(const RecedingHorizonParams &p)
+        {
+            requirePositive(p.innerTime, "innerTime");
+            requireNonNegative(p.horizon, "horizon");
+            requireNonNegative(p.margin, "margin");
+            if (p.maxFailures < 1)
+                throw std::invalid_argument("RecedingHorizonPlanner: maxFailures must be at least 1");
+            requirePositive(p.motionResolution, "motionResolution");
+            requirePositive(p.pathStep, "pathStep");
+            requirePositive(p.pathYawStep, "pathYawStep");
+            requireNonNegative(p.minProgress, "minProgress");
+            requirePositive(p.pointCellSize, "pointCellSize");
+            requirePositive(p.freeCellSize, "freeCellSize");
+            requireNonNegative(p.freeHitClearance, "freeHitClearance");
+            requirePositive(p.freeSampleSpacing, "freeSampleSpacing");
+        }
+
+        ob::PlannerPtr makeInner(const ob::PlannerAllocator &alloc, const ob::SpaceInformationPtr &si)
+        {
+            if (!alloc)
+                throw std::invalid_argument("RecedingHorizonPlanner: the inner planner allocator is empty");
+            ob::PlannerPtr planner = alloc(si);
+            if (!planner)
+                throw std::invalid_argument("RecedingHorizonPlanner: the inner planner allocator returned null");
+            return planner;
+        }
+
+        /** \brief Distance from the footprint's vertices at \e pose to the walls of \e bounds (negative outside). */
+        double wallClearance(const Footprint &footprint, const Pose2 &pose, const Box2 &bounds)
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (const Eigen::Vector2d &v : footprint.verticesAt(pose))
+                best = std::min({best, v.x() - bounds.min().x(), bounds.max().x() - v.x(), v.y() - bounds.min().y(),
+                                 bounds.max().y() - v.y()});
+            return best;
+        }
+    }  // namespace
+
+    RecedingHorizonPlanner::RecedingHorizonPlanner(const ob::SpaceInformationPtr &si, const ob::PlannerAllocator &inner)
+        : ob::Planner(si, "RecedingHorizon"),
+          innerSi_(std::make_shared<ob::SpaceInformation>(si->getStateSpace())),
+          seen_(std::make_shared<SeenObstacleMap>(params_.pointCellSize))
+    {
+        inner_ = makeInner(inner, innerSi_);
+        setName("RecedingHorizon" + inner_->getName());
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = false;
+        specs_.directed = true;
+        declareParams();
+        params().include(inner_->params(), "inner");
+        addPlannerProgressProperty("cycles INTEGER", [this] { return std::to_string(progressCycles_.load()); });
+    }
+
+    RecedingHorizonPlanner::~RecedingHorizonPlanner() = default;
+
+    void RecedingHorizonPlanner::declareParams()
+    {
+        declareParam<double>("inner_time", this, &RecedingHorizonPlanner::setInnerTime,
+                             &RecedingHorizonPlanner::getInnerTime, "0.05:0.05:10.0");
+        declareParam<double>("horizon", this, &RecedingHorizonPlanner::setHorizon, &RecedingHorizonPlanner::getHorizon,
+                             "0.0:0.1:10.0");
+        declareParam<double>("margin", this, &RecedingHorizonPlanner::setMargin, &RecedingHorizonPlanner::getMargin,
+                             "0.0:0.01:0.5");
+        declareParam<unsigned int>("max_failures", this, &RecedingHorizonPlanner::setMaxFailures,
+                                   &RecedingHorizonPlanner::getMaxFailures, "1:1:100");
+        declareParam<bool>("stay_in_seen_free", this, &RecedingHorizonPlanner::setStayInSeenFree,
+                           &RecedingHorizonPlanner::getStayInSeenFree, "0,1");
+    }
+
+    void RecedingHorizonPlanner::setFootprint(const Footprint &footprint)
+    {
+        footprint_ = footprint;
+        setup_ = false;
+    }
+
+    void RecedingHorizonPlanner::setParams(const RecedingHorizonParams &params)
+    {
+        validate(params);
+        const bool cellChanged = params.pointCellSize != params_.pointCellSize;
+        params_ = params;
+        if (cellChanged)
+            seen_ = std::make_shared<SeenObstacleMap>(params_.pointCellSize);
+        setup_ = false;
+    }
+
+    void RecedingHorizonPlanner::setInnerTime(double seconds)
+    {
+        RecedingHorizonParams p = params_;
+        p.innerTime = seconds;
+        setParams(p);
+    }
+
+    void RecedingHorizonPlanner::setHorizon(double horizon)
+    {
+        RecedingHorizonParams p = params_;
+        p.horizon = horizon;
+        setParams(p);
+    }
+
+    void RecedingHorizonPlanner::setMargin(double margin)
+    {
+        RecedingHorizonParams p = params_;
+        p.margin = margin;
+        setParams(p);
+    }
+
+    void RecedingHorizonPlanner::setMaxFailures(unsigned int failures)
+    {
+        RecedingHorizonParams p = params_;
+        p.maxFailures = failures;
+        setParams(p);
+    }
+
+    void RecedingHorizonPlanner::setStayInSeenFree(bool stay)
+    {
+        params_.stayInSeenFree = stay;
+    }
+
+    void RecedingHorizonPlanner::setup()
+    {
+        ob::Planner::setup();
+        const auto *space = si_->getStateSpace()->as<ob::SE2StateSpace>();
+        const ob::RealVectorBounds &b = space->getBounds();
+        bounds_ = Box2(Eigen::Vector2d(b.low[0], b.low[1]), Eigen::Vector2d(b.high[0], b.high[1]));
+        innerChecker_ =
+            std::make_shared<SeenObstacleValidityChecker>(innerSi_, seen_, footprint_, bounds_, params_.margin);
+        innerSi_->setStateValidityChecker(innerChecker_);
+        innerSi_->setMotionValidator(
+            std::make_shared<FootprintMotionValidator>(innerSi_, footprint_, params_.motionResolution));
+        innerSi_->setup();
+        free_ = std::make_unique<SeenFreeSpace>(bounds_, params_.freeCellSize);
+        freeSamples_ = SeenFreeSpace::footprintSamples(footprint_, params_.freeSampleSpacing);
+        innerPdef_ = std::make_shared<ob::ProblemDefinition>(innerSi_);
+        innerPdef_->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(innerSi_));
+        inner_->setProblemDefinition(innerPdef_);
+    }
+
+    void RecedingHorizonPlanner::clear()
+    {
+        ob::Planner::clear();
+        inner_->clear();
+        seen_->clear();
+        if (free_)
+            free_->clear();
+        executed_.clear();
+        cycleStarts_.clear();
+        driven_.reset();
+        stats_ = RecedingHorizonStats();
+        progressCycles_ = 0;
+    }
+
+    bool RecedingHorizonPlanner::prepareInner()
+    {
+        const ob::GoalPtr &goal = pdef_->getGoal();
+        ob::GoalPtr innerGoal;
+        if (const auto *pg = dynamic_cast<const PositionGoal *>(goal.get()))
+            innerGoal = std::make_shared<PositionGoal>(innerSi_, pg->position(), pg->getThreshold());
+        else if (auto *gs = dynamic_cast<ob::GoalSampleableRegion *>(goal.get()))
+        {
+            auto copy = std::make_shared<ob::GoalState>(innerSi_);
+            ob::State *sample = si_->allocState();
+            gs->sampleGoal(sample);
+            copy->setState(sample);
+            si_->freeState(sample);
+            copy->setThreshold(gs->getThreshold());
+            innerGoal = copy;
+        }
+        else
+            return false;
+        innerPdef_->setGoal(innerGoal);
+        inner_->setProblemDefinition(innerPdef_);
+        if (!inner_->isSetup())
+            inner_->setup();
+        return true;
+    }
+
+    bool RecedingHorizonPlanner::goalSatisfied(const Pose2 &pose, double *distance) const
+    {
+        ob::State *state = si_->allocState();
+        poseToState(pose, state);
+        double d = 0.0;
+        const bool satisfied = pdef_->getGoal()->isSatisfied(state, &d);
+        si_->freeState(state);
+        if (distance != nullptr)
+            *distance = d;
+        return satisfied;
+    }
+
+    double RecedingHorizonPlanner::marginAt(const Pose2 &pose) const
+    {
+        const double clearance = std::min(seen_->footprintClearance(footprint_, pose, params_.margin),
+                                          wallClearance(footprint_, pose, bounds_));
+        // Keep the start valid for the inner planner when a later scan shows a point nearer than the margin.
+        return clearance >= params_.margin ? params_.margin : std::max(0.0, 0.5 * clearance);
+    }
+
+    void RecedingHorizonPlanner::scanAt(const Pose2 &pose)
+    {
+        const auto start = Clock::now();
+        const Scan scan = sensor_->scan(pose);
+        seen_->addPoints(scan.hitPoints());
+        free_->addScan(scan, params_.freeHitClearance);
+        stats_.scanSeconds += secondsSince(start);
+    }
+
+    std::vector<Pose2> RecedingHorizonPlanner::planFrom(const Pose2 &pose, const ob::PlannerTerminationCondition &ptc)
+    {
+        innerChecker_->setMargin(marginAt(pose));
+        inner_->clear();
+        innerPdef_->clearStartStates();
+        innerPdef_->clearSolutionPaths();
+        ob::State *start = innerSi_->allocState();
+        poseToState(pose, start);
+        innerPdef_->addStartState(start);
+        innerSi_->freeState(start);
+
+        const auto t0 = Clock::now();
+        const ob::PlannerStatus status = inner_->solve(
+            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(params_.innerTime)));
+        stats_.innerSeconds += secondsSince(t0);
+        ++stats_.replans;
+        if (status != ob::PlannerStatus::EXACT_SOLUTION || !innerPdef_->hasExactSolution())
+            return {};
+        const auto path = std::static_pointer_cast<og::PathGeometric>(innerPdef_->getSolutionPath());
+        return pathPoses(*path);
+    }
+
+    double RecedingHorizonPlanner::drive(const std::vector<Pose2> &plan)
+    {
+        const double horizon = params_.horizon > 0.0 ? params_.horizon : 0.5 * sensor_->range();
+        std::vector<Pose2> waypoints = plan;
+        waypoints.front() = executed_.back();  // the inner start is this pose; keep it bit-identical
+        const std::vector<Pose2> dense = densify(waypoints, params_.pathStep, params_.pathYawStep);
+        double driven = 0.0;
+        for (std::size_t i = 1; i < dense.size(); ++i)
+        {
+            const Pose2 &next = dense[i];
+            if (!innerChecker_->isValidPose(next))
+                break;  // a seen obstacle: never drive into it
+            if (params_.stayInSeenFree && !free_->containsAll(freeSamples_, next))
+                break;  // unseen space ahead: rescan first
+            driven += (next.position() - executed_.back().position()).norm();
+            executed_.push_back(next);
+            if (goalSatisfied(next) || driven >= horizon)
+                break;
+        }
+        return driven;
+    }
+
+    ob::PlannerStatus RecedingHorizonPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        if (!sensor_)
+        {
+            OMPL_ERROR("%s: no sensor set", getName().c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        const ob::State *start = pis_.nextStart();
+        if (start == nullptr)
+            return ob::PlannerStatus::INVALID_START;
+        if (!prepareInner())
+        {
+            OMPL_ERROR("%s: the goal must be a GoalSampleableRegion", getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        executed_.assign(1, stateToPose(start));
+        cycleStarts_.clear();
+        stats_ = RecedingHorizonStats();
+        unsigned int failures = 0;
+        while (!ptc && !goalSatisfied(executed_.back()) && failures < params_.maxFailures)
+        {
+            cycleStarts_.push_back(executed_.size() - 1);
+            progressCycles_ = ++stats_.cycles;
+            scanAt(executed_.back());
+            const std::vector<Pose2> plan = planFrom(executed_.back(), ptc);
+            const double driven = plan.size() >= 2 ? drive(plan) : 0.0;
+            failures = driven >= params_.minProgress ? 0 : failures + 1;
+            stats_.failures += driven >= params_.minProgress ? 0 : 1;
+        }
+        stats_.seenPoints = seen_->size();
+
+        double distance = 0.0;
+        stats_.reached = goalSatisfied(executed_.back(), &distance);
+        driven_ = std::make_shared<og::PathGeometric>(si_);
+        appendPoses(executed_, *driven_);
+        pdef_->addSolutionPath(driven_, !stats_.reached, stats_.reached ? 0.0 : distance, getName());
+        OMPL_INFORM("%s: %s after %d cycles (%d replans, %d failures), %zu seen points", getName().c_str(),
+                    stats_.reached ? "reached the goal" : "stopped", stats_.cycles, stats_.replans, stats_.failures,
+                    stats_.seenPoints);
+        return stats_.reached ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+
+    void RecedingHorizonPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        // The graph is the driven trajectory sampled at the cycle starts (where the robot rescanned); the states
+        // belong to the driven path, which this planner keeps alive.
+        for (std::size_t i = 0; driven_ && i < cycleStarts_.size(); ++i)
+        {
+            data.addVertex(ob::PlannerDataVertex(driven_->getState(cycleStarts_[i])));
+            if (i > 0)
+                data.addEdge(i - 1, i);
+        }
+        data.properties["cycles INTEGER"] = std::to_string(stats_.cycles);
+        data.properties["replans INTEGER"] = std::to_string(stats_.replans);
+        data.properties["replan failures INTEGER"] = std::to_string(stats_.failures);
+        data.properties["scan time REAL"] = std::to_string(stats_.scanSeconds);
+        data.properties["inner planning time REAL"] = std::to_string(stats_.innerSeconds);
+        data.properties["seen points INTEGER"] = std::to_string(stats_.seenPoints);
+    }
+}  // namespace ompl_frtree

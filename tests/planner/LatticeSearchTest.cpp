@@ -1,0 +1,85 @@
+// LatticeSearch: the benchmark's reference paths (shortest known-map paths for the exact footprint) and its
+// feasibility verdicts.
+#include <gtest/gtest.h>
+
+#include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/world/GroundTruth.h"
+
+using namespace ompl_frtree;
+
+namespace
+{
+    const Footprint kBox = Footprint::box(0.6, 0.4);
+
+    // A wall across x in [2.9, 3.1] of a 6 m x 4 m field with one opening y in [2 - gap/2, 2 + gap/2].
+    World wallWithGap(double gap)
+    {
+        World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4)));
+        const double lo = 2.0 - gap / 2, hi = 2.0 + gap / 2;
+        w.addObstacle(BoxObstacle{{3.0, lo / 2}, {0.2, lo}, 0.0});
+        w.addObstacle(BoxObstacle{{3.0, (hi + 4.0) / 2}, {0.2, 4.0 - hi}, 0.0});
+        return w;
+    }
+}  // namespace
+
+TEST(LatticeSearch, StraightLineInFreeSpace)
+{
+    const World world(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4)));
+    const CollisionChecker checker(world, kBox);
+    const LatticePath path = LatticeSearch(checker).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.1);
+    ASSERT_TRUE(path.found);
+    // Stops at the first lattice position within 0.1 m of the goal: x = 4.9.
+    EXPECT_NEAR(path.length, 3.9, 1e-9);
+    EXPECT_NEAR(path.poses.front().x, 1.0, 1e-12);
+    EXPECT_LE((path.poses.back().position() - Eigen::Vector2d(5.0, 2.0)).norm(), 0.1 + 1e-9);
+}
+
+TEST(LatticeSearch, FindsTheOpeningTheRobotFitsAndProvesTheNarrowerOneClosed)
+{
+    // 0.5 m: the 0.4 m wide robot passes straight through.
+    const World open = wallWithGap(0.5);
+    const CollisionChecker openChecker(open, kBox);
+    const LatticePath through = LatticeSearch(openChecker).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.3);
+    ASSERT_TRUE(through.found);
+    const PathCheck check = checkPath(openChecker, through.poses);
+    EXPECT_TRUE(check.collisionFree) << "first collision at " << check.firstCollision;
+    EXPECT_LT(through.length, 4.0);
+
+    // 0.36 m: narrower than the robot in every heading; the lattice is exhausted.
+    const World closed = wallWithGap(0.36);
+    const CollisionChecker closedChecker(closed, kBox);
+    LatticeParams coarse;
+    coarse.resolution = 0.1;  // keeps the exhaustive search short
+    coarse.headings = 16;
+    const LatticePath none = LatticeSearch(closedChecker, coarse).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.3);
+    EXPECT_FALSE(none.found);
+    EXPECT_GT(none.expansions, 1000u);
+}
+
+TEST(LatticeSearch, DetoursAroundAnObstacleOnTheDirectLine)
+{
+    World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4)));
+    w.addObstacle(CircleObstacle{{3.0, 2.0}, 0.5});
+    const CollisionChecker checker(w, kBox);
+    const LatticePath path = LatticeSearch(checker).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.1);
+    ASSERT_TRUE(path.found);
+    EXPECT_TRUE(checkPath(checker, path.poses).collisionFree);
+    // Longer than the straight 3.9 m, shorter than going around with a wide berth.
+    EXPECT_GT(path.length, 3.95);
+    EXPECT_LT(path.length, 4.8);
+}
+
+TEST(LatticeSearch, StartInCollisionOrBadParametersAreReported)
+{
+    World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4)));
+    w.addObstacle(CircleObstacle{{1.0, 2.0}, 0.5});
+    const CollisionChecker checker(w, kBox);
+    EXPECT_FALSE(LatticeSearch(checker).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.1).found);
+    EXPECT_THROW(LatticeSearch(checker).search({7.0, 2.0, 0.0}, {5.0, 2.0}, 0.1), std::invalid_argument);
+    LatticeParams bad;
+    bad.headings = 2;
+    EXPECT_THROW(LatticeSearch(checker, bad), std::invalid_argument);
+    LatticeParams huge;
+    huge.maxNodes = 1000;
+    EXPECT_THROW(LatticeSearch(checker, huge).search({3.0, 1.0, 0.0}, {5.0, 2.0}, 0.1), std::invalid_argument);
+}

@@ -1,0 +1,165 @@
+// RecedingHorizonPlanner: the sensor-only baseline reaches goals, never drives into what it has seen, and
+// honours the termination condition. Outcomes are checked against the true world with the exact footprint.
+#include <gtest/gtest.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/planner/PositionGoal.h"
+#include "ompl_frtree/planner/RecedingHorizonPlanner.h"
+#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/planner/WorldValidityChecker.h"
+#include "ompl_frtree/world/GroundTruth.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace ompl_frtree;
+
+namespace
+{
+    const Footprint kBox = Footprint::box(0.6, 0.4);
+
+    // A 12 m x 4 m field with trees between start (1, 2) and goal (11, 2), and a 3 m lidar.
+    World forestStrip()
+    {
+        World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(12, 4)));
+        for (const auto &c : {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.5, 1.0), Eigen::Vector2d(5.5, 2.6),
+                              Eigen::Vector2d(7.0, 1.8), Eigen::Vector2d(8.5, 3.0), Eigen::Vector2d(9.0, 1.0)})
+            w.addObstacle(CircleObstacle{c, 0.25});
+        return w;
+    }
+
+    // The goal (11, 2) enclosed by a box of walls 0.1 m thick: unreachable.
+    World enclosedGoal()
+    {
+        World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(12, 4)));
+        w.addObstacle(BoxObstacle{{11.0, 1.0}, {1.6, 0.1}, 0.0});
+        w.addObstacle(BoxObstacle{{11.0, 3.0}, {1.6, 0.1}, 0.0});
+        w.addObstacle(BoxObstacle{{10.2, 2.0}, {0.1, 2.1}, 0.0});
+        w.addObstacle(BoxObstacle{{11.8, 2.0}, {0.1, 2.1}, 0.0});
+        return w;
+    }
+
+    struct Problem
+    {
+        Problem(const World &w, const ob::PlannerAllocator &inner, double innerTime = 0.2)
+        {
+            static const bool seeded = (ompl::RNG::setSeed(7), true);  // once per process: OMPL allows no reseed
+            (void)seeded;
+            world = std::make_shared<const World>(w);
+            si = std::make_shared<ob::SpaceInformation>(makeSE2StateSpace(world->bounds()));
+            truth = std::make_shared<WorldValidityChecker>(si, world, kBox);
+            si->setStateValidityChecker(truth);
+            si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, kBox));
+            si->setup();
+            pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::State *start = si->allocState();
+            poseToState({1.0, 2.0, 0.0}, start);
+            pdef->addStartState(start);
+            si->freeState(start);
+            pdef->setGoal(std::make_shared<PositionGoal>(si, Eigen::Vector2d(11.0, 2.0), 0.3));
+            planner = std::make_shared<RecedingHorizonPlanner>(si, inner);
+            planner->setSensor(std::make_shared<LidarSensor>(world, LidarParams{3.0, 360.0, 360, 0.0}));
+            planner->setFootprint(kBox);
+            planner->setInnerTime(innerTime);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+
+        std::shared_ptr<const World> world;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<WorldValidityChecker> truth;
+        ob::ProblemDefinitionPtr pdef;
+        std::shared_ptr<RecedingHorizonPlanner> planner;
+    };
+
+    ob::PlannerAllocator rrtstar()
+    {
+        return [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTstar>(si); };
+    }
+}  // namespace
+
+TEST(RecedingHorizonPlanner, ReachesTheGoalThroughTreesCollisionFree)
+{
+    Problem p(forestStrip(), rrtstar());
+    const ob::PlannerStatus status = p.planner->solve(ob::timedPlannerTerminationCondition(60.0));
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &path = p.planner->getExecutedPath();
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_LE((path.back().position() - Eigen::Vector2d(11.0, 2.0)).norm(), 0.3);
+    const PathCheck check = checkPath(p.truth->checker(), path);
+    EXPECT_TRUE(check.collisionFree) << "first collision at pose " << check.firstCollision;
+    EXPECT_LE(check.maxStep, 0.01 + 1e-9);
+    EXPECT_LE(check.maxYawStep, 0.0174533 + 1e-9);
+    EXPECT_GE(check.length, 10.0 - 0.3);
+    // More than one scan-plan-drive cycle: the 3 m sensor cannot see the goal from the start.
+    EXPECT_GT(p.planner->getStats().cycles, 1);
+    EXPECT_TRUE(p.planner->getStats().reached);
+    // The solution in the problem definition is the driven trajectory.
+    const auto solution = std::static_pointer_cast<og::PathGeometric>(p.pdef->getSolutionPath());
+    EXPECT_EQ(solution->getStateCount(), path.size());
+    EXPECT_FALSE(p.pdef->hasApproximateSolution());
+}
+
+TEST(RecedingHorizonPlanner, NeverDrivesIntoWhatItHasSeen)
+{
+    Problem p(enclosedGoal(), rrtstar());
+    const ob::PlannerStatus status = p.planner->solve(ob::timedPlannerTerminationCondition(60.0));
+    // The goal is walled in: the planner gives up after maxFailures cycles without progress.
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_FALSE(p.planner->getStats().reached);
+    EXPECT_GE(p.planner->getStats().failures, static_cast<int>(p.planner->getMaxFailures()));
+    const auto &path = p.planner->getExecutedPath();
+    for (std::size_t i = 0; i < path.size(); ++i)
+        ASSERT_FALSE(p.planner->getSeenObstacles().footprintHits(kBox, path[i], 0.0)) << "pose " << i;
+    EXPECT_TRUE(checkPath(p.truth->checker(), path).collisionFree);
+    EXPECT_GT(p.planner->getSeenObstacles().size(), 0u);
+}
+
+TEST(RecedingHorizonPlanner, HonoursTheTerminationCondition)
+{
+    Problem p(forestStrip(), rrtstar());
+    // Already fired: no cycle at all, the path is the start.
+    EXPECT_EQ(p.planner->solve(ob::PlannerTerminationCondition([] { return true; })),
+              ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(p.planner->getStats().cycles, 0);
+    EXPECT_EQ(p.planner->getExecutedPath().size(), 1u);
+
+    // Fires once the first inner query has returned: exactly one cycle.
+    p.planner->clear();
+    p.pdef->clearSolutionPaths();
+    const RecedingHorizonPlanner &rh = *p.planner;
+    p.planner->solve(ob::PlannerTerminationCondition([&rh] { return rh.getStats().replans >= 1; }));
+    EXPECT_EQ(p.planner->getStats().cycles, 1);
+    EXPECT_EQ(p.planner->getStats().replans, 1);
+    EXPECT_FALSE(p.planner->getStats().reached);
+}
+
+TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)
+{
+    Problem p(forestStrip(), [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTXstatic>(si); });
+    EXPECT_EQ(p.planner->getName(), "RecedingHorizonRRTXstatic");
+    auto &params = p.planner->params();
+    EXPECT_TRUE(params.setParam("inner_time", "0.3"));
+    EXPECT_DOUBLE_EQ(p.planner->getInnerTime(), 0.3);
+    EXPECT_TRUE(params.setParam("inner.range", "0.75"));
+    EXPECT_DOUBLE_EQ(std::static_pointer_cast<og::RRTXstatic>(p.planner->getInnerPlanner())->getRange(), 0.75);
+    EXPECT_TRUE(params.hasParam("horizon"));
+    EXPECT_TRUE(params.hasParam("margin"));
+    EXPECT_THROW(p.planner->setInnerTime(0.0), std::invalid_argument);
+    EXPECT_THROW(p.planner->setMaxFailures(0), std::invalid_argument);
+    EXPECT_THROW(RecedingHorizonPlanner(p.si, ob::PlannerAllocator()), std::invalid_argument);
+}
+
+TEST(RecedingHorizonPlanner, GoalAtTheStartIsSolvedWithoutPlanning)
+{
+    Problem p(forestStrip(), [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTConnect>(si); });
+    p.pdef->setGoal(std::make_shared<PositionGoal>(p.si, Eigen::Vector2d(1.1, 2.0), 0.3));
+    p.planner->clear();
+    EXPECT_EQ(p.planner->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p.planner->getStats().cycles, 0);
+}
