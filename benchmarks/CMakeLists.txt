@@ -12,6 +12,11 @@ foreach(layer geometry world perception decomposition tree optimization planner 
     endforeach()
 endforeach()
 
+# The whole perception step also builds the regions along each direction.
+if(TARGET bench_Perception)
+    frtree_link_layers(bench_Perception decomposition)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frtree_benchmark.cpp)
     include(${CMAKE_CURRENT_SOURCE_DIR}/FrtreeBenchmark.cmake OPTIONAL)
 endif()

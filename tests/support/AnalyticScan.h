@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -128,6 +129,24 @@ namespace ompl_frtree
         {
             const Eigen::Vector2d a = lo, b(hi.x(), lo.y()), c = hi, d(lo.x(), hi.y());
             return {{a, b}, {b, c}, {c, d}, {d, a}};
+        }
+
+        /** \brief The paper's dense forest: \e count circles (radius 0.1 .. 0.25 m) at a fixed seed in the walled
+            15 x 5 m area (1 obstacle per m^2 for 75), none within 0.4 m of the sensor at the centre. */
+        inline Scene denseForest(std::uint64_t seed = 42, int count = 75)
+        {
+            std::mt19937_64 rng(seed);
+            const Eigen::Vector2d lo(0.0, 0.0), hi(15.0, 5.0), sensor(7.5, 2.5);
+            Scene s;
+            s.circles = randomForest(rng, count, lo, hi, 0.1, 0.25, sensor, 0.4);
+            s.walls = boxWalls(lo, hi);
+            return s;
+        }
+
+        /** \brief A 720-beam, 5 m scan of denseForest() from its centre. */
+        inline Scan denseForestScan(std::uint64_t seed = 42)
+        {
+            return castScan(denseForest(seed), Pose2(7.5, 2.5, 0.0), 5.0);
         }
     }  // namespace testing
 }  // namespace ompl_frtree

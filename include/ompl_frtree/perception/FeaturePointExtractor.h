@@ -20,13 +20,15 @@ namespace ompl_frtree
         whose beams are tau apart on it gives about (2 w' + 1) tau / 6.
         The window never reaches across a link that is not BeamLink::Continuous (no-return beam, depth jump,
         angular gap): a hit next to one is an edge (the end of a surface next to free space, or either side of a
-        depth jump) and is a feature explicitly, with smoothness +infinity. */
+        depth jump) and is a feature explicitly, with smoothness +infinity.
+        The authors kept 30 points of a 3.5 m crop; a 5 m scan of the dense forest (1 tree per m^2) has ~53
+        edges, and dropping some merges pairs across several trees (shorter directions), hence 60. */
     struct FeaturePointParams
     {
         int window{5};                      ///< w: neighbours on each side in the smoothness sum
         int minWindow{3};                   ///< hits with fewer continuous neighbours on a side are no corner
         double smoothnessThreshold{0.5};    ///< c above which a hit is a corner (0.5: sharper than ~127 deg)
-        int maxPoints{30};                  ///< at most this many: edges (nearest first), then corners (sharpest)
+        int maxPoints{60};                  ///< at most this many: edges (nearest first), then corners (sharpest)
         double suppressionRadius{0.05};     ///< corners closer than this to a kept point are suppressed (m)
         DiscontinuityParams discontinuity;  ///< what breaks the surface between neighbouring beams
     };

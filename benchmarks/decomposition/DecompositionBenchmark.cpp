@@ -1,0 +1,84 @@
+// Decomposition timings on the dense-forest scan (720 beams, 5 m, 75 trees in 15 x 5 m): one line-segment
+// decomposition against the scan's 720 end points (target: median <= 20 us), the seed variant, the visible
+// boundary, and one region sequence (three regions) against the visible boundary.
+#include <benchmark/benchmark.h>
+
+#include "../../tests/support/AnalyticScan.h"
+#include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
+#include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
+#include "ompl_frtree/decomposition/VisibleBoundary.h"
+
+using namespace ompl_frtree;
+
+namespace
+{
+    struct Fixture
+    {
+        Scan scan = testing::denseForestScan();
+        std::vector<Eigen::Vector2d> endPoints;
+        std::vector<Eigen::Vector2d> boundary;
+        double angle{0.0};   // the beam that sees farthest
+        double length{0.0};  // min(its range, 3 m)
+
+        Fixture()
+        {
+            std::size_t best = 0;
+            for (std::size_t i = 0; i < scan.size(); ++i)
+            {
+                endPoints.push_back(scan.endpoint(i));
+                if ((scan.hit(i) ? scan.ranges[i] : scan.maxRange) >
+                    (scan.hit(best) ? scan.ranges[best] : scan.maxRange))
+                    best = i;
+            }
+            angle = scan.worldAngle(best);
+            length = std::min(scan.hit(best) ? scan.ranges[best] : scan.maxRange, 3.0);
+            boundary = visibleBoundaryPoints(scan);
+        }
+    };
+
+    const Fixture &fixture()
+    {
+        static const Fixture f;
+        return f;
+    }
+}  // namespace
+
+static void BM_SegmentDecomposition720(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    const LineSegmentDecomposition decomposition;
+    const Eigen::Vector2d o = f.scan.pose.position(), u = unitVector(f.angle);
+    const Eigen::Vector2d p1 = o + 0.05 * f.length * u, p2 = o + 0.45 * f.length * u;  // Q_A's sub-segment
+    for (auto _ : state)
+        benchmark::DoNotOptimize(decomposition.decompose(p1, p2, f.endPoints));
+    state.counters["points"] = static_cast<double>(f.endPoints.size());
+    state.counters["vertices"] = static_cast<double>(decomposition.decompose(p1, p2, f.endPoints).vertices().size());
+}
+BENCHMARK(BM_SegmentDecomposition720)->Unit(benchmark::kMicrosecond);
+
+static void BM_SeedDecomposition720(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    const LineSegmentDecomposition decomposition;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(decomposition.seed(f.scan.pose.position(), f.endPoints, 0.6));
+}
+BENCHMARK(BM_SeedDecomposition720)->Unit(benchmark::kMicrosecond);
+
+static void BM_VisibleBoundary(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(visibleBoundaryPoints(f.scan));
+    state.counters["points"] = static_cast<double>(f.boundary.size());
+}
+BENCHMARK(BM_VisibleBoundary)->Unit(benchmark::kMicrosecond);
+
+static void BM_RegionSequence(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    const RegionSequenceBuilder builder;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.boundary));
+}
+BENCHMARK(BM_RegionSequence)->Unit(benchmark::kMicrosecond);
