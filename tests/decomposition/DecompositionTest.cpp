@@ -12,6 +12,8 @@
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
+#include "ompl_frtree/world/Lidar.h"
+#include "ompl_frtree/world/World.h"
 
 using namespace ompl_frtree;
 using namespace ompl_frtree::testing;
@@ -481,4 +483,55 @@ TEST(VisibleBoundary, RegionsStayInSeenFreeSpace)
         }
     }
     EXPECT_GT(samples, 100000);
+}
+
+TEST(VisibleBoundary, RegionsAvoidTheWorldSeenByItsLidar)
+{
+    // The same guarantee with the world layer's lidar, boxes as well as circles, and 1 cm range noise.
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> ux(-5.0, 5.0), size(0.2, 0.8), yaw(-M_PI, M_PI), radius(0.1, 0.3);
+    const RegionSequenceBuilder builder;
+    for (int trial = 0; trial < 100; ++trial)
+    {
+        World world(Box2(Vector2d(-5.0, -5.0), Vector2d(5.0, 5.0)));
+        while (world.obstacles().size() < 30)
+        {
+            const Vector2d c(ux(rng), ux(rng));
+            if (c.norm() < 1.0)
+                continue;
+            if (world.obstacles().size() % 2 == 0)
+                world.addObstacle(CircleObstacle{c, radius(rng)});
+            else
+                world.addObstacle(BoxObstacle{c, {size(rng), size(rng)}, yaw(rng)});
+        }
+        LidarParams lp;
+        lp.noiseStddev = 0.01;
+        const Lidar lidar(world, lp);
+        const Scan scan = lidar.scan(Pose2(0.0, 0.0, 0.0), &rng);
+        const auto boundary = visibleBoundaryPoints(scan, 0.05);
+        std::vector<CircleObstacle> circles;
+        std::vector<ConvexPolygon> boxes;
+        for (const auto &o : world.obstacles())
+        {
+            if (const auto *c = std::get_if<CircleObstacle>(&o))
+                circles.push_back(*c);
+            else
+                boxes.push_back(obstaclePolygon(o));
+        }
+        auto occupied = [&](const Vector2d &p)
+        {
+            return !world.bounds().contains(p) ||
+                   std::any_of(circles.begin(), circles.end(),
+                               [&](const CircleObstacle &c) { return (p - c.center).norm() <= c.radius; }) ||
+                   std::any_of(boxes.begin(), boxes.end(), [&](const ConvexPolygon &b) { return b.contains(p, 0.0); });
+        };
+        for (int k = 0; k < 24; ++k)
+        {
+            const double a = k * 15.0 * kDeg;
+            const RegionSequence seq = builder.build({0.0, 0.0}, a, freeRange(scan, a, 0.05), boundary);
+            for (const auto &r : seq.regions)
+                for (const auto &p : samplesOf(r))
+                    ASSERT_FALSE(occupied(p)) << "trial " << trial << " direction " << k;
+        }
+    }
 }
