@@ -80,7 +80,14 @@ namespace ompl_frtree
                 parent_.assign(state_.size(), kNone);
             }
 
-            std::uint32_t startNode() const { return index(ix0_, iy0_, 0); }
+            /** \brief The lattice node at the start position with the heading nearest the start's. */
+            std::uint32_t startNode() const
+            {
+                const double turn = 2.0 * M_PI / p_.headings;
+                const long h = static_cast<long>(p_.headings);
+                const long k = static_cast<long>(std::lround(wrapAngle(start_.yaw) / turn));
+                return index(ix0_, iy0_, (k % h + h) % h);
+            }
 
             std::uint32_t index(long ix, long iy, long k) const
             {
@@ -105,7 +112,7 @@ namespace ompl_frtree
                 const long k = node % p_.headings;
                 const long cell = node / p_.headings;
                 return {start_.x + (cell % nx_ - ix0_) * p_.resolution, start_.y + (cell / nx_ - iy0_) * p_.resolution,
-                        wrapAngle(start_.yaw + 2.0 * M_PI * k / p_.headings)};
+                        wrapAngle(2.0 * M_PI * k / p_.headings)};
             }
 
             /** \brief True iff the pose of \e node is collision free (cached). */
@@ -136,8 +143,8 @@ namespace ompl_frtree
                 std::vector<Pose2> poses;
                 for (std::uint32_t n = node; n != kNone; n = parent_[n])
                     poses.push_back(pose(n));
+                poses.push_back(start_);  // then a turn in place onto the lattice heading, if they differ
                 std::reverse(poses.begin(), poses.end());
-                poses.front() = start_;
                 return poses;
             }
 
@@ -180,6 +187,8 @@ namespace ompl_frtree
         std::vector<float> &g = lattice.g();
 
         const std::uint32_t s = lattice.startNode();
+        if (!checker_.motionValid(start, lattice.pose(s), params_.motionResolution))
+            return result;  // cannot turn onto the lattice heading
         g[s] = 0.0f;
         open.push({h(s), 0.0f, s, kNone});
         while (!open.empty())

@@ -36,11 +36,21 @@ TEST(LatticeSearch, StraightLineInFreeSpace)
 
 TEST(LatticeSearch, FindsTheOpeningTheRobotFitsAndProvesTheNarrowerOneClosed)
 {
-    // 0.5 m: the 0.4 m wide robot passes straight through.
-    const World open = wallWithGap(0.5);
+    // 0.46 m through a 0.2 m thick wall: the 0.4 m wide robot passes only within about 5 degrees of heading 0, which
+    // the lattice has (headings are world-aligned) although the start faces 0.2 rad off.
+    const World open = wallWithGap(0.46);
     const CollisionChecker openChecker(open, kBox);
-    const LatticePath through = LatticeSearch(openChecker).search({1.0, 2.0, 0.0}, {5.0, 2.0}, 0.3);
+    const LatticePath through = LatticeSearch(openChecker).search({1.0, 2.0, 0.2}, {5.0, 2.0}, 0.3);
     ASSERT_TRUE(through.found);
+    EXPECT_DOUBLE_EQ(through.poses[0].yaw, 0.2);              // the exact start, then the turn onto the
+    EXPECT_DOUBLE_EQ(through.poses[1].yaw, 2.0 * M_PI / 32);  // nearest lattice heading
+    for (const Pose2 &p : through.poses)
+    {
+        if (std::abs(p.x - 3.0) < 0.05)
+        {
+            EXPECT_NEAR(p.yaw, 0.0, 1e-12) << "in the opening at x = " << p.x;
+        }
+    }
     const PathCheck check = checkPath(openChecker, through.poses);
     EXPECT_TRUE(check.collisionFree) << "first collision at " << check.firstCollision;
     EXPECT_LT(through.length, 4.0);

@@ -30,14 +30,15 @@ namespace ompl_frtree
     };
 
     /** \brief Shortest known-map paths for the exact footprint on an SE(2) lattice: positions on a grid anchored at
-        the start, headings start.yaw + k 2 pi / headings, moves to the 16 grid neighbours within a knight's move
-        (optionally turning one heading step) and turns in place. A* with the planar distance to the goal disc as
-        heuristic; every pose is checked with the CollisionChecker, and every edge densely when the search closes
-        its end node (lazy evaluation: only edges on the search frontier are ever checked), so the path returned is
-        collision free for the exact footprint. Holonomic (the robot may translate in any direction), like the
-        geometric baselines. Used for the benchmark's reference lengths and feasibility detection; a lattice path
-        is at most a few percent longer than the continuous optimum in its homotopy class, and shortcutting it
-        closes most of that gap. */
+        the start, headings k 2 pi / headings (aligned with the world axes, so axis-aligned narrow openings are
+        representable), moves to the 16 grid neighbours within a knight's move (optionally turning one heading step)
+        and turns in place; the path begins with the exact start pose turning onto the nearest lattice heading. A* with
+       the planar distance to the goal disc as heuristic; every pose is checked with the CollisionChecker, and every
+       edge densely when the search closes its end node (lazy evaluation: only edges on the search frontier are ever
+       checked), so the path returned is collision free for the exact footprint. Holonomic (the robot may translate in
+       any direction), like the geometric baselines. Used for the benchmark's reference lengths and feasibility
+       detection; a lattice path is at most a few percent longer than the continuous optimum in its homotopy class, and
+       shortcutting it closes most of that gap. */
     class LatticeSearch
     {
     public:
@@ -46,8 +47,8 @@ namespace ompl_frtree
         LatticeSearch(const CollisionChecker &checker, const LatticeParams &params = {});
 
         /** \brief The shortest lattice path from \e start to any pose within \e tolerance of \e goal (empty, not
-            found, if the start is in collision or no path exists). Throws std::invalid_argument if the lattice would
-            exceed maxNodes or the start is outside the bounds. */
+            found, if the start is in collision, cannot turn onto the lattice heading, or no path exists). Throws
+           std::invalid_argument if the lattice would exceed maxNodes or the start is outside the bounds. */
         LatticePath search(const Pose2 &start, const Eigen::Vector2d &goal, double tolerance) const;
 
     private:
