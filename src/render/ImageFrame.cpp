@@ -37,7 +37,8 @@ namespace ompl_frtree
         }
     }  // namespace
 
-    ImageFrame::ImageFrame(const Box2 &world, const RenderOptions &options, double panelHeight) : world_(world)
+    ImageFrame::ImageFrame(const Box2 &world, const RenderOptions &options, const Eigen::Vector2d &panelSize)
+        : world_(world)
     {
         validate(world, options);
         const Eigen::Vector2d extent = world.sizes();
@@ -53,8 +54,9 @@ namespace ompl_frtree
         scaleBarOrigin_ = {margin, map_.max().y()};
         legendOrigin_ = {map_.max().x() + margin, mapMin.y()};
 
-        const double panelWidth = options.legendWidth > 0 ? margin + options.legendWidth : 0.0;
-        const double bodyHeight = std::max(mapSize.y() + scaleHeight, std::max(panelHeight, 0.0));
+        const bool panel = options.legendWidth > 0;
+        const double panelWidth = panel ? margin + std::max<double>(options.legendWidth, panelSize.x()) : 0.0;
+        const double bodyHeight = std::max(mapSize.y() + scaleHeight, panel ? std::max(panelSize.y(), 0.0) : 0.0);
         width_ = static_cast<int>(std::ceil(map_.max().x() + panelWidth + margin));
         height_ = static_cast<int>(std::ceil(mapMin.y() + bodyHeight + margin));
     }

@@ -20,6 +20,13 @@ namespace ompl_frtree
     {
         using Point = Eigen::Vector2d;
 
+        /** \brief Font family of every text (fontconfig picks the installed sans-serif font). */
+        constexpr const char *fontFamily = "sans-serif";
+        /** \brief Half a legend swatch, a label's gap after it, and a label's baseline below the row's middle,
+            in font sizes. */
+        constexpr double swatchFontSizes = 0.9;
+        constexpr double labelGapFontSizes = 0.6;
+        constexpr double baselineFontSizes = 0.35;
         /** \brief Title font size relative to RenderOptions::fontSize. */
         constexpr double titleScale = 1.3;
         /** \brief Fraction of the map width the scale bar aims for (at most). */
@@ -191,19 +198,19 @@ namespace ompl_frtree
 
         void showText(const Painter &p, const Point &baseline, const std::string &text, double size)
         {
-            cairo_select_font_face(p.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+            cairo_select_font_face(p.cr, fontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
             cairo_set_font_size(p.cr, size);
             setColour(p.cr, p.options.palette.text);
             cairo_move_to(p.cr, baseline.x(), baseline.y());
             cairo_show_text(p.cr, text.c_str());
         }
 
-        double textWidth(const Painter &p, const std::string &text, double size)
+        double textWidth(cairo_t *cr, const std::string &text, double size)
         {
-            cairo_select_font_face(p.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-            cairo_set_font_size(p.cr, size);
+            cairo_select_font_face(cr, fontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+            cairo_set_font_size(cr, size);
             cairo_text_extents_t extents;
-            cairo_text_extents(p.cr, text.c_str(), &extents);
+            cairo_text_extents(cr, text.c_str(), &extents);
             return extents.x_advance;
         }
 
@@ -547,7 +554,12 @@ namespace ompl_frtree
             cairo_line_to(p.cr, left.x() + length, left.y() - tick);
             stroke(p, p.options.palette.text, 2.0 * p.options.outlineWidth, false);
             const std::string label = formatMetres(metres);
-            showText(p, left + Point(0.5 * (length - textWidth(p, label, size)), 1.2 * size), label, size);
+            showText(p, left + Point(0.5 * (length - textWidth(p.cr, label, size)), 1.2 * size), label, size);
+        }
+
+        std::string titleOf(const RenderScene &scene)
+        {
+            return scene.title.empty() ? scene.scenario->name : scene.title;
         }
 
         void drawTitle(const Painter &p, const std::string &title)
@@ -664,12 +676,34 @@ namespace ompl_frtree
             return rows;
         }
 
-        double legendHeight(const RenderScene &scene, const RenderOptions &o)
+        /** \brief Half the side of a legend swatch. */
+        double swatchHalf(const RenderOptions &o)
+        {
+            return swatchFontSizes * o.fontSize;
+        }
+
+        /** \brief Where a legend row's label starts, right of its swatch. */
+        double labelOffset(const RenderOptions &o)
+        {
+            return 2.0 * swatchHalf(o) + labelGapFontSizes * o.fontSize;
+        }
+
+        /** \brief Width and height of the legend: its rows, a gap, the notes; measured with a scratch surface,
+            since the image's size depends on it. */
+        Point legendSize(const RenderScene &scene, const RenderOptions &o)
         {
             if (o.legendWidth <= 0)
-                return 0.0;
-            const double rows = legendRows(scene, o).size() + scene.notes.size() + 1.0;  // + a gap before notes
-            return rows * o.legendRowHeight * o.fontSize;
+                return Point::Zero();
+            const std::vector<LegendRow> rows = legendRows(scene, o);
+            SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
+            ContextPtr cr(cairo_create(scratch.get()));
+            double width = 0.0;
+            for (const LegendRow &r : rows)
+                width = std::max(width, labelOffset(o) + textWidth(cr.get(), r.label, o.fontSize));
+            for (const std::string &note : scene.notes)
+                width = std::max(width, textWidth(cr.get(), note, o.fontSize));
+            const double count = rows.size() + (scene.notes.empty() ? 0.0 : scene.notes.size() + 1.0);
+            return {std::ceil(width), count * o.legendRowHeight * o.fontSize};
         }
 
         void drawLegend(const Painter &p, const RenderScene &scene)
@@ -678,19 +712,19 @@ namespace ompl_frtree
             if (o.legendWidth <= 0)
                 return;
             const double row = o.legendRowHeight * o.fontSize;
-            const double half = 0.9 * o.fontSize;
+            const double half = swatchHalf(o);
+            const double baseline = 0.5 * row + baselineFontSizes * o.fontSize;  // text centred on the row
             Point top = p.frame.legendOrigin();
             for (const LegendRow &r : legendRows(scene, o))
             {
                 r.swatch(p, top + Point(half, 0.5 * row), half);
-                showText(p, top + Point(2.0 * half + 0.6 * o.fontSize, 0.5 * row + 0.35 * o.fontSize), r.label,
-                         o.fontSize);
+                showText(p, top + Point(labelOffset(o), baseline), r.label, o.fontSize);
                 top.y() += row;
             }
             top.y() += row;
             for (const std::string &note : scene.notes)
             {
-                showText(p, top + Point(0.0, 0.5 * row + 0.35 * o.fontSize), note, o.fontSize);
+                showText(p, top + Point(0.0, baseline), note, o.fontSize);
                 top.y() += row;
             }
         }
@@ -757,7 +791,7 @@ namespace ompl_frtree
             drawStartGoal(p, s);
             if (scene.robot)
                 drawRobot(p, s, *scene.robot);
-            drawTitle(p, scene.title.empty() ? s.name : scene.title);
+            drawTitle(p, titleOf(scene));
             drawScaleBar(p);
             drawLegend(p, scene);
         }
@@ -810,7 +844,18 @@ namespace ompl_frtree
     ImageFrame imageFrame(const RenderScene &scene, const RenderOptions &options)
     {
         validate(scene);
-        return ImageFrame(scene.scenario->world.bounds(), options, legendHeight(scene, options));
+        const Box2 &bounds = scene.scenario->world.bounds();
+        Point panel = legendSize(scene, options);
+        const ImageFrame frame(bounds, options, panel);
+        // A title wider than map and legend widens the legend panel.
+        SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
+        ContextPtr cr(cairo_create(scratch.get()));
+        const double title = textWidth(cr.get(), titleOf(scene), titleScale * options.fontSize);
+        const double spare = frame.width() - 2.0 * options.margin - title;
+        if (spare >= 0.0 || options.legendWidth <= 0)
+            return frame;
+        panel.x() = std::max<double>(panel.x(), options.legendWidth) - spare;
+        return ImageFrame(bounds, options, panel);
     }
 
     void renderPng(const RenderScene &scene, const std::string &file, const RenderOptions &options)

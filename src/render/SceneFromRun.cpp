@@ -87,8 +87,9 @@ namespace ompl_frtree
             std::ostringstream length;
             length << std::fixed << std::setprecision(1) << pathLength(scene.path) << " m";
             return {"replannings: " + std::to_string(replans),
-                    "tree: " + std::to_string(open + visited + dead) + " nodes (" + std::to_string(open) + " open, " +
-                        std::to_string(visited) + " visited, " + std::to_string(dead) + " dead)",
+                    "tree: " + std::to_string(open + visited + dead) + " nodes",
+                    "  " + std::to_string(open) + " open, " + std::to_string(visited) + " visited, " +
+                        std::to_string(dead) + " dead",
                     "path length: " + length.str()};
         }
     }  // namespace

@@ -235,7 +235,7 @@ TEST(Render, FrameMapsWorldToImageWithYUp)
 {
     RenderOptions options;
     options.pixelsPerMetre = 50.0;
-    const ImageFrame frame(Box2(Point(-2.0, 1.0), Point(8.0, 5.0)), options, 0.0);
+    const ImageFrame frame(Box2(Point(-2.0, 1.0), Point(8.0, 5.0)), options);
     EXPECT_DOUBLE_EQ(frame.pixelsPerMetre(), 50.0);
     const Point topLeft = frame.toImage({-2.0, 5.0});
     const Point bottomRight = frame.toImage({8.0, 1.0});
@@ -254,9 +254,24 @@ TEST(Render, FrameReducesScaleToMaxImageSide)
     RenderOptions options;
     options.pixelsPerMetre = 100.0;
     options.maxImageSide = 1000;
-    const ImageFrame frame(Box2(Point(0.0, 0.0), Point(50.0, 20.0)), options, 0.0);
+    const ImageFrame frame(Box2(Point(0.0, 0.0), Point(50.0, 20.0)), options);
     EXPECT_DOUBLE_EQ(frame.pixelsPerMetre(), 20.0);
     EXPECT_NEAR(frame.map().sizes().x(), 1000.0, 1e-9);
+}
+
+TEST(Render, LegendAndImageGrowToFitTheirText)
+{
+    const TestScene t;
+    const ImageFrame plain = imageFrame(t.scene);
+    RenderScene longNote = t.scene;
+    longNote.notes.push_back(std::string(120, 'm'));
+    EXPECT_GT(imageFrame(longNote).width(), plain.width() + 300);
+    RenderScene longTitle = t.scene;
+    longTitle.title = std::string(150, 'm');
+    EXPECT_GT(imageFrame(longTitle).width(), plain.width() + 300);
+    RenderScene manyNotes = t.scene;
+    manyNotes.notes.assign(60, "note");
+    EXPECT_GT(imageFrame(manyNotes).height(), plain.height() + 500);
 }
 
 TEST(Render, PngDecodesAndShowsEveryElement)

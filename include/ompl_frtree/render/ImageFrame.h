@@ -13,10 +13,12 @@ namespace ompl_frtree
     class ImageFrame
     {
     public:
-        /** \brief The layout for a world with bounds \e world, a legend panel at least \e panelHeight pixels
-            tall, and \e options (scale, margins, font size). Throws std::invalid_argument naming the field if
-            the bounds are empty or not finite or an option is out of range. */
-        ImageFrame(const Box2 &world, const RenderOptions &options, double panelHeight);
+        /** \brief The layout for a world with bounds \e world, a legend panel of (at least) \e panelSize pixels
+            (width, height; the width is at least options.legendWidth, and there is no panel when that is 0),
+            and \e options (scale, margins, font size). Throws std::invalid_argument naming the field if the
+            bounds are empty or not finite or an option is out of range. */
+        ImageFrame(const Box2 &world, const RenderOptions &options,
+                   const Eigen::Vector2d &panelSize = Eigen::Vector2d::Zero());
 
         /** \brief Image position of the world point \e p. */
         Eigen::Vector2d toImage(const Eigen::Vector2d &p) const;
