@@ -256,12 +256,18 @@ namespace ompl_frtree
         options->SetStringValue("sb", "yes");
         options->SetIntegerValue("max_iter", params.maxIterations);
         options->SetNumericValue("tol", params.tolerance);
-        options->SetNumericValue("acceptable_tol", params.acceptableTolerance);
+        options->SetNumericValue("dual_inf_tol", params.dualInfeasibilityTolerance);
+        options->SetNumericValue("compl_inf_tol", params.complementarityTolerance);
         options->SetNumericValue("constr_viol_tol", params.constraintTolerance);
+        options->SetNumericValue("acceptable_tol", params.acceptableTolerance);
+        options->SetNumericValue("acceptable_constr_viol_tol", params.constraintTolerance);
+        options->SetStringValue("fast_step_computation", "yes");
+        options->SetNumericValue("constr_mult_init_max", 0.0);
         options->SetNumericValue("max_cpu_time", params.maxCpuTime);
         options->SetStringValue("hessian_approximation", "exact");
         options->SetStringValue("linear_solver", "mumps");
         options->SetIntegerValue("mumps_pivot_order", params.mumpsPivotOrder);
+        options->SetIntegerValue("mumps_mem_percent", params.mumpsMemPercent);
         if (app->Initialize() != Ipopt::Solve_Succeeded)
             throw std::runtime_error("CorridorOptimizer: Ipopt failed to initialize");
     }
@@ -398,7 +404,7 @@ namespace ompl_frtree
     {
         // A small initial barrier parameter keeps Ipopt near a good starting point instead of pushing it to the
         // analytic centre first.
-        app->Options()->SetNumericValue("mu_init", warm ? params.warmStartMu : 0.1);
+        app->Options()->SetNumericValue("mu_init", warm ? params.warmStartMu : params.coldStartMu);
         Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
         ++result.solves;
@@ -535,8 +541,13 @@ namespace ompl_frtree
         require(params.maxIterations >= 1, "OptimizerParams::maxIterations must be at least 1");
         require(params.tolerance > 0.0, "OptimizerParams::tolerance must be positive");
         require(params.acceptableTolerance > 0.0, "OptimizerParams::acceptableTolerance must be positive");
+        require(params.dualInfeasibilityTolerance > 0.0,
+                "OptimizerParams::dualInfeasibilityTolerance must be positive");
+        require(params.complementarityTolerance > 0.0, "OptimizerParams::complementarityTolerance must be positive");
         require(params.constraintTolerance > 0.0, "OptimizerParams::constraintTolerance must be positive");
         require(params.maxCpuTime > 0.0, "OptimizerParams::maxCpuTime must be positive");
+        require(params.mumpsMemPercent >= 0, "OptimizerParams::mumpsMemPercent must be non-negative");
+        require(params.coldStartMu > 0.0, "OptimizerParams::coldStartMu must be positive");
         require(params.warmStartMu > 0.0, "OptimizerParams::warmStartMu must be positive");
         impl_->initializeIpopt();
     }

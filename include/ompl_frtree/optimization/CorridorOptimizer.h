@@ -49,8 +49,8 @@ namespace ompl_frtree
             slack, estimated at the knot's initial position with the heading free within +-filterYawWindow of the
             initial heading, is at most rowFilterDistance: constraints farther away cannot bind. After each solve
             every row of every assigned region is checked at every knot, and violated ones are added (re-solve). */
-        double rowFilterDistance{0.3};  ///< m
-        double filterYawWindow{0.6};    ///< rad
+        double rowFilterDistance{0.2};  ///< m
+        double filterYawWindow{0.4};    ///< rad
 
         /** \brief Dense check resolution: position (m) and yaw (rad) steps between checked poses. */
         double denseStep{0.01};
@@ -59,15 +59,31 @@ namespace ompl_frtree
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
 
-        /** \brief Ipopt: iteration limit, tolerances, CPU-time limit (s), print level, MUMPS pivot order (0 = AMD,
-            cheapest here), and the initial barrier parameter when starting from a previous solution. */
+        /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. */
         int maxIterations{100};
-        double tolerance{1e-4};
-        double acceptableTolerance{1e-2};
-        double constraintTolerance{1e-6};
         double maxCpuTime{0.5};
         int printLevel{0};
+
+        /** \brief Ipopt termination: overall (scaled) tolerance, and the unscaled dual infeasibility,
+            complementarity and constraint violation bounds. Only feasibility must be tight (the dense check
+            verifies the result); loose optimality saves a third of the iterations, and an unconverged barrier
+            leaves slightly more clearance rather than less. */
+        double tolerance{1e-2};
+        double dualInfeasibilityTolerance{0.1};
+        double complementarityTolerance{1e-2};
+        double constraintTolerance{1e-6};
+        double acceptableTolerance{1e-1};
+
+        /** \brief Linear algebra: MUMPS pivot order (0 = AMD, cheapest here) and workspace over its estimate (%;
+            Ipopt's default 1000 makes every factorization allocate and fault in ten times the memory it needs,
+            which cost a third of the time here; Ipopt raises it by itself if MUMPS runs short). Ipopt's
+            fast_step_computation (no residual check, no iterative refinement) is always on, and the least-squares
+            estimate of the initial multipliers off: each saved a factorization per solve or per iteration. */
         int mumpsPivotOrder{0};
+        int mumpsMemPercent{10};
+
+        /** \brief Initial barrier parameter from the corridor reference, and from a previous solution. */
+        double coldStartMu{1e-2};
         double warmStartMu{1e-3};
     };
 
