@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/render/NavigationPictures.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
@@ -123,7 +124,7 @@ int main(int argc, char **argv)
         std::cerr << "frtree_navigate: " << e.what() << "\n";
         return 2;
     }
-    ompl::msg::setLogLevel(options.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(options.verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
 
     auto world = std::make_shared<const World>(scenario.world);
     const CollisionChecker truth(*world, scenario.robot.footprint);
@@ -187,6 +188,7 @@ int main(int argc, char **argv)
                 throw std::runtime_error("cannot write " + options.json);
             out << j.dump(1) << "\n";
         }
+        writeNavigationPictures(scenario, *planner, options.png, options.svg, options.frames);
     }
     catch (const std::exception &e)
     {

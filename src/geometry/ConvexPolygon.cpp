@@ -294,6 +294,36 @@ namespace ompl_frtree
         return footprintSlack(footprint, pose) >= -tolerance;
     }
 
+    FootprintPlacement ConvexPolygon::bestFootprintPlacement(const Footprint &footprint, int yawSamples) const
+    {
+        // At a fixed heading the footprint fits at p iff a_j . p <= b_j - max_i a_j . R v_i for every row: the
+        // polygon shrunk by the rotated footprint's support. Its Chebyshev centre is the best position.
+        FootprintPlacement best;
+        if (isEmpty() || yawSamples < 1)
+            return best;
+        const Box2 box = boundingBox();
+        std::vector<HalfPlane> shrunk(halfPlanes_.size());
+        for (int k = 0; k < yawSamples; ++k)
+        {
+            const double yaw = -M_PI + 2.0 * M_PI * k / yawSamples;
+            const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
+            for (std::size_t j = 0; j < halfPlanes_.size(); ++j)
+            {
+                double support = -std::numeric_limits<double>::infinity();
+                for (const auto &v : footprint.vertices())
+                    support = std::max(support, halfPlanes_[j].normal.dot(r * v));
+                shrunk[j] = {halfPlanes_[j].normal, halfPlanes_[j].offset - support};
+            }
+            const ConvexPolygon feasible = fromHalfPlanes(shrunk, box);
+            if (feasible.isEmpty())
+                continue;
+            const ChebyshevBall ball = feasible.chebyshevBall();
+            if (ball.radius > best.slack)
+                best = {Pose2(ball.center, yaw), ball.radius};
+        }
+        return best;
+    }
+
     ConvexPolygon ConvexPolygon::transformed(const Pose2 &pose) const
     {
         Points moved;

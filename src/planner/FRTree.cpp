@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
@@ -71,6 +72,18 @@ namespace ompl_frtree
         std::size_t maxWindowRegions{5};
         /** \brief While driving, rescan every this many metres and stop if the rest of the motion meets a point. */
         double recheckDistance{0.5};
+        /** \brief Orientations tried for a region bridging two regions whose overlap cannot hold the footprint. */
+        int bridgeOrientations{12};
+
+        Impl()
+        {
+            // Boundary points 3 cm apart and regions 2 cm from every point (more than half the spacing, so no
+            // region crosses the seen boundary), and 5 mm more for the footprint: 2.5 cm in all from what was
+            // seen, which leaves a 0.4 m wide robot through a 0.45 m gap.
+            treeParams.boundarySpacing = 0.03;
+            sequenceParams.decomposition.margin = 0.02;
+            optimizerParams.margin = 0.005;
+        }
 
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
@@ -105,10 +118,16 @@ namespace ompl_frtree
         };
 
         Scan limitRange(Scan scan) const;
-        ConvexPolygon robotRegion(const Scan &scan, const ConvexPolygon &fallback) const;
+        ConvexPolygon robotRegion(const std::vector<Eigen::Vector2d> &points, const ConvexPolygon &fallback) const;
+        double handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const;
+        std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
+        bool bridgeHandOvers(std::vector<CorridorRegion> &corridor) const;
         std::vector<CorridorRegion> buildCorridor(const TreePath &path, const ConvexPolygon &start) const;
         bool drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor, const Eigen::Vector2d &target,
                    ReplanRecord &record, ConvexPolygon &robotRegionOut, NodeId &lastNode);
+        std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
+        Scan scan;                              // this cycle's scan
+        bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
         void record(ReplanRecord &r) const;
     };
@@ -128,13 +147,13 @@ namespace ompl_frtree
         return scan;
     }
 
-    ConvexPolygon FRTree::Impl::robotRegion(const Scan &scan, const ConvexPolygon &fallback) const
+    ConvexPolygon FRTree::Impl::robotRegion(const std::vector<Eigen::Vector2d> &points,
+                                            const ConvexPolygon &fallback) const
     {
         // A free region around the robot from this scan, grown along its long axis; if the footprint does not fit
         // in it (tight spot), the region the last trajectory ended in, which held the footprint and stays free.
         const Footprint &fp = robot.footprint;
         const Eigen::Vector2d axis = 0.5 * fp.circumscribedRadius() * unitVector(pose.yaw);
-        const auto points = visibleBoundaryPoints(scan, treeParams.boundarySpacing);
         LineSegmentDecomposition decomposition(sequenceParams.decomposition);
         ConvexPolygon region = decomposition.decompose(pose.position() - axis, pose.position() + axis, points);
         if (region.containsFootprint(fp, pose, -optimizerParams.margin))
@@ -224,6 +243,11 @@ namespace ompl_frtree
     {
         // Long corridors (backtracking) are driven in windows of a few regions, each aiming at the hand-over to
         // the next window; the robot ends each window inside its last region, where the next window starts.
+        if (!bridgeHandOvers(corridor))
+        {
+            OMPL_DEBUG("FRTree: the footprint does not fit in a hand-over of the corridor");
+            return false;
+        }
         std::size_t first = 0;
         while (true)
         {
@@ -240,7 +264,17 @@ namespace ompl_frtree
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             if (!result.success)
             {
-                OMPL_DEBUG("FRTree: trajectory optimization failed: %s", result.message.c_str());
+                OMPL_DEBUG("FRTree: trajectory optimization failed (%zu regions): %s", problem.corridor.size(),
+                           result.message.c_str());
+                for (std::size_t j = 0; j < problem.corridor.size(); ++j)
+                {
+                    const auto &q = problem.corridor[j];
+                    const double inter = j + 1 < problem.corridor.size()
+                                             ? q.intersection(problem.corridor[j + 1]).chebyshevBall().radius
+                                             : -1;
+                    OMPL_DEBUG("   region %zu: area %.3f cheb %.3f, next-intersection cheb %.3f, start slack %.3f", j,
+                               q.area(), q.chebyshevBall().radius, inter, q.footprintSlack(robot.footprint, pose));
+                }
                 return false;
             }
             rec.corridor.insert(rec.corridor.end(), problem.corridor.begin(), problem.corridor.end());
@@ -257,6 +291,82 @@ namespace ompl_frtree
                 return true;
             first = last;
         }
+    }
+
+    bool FRTree::Impl::seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+    {
+        // Every point of the segment, every 5 cm, is nearer the sensor than the beams on either side of it.
+        const int samples = 1 + static_cast<int>(std::ceil((b - a).norm() / 0.05));
+        for (int k = 0; k <= samples; ++k)
+        {
+            const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / samples);
+            const Eigen::Vector2d d = p - scan.pose.position();
+            const double angle = wrapAngle(std::atan2(d.y(), d.x()) - scan.pose.yaw);
+            const auto it = std::lower_bound(scan.angles.begin(), scan.angles.end(), angle);
+            if (scan.size() == 0)
+                return false;
+            const std::size_t hi = it == scan.angles.end() ? 0 : static_cast<std::size_t>(it - scan.angles.begin());
+            const std::size_t lo = hi == 0 ? scan.size() - 1 : hi - 1;
+            const double reach = std::min(scan.hit(lo) ? scan.ranges[lo] : scan.maxRange,
+                                          scan.hit(hi) ? scan.ranges[hi] : scan.maxRange);
+            if (d.norm() >= reach - sequenceParams.decomposition.margin)
+                return false;
+        }
+        return true;
+    }
+
+    double FRTree::Impl::handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const
+    {
+        return a.intersection(b).bestFootprintPlacement(robot.footprint).slack;
+    }
+
+    std::optional<ConvexPolygon> FRTree::Impl::bridge(const ConvexPolygon &a, const ConvexPolygon &b) const
+    {
+        // Regions grown from this scan along segments through the meeting place of a and b, in several
+        // orientations (a narrow gap is only passable along its axis); the one whose hand-overs with both leave
+        // the footprint the most slack.
+        const ConvexPolygon meet = a.intersection(b);
+        const Eigen::Vector2d centre = meet.isEmpty() ? 0.5 * (a.centroid() + b.centroid()) : meet.centroid();
+        const double half = robot.footprint.circumscribedRadius() + 0.2;
+        LineSegmentDecomposition decomposition(sequenceParams.decomposition);
+        std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments{{a.centroid(), b.centroid()}};
+        for (int k = 0; k < bridgeOrientations; ++k)
+        {
+            const Eigen::Vector2d u = half * unitVector(M_PI * k / bridgeOrientations);
+            segments.emplace_back(centre - u, centre + u);
+        }
+        std::optional<ConvexPolygon> best;
+        double bestSlack = optimizerParams.margin;
+        for (const auto &[p, q] : segments)
+        {
+            if (!seenFree(p, q))
+                continue;  // a region is only grown where this scan saw free space
+            ConvexPolygon candidate = decomposition.decompose(p, q, boundary);
+            const double slack = std::min(handOverSlack(a, candidate), handOverSlack(candidate, b));
+            if (slack >= bestSlack)
+            {
+                bestSlack = slack;
+                best = std::move(candidate);
+            }
+        }
+        return best;
+    }
+
+    bool FRTree::Impl::bridgeHandOvers(std::vector<CorridorRegion> &corridor) const
+    {
+        // A hand-over knot holds the whole footprint in the intersection of two regions: where no heading fits,
+        // a bridging region is inserted, or the corridor is impassable (and Ipopt need not be asked).
+        for (std::size_t j = 0; j + 1 < corridor.size(); ++j)
+        {
+            if (handOverSlack(corridor[j].region, corridor[j + 1].region) >= optimizerParams.margin)
+                continue;
+            std::optional<ConvexPolygon> region = bridge(corridor[j].region, corridor[j + 1].region);
+            if (!region)
+                return false;
+            corridor.insert(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1), {*region, corridor[j].node});
+            ++j;
+        }
+        return true;
     }
 
     void FRTree::Impl::record(ReplanRecord &r) const
@@ -291,20 +401,27 @@ namespace ompl_frtree
             ReplanRecord rec;
             rec.pose = pose;
             auto t0 = Clock::now();
-            const Scan scan = limitRange(sensor.scan(pose));
+            scan = limitRange(sensor.scan(pose));
             stats.scanMs.push_back(msSince(t0));
             for (std::size_t i = 0; i < scan.size(); ++i)
                 rec.scanPoints.push_back(scan.endpoint(i));
 
             // Algorithm 1 at the node the robot reached (a node reached again by backtracking is expanded already).
             t0 = Clock::now();
-            robotArea = robotRegion(scan, robotArea);
+            boundary = visibleBoundaryPoints(scan, treeParams.boundarySpacing);
+            robotArea = robotRegion(boundary, robotArea);
             if (!tree->node(current).expanded)
             {
                 if (anchors.size() < tree->size())
                     anchors.resize(tree->size());
                 anchors[current] = robotArea;
-                m.update.expand(*tree, current, scan, goal);
+                const ExpansionReport report = m.update.expand(*tree, current, scan, goal);
+                std::string verdicts;
+                for (const auto &v : report.prune.verdicts)
+                    verdicts += std::string(" ") + toString(v.reason);
+                OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
+                           pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
+                           report.prune.kept().size(), verdicts.c_str());
             }
             anchors.resize(tree->size());
             stats.treeConstructionMs.push_back(msSince(t0));

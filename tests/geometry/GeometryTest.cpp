@@ -314,3 +314,18 @@ TEST(Geometry, ScanFromPointsSortsByAngleAndDropsFarPoints)
     EXPECT_NEAR((scan.endpoint(0) - Vector2d(3, 1)).norm(), 0.0, 1e-12);
     EXPECT_EQ(scan.hitPoints().size(), 3u);
 }
+
+TEST(Geometry, BestFootprintPlacementFindsTheFittingHeading)
+{
+    const Footprint fp = Footprint::box(0.6, 0.4);
+    // A 0.5 x 2 m slot: the box fits only lengthwise (heading along y), with 0.05 m to spare on each side.
+    const auto slot = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(0.5, 2.0)));
+    const auto placement = slot.bestFootprintPlacement(fp, 36);
+    EXPECT_NEAR(placement.slack, 0.05, 1e-9);
+    EXPECT_NEAR(std::abs(std::cos(placement.pose.yaw)), 0.0, 1e-9);
+    EXPECT_NEAR(slot.footprintSlack(fp, placement.pose), placement.slack, 1e-9);
+    // A 0.35 m slot is narrower than the minimum width: no heading fits.
+    const auto narrow = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(0.35, 2.0)));
+    EXPECT_LT(narrow.bestFootprintPlacement(fp, 72).slack, 0.0);
+    EXPECT_LT(ConvexPolygon().bestFootprintPlacement(fp).slack, 0.0);
+}

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "ompl_frtree/geometry/Pose2.h"
@@ -32,6 +33,13 @@ namespace ompl_frtree
     {
         Eigen::Vector2d center{0.0, 0.0};
         double radius{0.0};
+    };
+
+    /** \brief A pose of a footprint inside a polygon and its containment slack. */
+    struct FootprintPlacement
+    {
+        Pose2 pose;
+        double slack{-std::numeric_limits<double>::infinity()};
     };
 
     /** \brief A bounded convex polygon held both as an H-representation {x : A x <= b} (unit-length rows, no
@@ -108,6 +116,12 @@ namespace ompl_frtree
 
         /** \brief True iff the footprint at \e pose lies inside up to \e tolerance. */
         bool containsFootprint(const Footprint &footprint, const Pose2 &pose, double tolerance = 1e-9) const;
+
+        /** \brief The placement of \e footprint inside this polygon with the largest slack, searched over
+            \e yawSamples evenly spaced headings (and exactly at each heading, the best position: the Chebyshev
+            centre of the polygon shrunk by the rotated footprint's support). Returns slack -infinity when the
+            footprint fits at no sampled heading. */
+        FootprintPlacement bestFootprintPlacement(const Footprint &footprint, int yawSamples = 36) const;
 
         /** \brief This polygon mapped by the rigid motion \e pose (body frame to world frame). */
         ConvexPolygon transformed(const Pose2 &pose) const;

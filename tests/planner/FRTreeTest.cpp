@@ -1,0 +1,266 @@
+// FRTree: the OMPL planner, its errors, and navigation outcomes on seeded worlds checked against ground truth.
+#include <gtest/gtest.h>
+
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/tree/FreeRegionTree.h"
+#include "ompl_frtree/world/ForestGenerator.h"
+#include "ompl_frtree/world/GroundTruth.h"
+#include "ompl_frtree/world/Scenario.h"
+
+namespace ob = ompl::base;
+using namespace ompl_frtree;
+
+namespace
+{
+    // Collects OMPL's error messages so tests can assert their text.
+    class MessageCapture : public ompl::msg::OutputHandler
+    {
+    public:
+        MessageCapture() { ompl::msg::useOutputHandler(this); }
+        ~MessageCapture() override { ompl::msg::restorePreviousOutputHandler(); }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level == ompl::msg::LOG_ERROR)
+                errors.push_back(text);
+        }
+        std::vector<std::string> errors;
+    };
+
+    // One navigation problem built from a scenario, as frtree_navigate builds it.
+    struct Navigation
+    {
+        explicit Navigation(const Scenario &s) : scenario(s), world(std::make_shared<const World>(s.world))
+        {
+            checker = std::make_shared<CollisionChecker>(*world, scenario.robot.footprint);
+            auto space = std::make_shared<ob::SE2StateSpace>();
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(0, world->bounds().min().x());
+            bounds.setLow(1, world->bounds().min().y());
+            bounds.setHigh(0, world->bounds().max().x());
+            bounds.setHigh(1, world->bounds().max().y());
+            space->setBounds(bounds);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            auto c = checker;
+            si->setStateValidityChecker(
+                [c](const ob::State *st)
+                {
+                    const auto *se2 = st->as<ob::SE2StateSpace::StateType>();
+                    return !c->inCollision({se2->getX(), se2->getY(), se2->getYaw()});
+                });
+            si->setup();
+            pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+            start->setXY(scenario.start.x, scenario.start.y);
+            start->setYaw(scenario.start.yaw);
+            goal->setXY(scenario.goal.x(), scenario.goal.y());
+            goal->setYaw(0.0);
+            pdef->setStartAndGoalStates(start, goal, scenario.goalTolerance);
+            planner = std::make_shared<FRTree>(si);
+            planner->setRobot(scenario.robot);
+            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, 1));
+            planner->setSensorRange(scenario.sensor.range);
+            planner->setGoalTolerance(scenario.goalTolerance);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+
+        ob::PlannerStatus solve(double seconds) { return planner->ob::Planner::solve(seconds); }
+
+        PathCheck check() const { return checkPath(*checker, planner->getExecutedPath()); }
+
+        Scenario scenario;
+        std::shared_ptr<const World> world;
+        std::shared_ptr<CollisionChecker> checker;
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        std::shared_ptr<FRTree> planner;
+    };
+
+    Scenario openWorld()
+    {
+        Scenario s;
+        s.name = "open";
+        s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 5)));
+        s.start = Pose2(1.0, 2.5, 0.0);
+        s.goal = Eigen::Vector2d(9.0, 2.5);
+        return s;
+    }
+
+    // Reached, collision-free against the true world, dense enough to re-check, and a path that ends at the goal.
+    void expectReachedSafely(Navigation &nav, const ob::PlannerStatus &status, const std::string &what)
+    {
+        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << what;
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << what << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << what;
+        EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << what;
+        ASSERT_FALSE(nav.planner->getExecutedPath().empty());
+        EXPECT_LE((nav.planner->getExecutedPath().back().position() - nav.scenario.goal).norm(),
+                  nav.scenario.goalTolerance + 1e-9)
+            << what;
+    }
+}  // namespace
+
+TEST(FRTree, ReachesTheGoalInAnOpenWorld)
+{
+    Navigation nav(openWorld());
+    const auto status = nav.solve(60.0);
+    expectReachedSafely(nav, status, "open world");
+    const auto *path = nav.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    EXPECT_EQ(path->getStateCount(), nav.planner->getExecutedPath().size());
+    EXPECT_LT(path->length(), 1.3 * 8.0);
+}
+
+TEST(FRTree, ReachesTheShippedMazeCollisionFree)
+{
+    Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/maze.yaml"));
+    const auto status = nav.solve(240.0);
+    expectReachedSafely(nav, status, "maze");
+    EXPECT_GT(nav.planner->getStats().deadNodes, 0);  // its bug traps were found and left
+}
+
+class FRTreeForest : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(FRTreeForest, ReachesTenSeededForestsCollisionFree)
+{
+    for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    {
+        ForestParams params;
+        params.density = GetParam();
+        params.seed = seed;
+        Navigation nav(generateForest(params));
+        const auto status = nav.solve(120.0);
+        expectReachedSafely(nav, status,
+                            "forest density " + std::to_string(GetParam()) + " seed " + std::to_string(seed));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest, ::testing::Values(0.4, 0.7, 1.0),
+                         [](const ::testing::TestParamInfo<double> &info)
+                         { return "Density" + std::to_string(static_cast<int>(std::lround(info.param * 10))); });
+
+TEST(FRTree, EnclosedGoalEndsWithNoSolution)
+{
+    Scenario s = openWorld();
+    // A closed box of walls around the goal.
+    for (const auto &[c, size] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
+             {{8.0, 2.5}, {0.1, 2.2}}, {{10.0, 2.5}, {0.1, 2.2}}, {{9.0, 1.45}, {2.1, 0.1}}, {{9.0, 3.55}, {2.1, 0.1}}})
+        s.world.addObstacle(BoxObstacle{c, size, 0.0});
+    s.world.setBounds(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(11, 5)));
+    Navigation nav(s);
+    const auto status = nav.solve(300.0);
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);  // the tree ran out, long before the time limit
+    EXPECT_TRUE(nav.planner->getStats().exhausted);
+    EXPECT_FALSE(nav.pdef->hasSolution());
+    EXPECT_TRUE(nav.check().collisionFree);
+}
+
+TEST(FRTree, RejectsANonSE2Space)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> a(space), b(space);
+    a[0] = a[1] = 0.1;
+    b[0] = b[1] = 0.9;
+    pdef->setStartAndGoalStates(a, b);
+    MessageCapture capture;
+    FRTree planner(si);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    EXPECT_EQ(planner.ob::Planner::solve(1.0), ob::PlannerStatus::ABORT);
+    ASSERT_FALSE(capture.errors.empty());
+    EXPECT_EQ(capture.errors.back(), "FRTree: the state space must be an ompl::base::SE2StateSpace");
+}
+
+TEST(FRTree, RejectsAMissingSensor)
+{
+    Navigation nav(openWorld());
+    nav.planner->setSensor(nullptr);
+    MessageCapture capture;
+    EXPECT_EQ(nav.solve(1.0), ob::PlannerStatus::ABORT);
+    ASSERT_FALSE(capture.errors.empty());
+    EXPECT_EQ(capture.errors.back(), "FRTree: no sensor: call setSensor() before solve()");
+}
+
+TEST(FRTree, RejectsAnInvalidStart)
+{
+    Scenario s = openWorld();
+    s.world.addObstacle(CircleObstacle{{1.0, 2.5}, 0.3});  // on the start
+    Navigation nav(s);
+    MessageCapture capture;
+    EXPECT_EQ(nav.solve(1.0), ob::PlannerStatus::INVALID_START);
+    ASSERT_FALSE(capture.errors.empty());
+    EXPECT_EQ(capture.errors.back(), "FRTree: no valid start state");
+}
+
+TEST(FRTree, RejectsAGoalWithoutAPosition)
+{
+    class NoPositionGoal : public ob::GoalRegion
+    {
+    public:
+        using GoalRegion::GoalRegion;
+        double distanceGoal(const ob::State *) const override { return 1.0; }
+    };
+    Navigation nav(openWorld());
+    nav.pdef->setGoal(std::make_shared<NoPositionGoal>(nav.si));
+    MessageCapture capture;
+    EXPECT_EQ(nav.solve(1.0), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    ASSERT_FALSE(capture.errors.empty());
+    EXPECT_EQ(capture.errors.back(),
+              "FRTree: the goal must have a position (a GoalSampleableRegion such as GoalState)");
+}
+
+TEST(FRTree, RejectsAGoalOutsideTheBounds)
+{
+    Navigation nav(openWorld());
+    ob::ScopedState<ob::SE2StateSpace> goal(nav.si->getStateSpace());
+    goal->setXY(12.0, 2.5);
+    goal->setYaw(0.0);
+    nav.pdef->setGoalState(goal, 0.3);
+    MessageCapture capture;
+    EXPECT_EQ(nav.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    ASSERT_FALSE(capture.errors.empty());
+    EXPECT_EQ(capture.errors.back(), "FRTree: the goal (12, 2.5) is outside the state space bounds");
+}
+
+TEST(FRTree, RejectsBadParameters)
+{
+    Navigation nav(openWorld());
+    EXPECT_THROW(nav.planner->setSensorRange(-1.0), ompl::Exception);
+    EXPECT_THROW(nav.planner->setKnots(2), ompl::Exception);
+    // Through the ParamSet, as benchmarks set them: an out-of-range string is refused.
+    EXPECT_FALSE(nav.planner->params().setParam("goal_tolerance", "-3"));
+    EXPECT_TRUE(nav.planner->params().setParam("goal_tolerance", "0.25"));
+    EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.25);
+    for (const char *name : {"sensor_range", "theta0", "direction_bias", "min_direction_angle", "backward_angle",
+                             "max_speed", "max_yaw_rate", "knots", "goal_tolerance", "safety_margin", "max_replans"})
+        EXPECT_TRUE(nav.planner->params().hasParam(name)) << name;
+}
+
+TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
+{
+    Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_dense.yaml"));
+    const auto status = nav.solve(0.05);
+    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(nav.check().collisionFree);
+    ob::PlannerData data(nav.si);
+    nav.planner->getPlannerData(data);
+    for (const char *p : {"replans INTEGER", "tree nodes INTEGER", "dead nodes INTEGER", "tree construction time REAL",
+                          "goal selection time REAL", "trajectory optimization time REAL"})
+        EXPECT_EQ(data.properties.count(p), 1u) << p;
+    EXPECT_EQ(std::stoi(data.properties["tree nodes INTEGER"]), static_cast<int>(nav.planner->getTree().size()));
+    EXPECT_GE(data.numVertices(), 1u);
+    EXPECT_EQ(data.numEdges() + 1, data.numVertices());  // a tree
+}
