@@ -28,8 +28,9 @@ namespace ompl_frtree
             if (world.isEmpty() || !world.min().allFinite() || !world.max().allFinite() ||
                 (world.sizes().array() <= 0.0).any())
                 throw std::invalid_argument("RenderScene: the world bounds are empty or not finite");
-            require(std::isfinite(o.pixelsPerMetre) && o.pixelsPerMetre > 0.0, "pixelsPerMetre", o.pixelsPerMetre,
-                    "positive");
+            require(std::isfinite(o.pixelsPerMetre) && o.pixelsPerMetre >= 0.0, "pixelsPerMetre", o.pixelsPerMetre,
+                    "non-negative (0: automatic)");
+            require(o.autoMapSide > 0, "autoMapSide", o.autoMapSide, "positive");
             require(o.maxImageSide > 0, "maxImageSide", o.maxImageSide, "positive");
             require(o.margin >= 0, "margin", o.margin, "non-negative");
             require(o.legendWidth >= 0, "legendWidth", o.legendWidth, "non-negative");
@@ -42,7 +43,9 @@ namespace ompl_frtree
     {
         validate(world, options);
         const Eigen::Vector2d extent = world.sizes();
-        pixelsPerMetre_ = std::min(options.pixelsPerMetre, options.maxImageSide / extent.maxCoeff());
+        const double chosen =
+            options.pixelsPerMetre > 0.0 ? options.pixelsPerMetre : options.autoMapSide / extent.maxCoeff();
+        pixelsPerMetre_ = std::min(chosen, options.maxImageSide / extent.maxCoeff());
         const Eigen::Vector2d mapSize = (extent * pixelsPerMetre_).array().ceil();
         const double margin = options.margin;
         const double titleHeight = std::ceil(titleRowFontSizes * options.fontSize);

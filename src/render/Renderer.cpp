@@ -333,12 +333,29 @@ namespace ompl_frtree
         void drawRegions(const Painter &p, const std::vector<ConvexPolygon> &regions, const RenderColour &fill,
                          const RenderColour &outline)
         {
-            for (const ConvexPolygon &region : regions)
+            // Overlapping regions would add up to an opaque blot: draw them opaque in a group and paint the group
+            // translucent, so the union has one tint and every outline shows once.
+            const auto layer = [&](const RenderColour &colour, bool outlines)
             {
-                cairo_new_path(p.cr);
-                tracePoints(p, region.vertices(), true);
-                fillStroke(p.cr, fill, outline, p.options.outlineWidth);
-            }
+                cairo_push_group(p.cr);
+                RenderColour opaque = colour;
+                opaque.a = 1.0;
+                for (const ConvexPolygon &region : regions)
+                {
+                    cairo_new_path(p.cr);
+                    tracePoints(p, region.vertices(), true);
+                    if (outlines)
+                        stroke(p, opaque, p.options.outlineWidth, false);
+                    else
+                        fillStroke(p.cr, opaque, opaque, 0.0);
+                }
+                cairo_pop_group_to_source(p.cr);
+                cairo_paint_with_alpha(p.cr, colour.a);
+            };
+            if (regions.empty())
+                return;
+            layer(fill, false);
+            layer(outline, true);
         }
 
         void drawRays(const Painter &p, const std::vector<RenderScan> &scans)
@@ -356,12 +373,17 @@ namespace ompl_frtree
 
         void drawScanPoints(const Painter &p, const std::vector<RenderScan> &scans)
         {
+            // Each dot is a zero-length segment with round caps: tens of thousands of points stay a small SVG.
             cairo_new_path(p.cr);
             for (const RenderScan &scan : scans)
                 for (const Point &q : scan.points)
-                    traceCircle(p, q, p.options.scanPointRadius);
-            setColour(p.cr, p.options.palette.scanPoint);
-            cairo_fill(p.cr);
+                {
+                    moveTo(p, q);
+                    lineTo(p, q);
+                }
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_ROUND);
+            stroke(p, p.options.palette.scanPoint, 2.0 * p.options.scanPointRadius, false);
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_BUTT);
         }
 
         // ---------------------------------------------------------------- the tree

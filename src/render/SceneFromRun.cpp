@@ -74,20 +74,22 @@ namespace ompl_frtree
             return length;
         }
 
-        /** \brief Text lines: replannings shown, node counts by status, path length. */
+        /** \brief Text lines: replannings shown, node counts by status (the tree's count leaves out pruned
+            children), path length. */
         std::vector<std::string> notes(const RenderScene &scene, std::size_t replans)
         {
-            std::size_t open = 0, visited = 0, dead = 0;
+            std::size_t open = 0, visited = 0, dead = 0, pruned = 0;
             for (const RenderNode &n : scene.nodes)
             {
                 open += n.status == RenderNodeStatus::Open;
                 visited += n.status == RenderNodeStatus::Visited;
                 dead += n.status == RenderNodeStatus::Dead;
+                pruned += n.status == RenderNodeStatus::Pruned;
             }
             std::ostringstream length;
             length << std::fixed << std::setprecision(1) << pathLength(scene.path) << " m";
             return {"replannings: " + std::to_string(replans),
-                    "tree: " + std::to_string(open + visited + dead) + " nodes",
+                    "tree: " + std::to_string(open + visited + dead) + " nodes (" + std::to_string(pruned) + " pruned)",
                     "  " + std::to_string(open) + " open, " + std::to_string(visited) + " visited, " +
                         std::to_string(dead) + " dead",
                     "path length: " + length.str()};

@@ -249,6 +249,15 @@ TEST(Render, FrameMapsWorldToImageWithYUp)
     EXPECT_GE(frame.scaleBarOrigin().y(), frame.map().max().y());
 }
 
+TEST(Render, AutomaticScaleFitsTheLongerSide)
+{
+    RenderOptions options;
+    options.autoMapSide = 800;
+    const ImageFrame frame(Box2(Point(0.0, 0.0), Point(20.0, 50.0)), options);
+    EXPECT_DOUBLE_EQ(frame.pixelsPerMetre(), 16.0);
+    EXPECT_NEAR(frame.map().sizes().y(), 800.0, 1e-9);
+}
+
 TEST(Render, FrameReducesScaleToMaxImageSide)
 {
     RenderOptions options;
@@ -424,9 +433,9 @@ TEST(Render, ErrorsNameTheFileOrField)
     nanPath.path[4].x = std::nan("");
     EXPECT_EQ(messageOf([&] { imageFrame(nanPath); }), "RenderScene::path[4] is not finite");
     RenderOptions badScale;
-    badScale.pixelsPerMetre = 0.0;
+    badScale.pixelsPerMetre = -1.0;
     EXPECT_EQ(messageOf([&] { imageFrame(t.scene, badScale); }),
-              "RenderOptions::pixelsPerMetre must be positive (got 0)");
+              "RenderOptions::pixelsPerMetre must be non-negative (0: automatic) (got -1)");
     t.scenario.world.setBounds(Box2());
     EXPECT_EQ(messageOf([&] { imageFrame(t.scene); }), "RenderScene: the world bounds are empty or not finite");
 }

@@ -29,7 +29,8 @@ namespace ompl_frtree
         /** \brief A world length in pixels. */
         double toPixels(double metres) const { return metres * pixelsPerMetre_; }
 
-        /** \brief The scale actually used: options.pixelsPerMetre, reduced if the map would exceed maxImageSide. */
+        /** \brief The scale actually used: options.pixelsPerMetre (or the automatic scale), reduced if the map
+            would exceed maxImageSide. */
         double pixelsPerMetre() const { return pixelsPerMetre_; }
 
         /** \brief Image width in pixels. */

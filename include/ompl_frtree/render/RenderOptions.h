@@ -44,7 +44,10 @@ namespace ompl_frtree
         otherwise. */
     struct RenderOptions
     {
-        double pixelsPerMetre{40.0};   ///< world-to-image scale (> 0); reduced if the image would exceed maxImageSide
+        /** \brief World-to-image scale (>= 0); 0: automatic, the map's longer side autoMapSide pixels. Reduced
+            if the map would exceed maxImageSide. */
+        double pixelsPerMetre{0.0};
+        int autoMapSide{1000};         ///< the map's longer side (pixels) with the automatic scale (> 0)
         int maxImageSide{6000};        ///< largest width or height of the map part of the image (> 0)
         int margin{24};                ///< blank border around the map (>= 0)
         int legendWidth{230};          ///< width of the legend panel right of the map (>= 0; 0: no legend)
