@@ -63,9 +63,9 @@ namespace ompl_frtree
         /** \brief Algorithm 1 at \e nodeId with the scan taken there: feature points, interesting directions
             (with \e goal when in line of sight), a region sequence per direction against the scan's visible
             boundary points, then prune() with the travel direction of travelDirection(). At the root, the seed
-            region of the start joins V first (once). Throws std::out_of_range for a bad id and
+            region of the start joins V first (once). Throws std::out_of_range for a bad id,
             std::logic_error when the node was already expanded or is not visited (an open or pruned node has
-            not been reached). */
+            not been reached), and std::invalid_argument for a malformed scan (from the perception layer). */
         ExpansionReport expand(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
                                const std::optional<Eigen::Vector2d> &goal = std::nullopt) const;
 

@@ -11,7 +11,7 @@ namespace ompl_frtree
     {
         /** \brief A child whose direction deviates from the robot's travel direction by more than this is
             pruned as backward exploration (rad). 3 pi / 4: the authors drop children within about 45 degrees of
-            reversing the travel direction. */
+            reversing the travel direction. pi disables the test. */
         double backwardAngle{3.0 * M_PI / 4.0};
 
         /** \brief Surviving siblings whose directions are closer than this are merged: only the preferred one
