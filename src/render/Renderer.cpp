@@ -763,6 +763,7 @@ namespace ompl_frtree
         {
             if (scene.scenario == nullptr)
                 throw std::invalid_argument("RenderScene::scenario is null");
+            scene.scenario->world.validate();  // e.g. a grid whose cells do not match its size
             const int n = static_cast<int>(scene.nodes.size());
             for (int i = 0; i < n; ++i)
             {

@@ -436,6 +436,10 @@ TEST(Render, ErrorsNameTheFileOrField)
     badScale.pixelsPerMetre = -1.0;
     EXPECT_EQ(messageOf([&] { imageFrame(t.scene, badScale); }),
               "RenderOptions::pixelsPerMetre must be non-negative (0: automatic) (got -1)");
-    t.scenario.world.setBounds(Box2());
-    EXPECT_EQ(messageOf([&] { imageFrame(t.scene); }), "RenderScene: the world bounds are empty or not finite");
+    EXPECT_EQ(messageOf([&] { ImageFrame(Box2(), RenderOptions()); }),
+              "RenderScene: the world bounds are empty or not finite");
+    OccupancyGrid grid = *t.scenario.world.grid();
+    grid.occupied.pop_back();
+    t.scenario.world.setGrid(grid);
+    EXPECT_EQ(messageOf([&] { imageFrame(t.scene); }), "world grid: occupied must hold width*height cells");
 }

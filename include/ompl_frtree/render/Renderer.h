@@ -15,8 +15,8 @@ namespace ompl_frtree
     ImageFrame imageFrame(const RenderScene &scene, const RenderOptions &options = RenderOptions());
 
     /** \brief Draw \e scene into the PNG file \e file. Throws std::invalid_argument naming the field for a bad
-        scene (no scenario, a node's parent out of range, empty or non-finite world bounds) or bad options, and
-        std::runtime_error naming \e file if it cannot be written. */
+        scene (no scenario, an invalid world as World::validate reports it, a node's parent out of range, a
+        non-finite point) or bad options, and std::runtime_error naming \e file if it cannot be written. */
     void renderPng(const RenderScene &scene, const std::string &file, const RenderOptions &options = RenderOptions());
 
     /** \brief Draw \e scene into the SVG file \e file, with the same drawing code and layout as renderPng (one
