@@ -18,8 +18,8 @@ namespace ompl_frtree
     /** \brief A closed half-plane {x : normal . x <= offset}; \e normal has unit length once normalised. */
     struct HalfPlane
     {
-        Eigen::Vector2d normal{1.0, 0.0};
-        double offset{0.0};
+        Eigen::Vector2d normal{1.0, 0.0};  ///< outward normal of the boundary line
+        double offset{0.0};                ///< the boundary is {x : normal . x = offset}
 
         /** \brief The half-plane whose boundary passes through \e point with outward normal \e normal. */
         static HalfPlane through(const Eigen::Vector2d &point, const Eigen::Vector2d &normal);
@@ -31,15 +31,15 @@ namespace ompl_frtree
     /** \brief Chebyshev centre and radius: the largest disc inside a polygon. */
     struct ChebyshevBall
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        double radius{0.0};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre of the largest inscribed disc
+        double radius{0.0};                ///< its radius (0 for an empty polygon)
     };
 
     /** \brief A pose of a footprint inside a polygon and its containment slack. */
     struct FootprintPlacement
     {
-        Pose2 pose;
-        double slack{-std::numeric_limits<double>::infinity()};
+        Pose2 pose;                                              ///< the pose of the footprint
+        double slack{-std::numeric_limits<double>::infinity()};  ///< smallest vertex slack there (m; >= 0: inside)
     };
 
     /** \brief A bounded convex polygon held both as an H-representation {x : A x <= b} (unit-length rows, no

@@ -29,12 +29,15 @@ namespace ompl_frtree
     /** \brief A planar pose: position and heading (yaw, rad), i.e. an element of SE(2). */
     struct Pose2
     {
-        double x{0.0};
-        double y{0.0};
-        double yaw{0.0};
+        double x{0.0};    ///< position x (m)
+        double y{0.0};    ///< position y (m)
+        double yaw{0.0};  ///< heading (rad), counter-clockwise from the x axis
 
+        /** \brief The origin, heading 0. */
         Pose2() = default;
+        /** \brief The pose (\e px, \e py) with heading \e pyaw. */
         Pose2(double px, double py, double pyaw) : x(px), y(py), yaw(pyaw) {}
+        /** \brief The pose at position \e p with heading \e pyaw. */
         Pose2(const Eigen::Vector2d &p, double pyaw) : x(p.x()), y(p.y()), yaw(pyaw) {}
 
         /** \brief The position as a vector. */

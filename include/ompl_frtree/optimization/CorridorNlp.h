@@ -25,15 +25,15 @@ namespace ompl_frtree
         (tightened by the margin). */
     struct ContainmentRow
     {
-        int knot{0};
-        HalfPlane halfPlane;
-        int vertex{0};  ///< index into CorridorNlpSetup::footprintVertices
+        int knot{0};          ///< the knot k (0..N)
+        HalfPlane halfPlane;  ///< the region row a . x <= b the vertex must satisfy
+        int vertex{0};        ///< index into CorridorNlpSetup::footprintVertices
     };
 
     /** \brief Everything that defines one corridor NLP (built by CorridorOptimizer from a CorridorProblem). */
     struct CorridorNlpSetup
     {
-        RobotModel model{RobotModel::Omnidirectional};
+        RobotModel model{RobotModel::Omnidirectional};   ///< omnidirectional (vx, vy, w) or unicycle (v, w)
         std::vector<Eigen::Vector2d> footprintVertices;  ///< body frame
         double maxSpeed{1.0};                            ///< m/s
         double maxYawRate{1.5};                          ///< rad/s
@@ -44,6 +44,7 @@ namespace ompl_frtree
         Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};    ///< body frame (vx, vy, yaw rate): u_{-1} for smoothness
         Eigen::Vector2d target{0.0, 0.0};                ///< only in the cost
         std::optional<Pose2> goal;                       ///< when set, knot N is fixed to it
+        /** \brief The cost (see CostWeights). */
         CostWeights weights;
         double margin{0.0};  ///< every containment row is tightened by this much (m)
         /** \brief The containment constraints. Rows of fixed knots (0, and N when the goal is set) are ignored:
@@ -106,6 +107,7 @@ namespace ompl_frtree
 
         /** \brief Jacobian sparsity (row, column) pairs, one per non-zero, fixed. */
         const std::vector<int> &jacobianRows() const { return jacRows_; }
+        /** \brief The column of each Jacobian non-zero, in the order of jacobianRows(). */
         const std::vector<int> &jacobianCols() const { return jacCols_; }
 
         /** \brief Jacobian values in the order of jacobianRows(). */
@@ -113,6 +115,7 @@ namespace ompl_frtree
 
         /** \brief Lower-triangle sparsity (row >= column) of the Hessian of the Lagrangian, fixed. */
         const std::vector<int> &hessianRows() const { return hessRows_; }
+        /** \brief The column of each Hessian non-zero, in the order of hessianRows(). */
         const std::vector<int> &hessianCols() const { return hessCols_; }
 
         /** \brief Values of objFactor * Hess(f) + sum_i lambda_i Hess(g_i), in the order of hessianRows(). */

@@ -32,8 +32,8 @@ namespace ompl_frtree
             maxSpeed and its rotation at nominalYawRateRatio * maxYawRate; T = max(minHorizon, sum), dt = T / N.
             Knots are distributed over the regions in the same proportions. */
         double nominalSpeedRatio{0.5};
-        double nominalYawRateRatio{0.5};
-        double minHorizon{1.0};  ///< s
+        double nominalYawRateRatio{0.5};  ///< nominal yaw rate as a fraction of maxYawRate (see above)
+        double minHorizon{1.0};           ///< s
 
         /** \brief Cost weights. */
         CostWeights weights;
@@ -42,8 +42,8 @@ namespace ompl_frtree
             by marginGrowth and the problem is re-solved from the last solution, at most maxRetries times (the same
             budget also covers re-solves after an omitted row turned out violated). */
         double margin{0.01};
-        double marginGrowth{0.01};
-        int maxRetries{3};
+        double marginGrowth{0.01};  ///< added to the margin after a failed dense check (m)
+        int maxRetries{3};          ///< re-solves per solve() call after the first
 
         /** \brief A (knot, region row, footprint vertex) containment constraint is used only if the vertex's
             slack, estimated at the knot's initial position with the heading free within +-filterYawWindow of the
@@ -54,25 +54,25 @@ namespace ompl_frtree
 
         /** \brief Dense check resolution: position (m) and yaw (rad) steps between checked poses. */
         double denseStep{0.01};
-        double denseYawStep{M_PI / 180.0};
+        double denseYawStep{M_PI / 180.0};  ///< yaw step of the dense check (rad), 1 degree
 
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
 
         /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. */
         int maxIterations{100};
-        double maxCpuTime{0.5};
-        int printLevel{0};
+        double maxCpuTime{0.5};  ///< Ipopt max_cpu_time per solve (s)
+        int printLevel{0};       ///< Ipopt print_level (0: silent)
 
         /** \brief Ipopt termination: overall (scaled) tolerance, and the unscaled dual infeasibility,
             complementarity and constraint violation bounds. Only feasibility must be tight (the dense check
             verifies the result); loose optimality saves a third of the iterations, and an unconverged barrier
             leaves slightly more clearance rather than less. */
         double tolerance{1e-2};
-        double dualInfeasibilityTolerance{0.1};
-        double complementarityTolerance{1e-2};
-        double constraintTolerance{1e-6};
-        double acceptableTolerance{1e-1};
+        double dualInfeasibilityTolerance{0.1};  ///< Ipopt dual_inf_tol
+        double complementarityTolerance{1e-2};   ///< Ipopt compl_inf_tol
+        double constraintTolerance{1e-6};        ///< Ipopt constr_viol_tol (and acceptable_constr_viol_tol)
+        double acceptableTolerance{1e-1};        ///< Ipopt acceptable_tol: "solved to acceptable level" counts
 
         /** \brief Linear algebra: MUMPS pivot order (0 = AMD, cheapest here) and workspace over its estimate (%;
             Ipopt's default 1000 makes every factorization allocate and fault in ten times the memory it needs,
@@ -80,11 +80,11 @@ namespace ompl_frtree
             fast_step_computation (no residual check, no iterative refinement) is always on, and the least-squares
             estimate of the initial multipliers off: each saved a factorization per solve or per iteration. */
         int mumpsPivotOrder{0};
-        int mumpsMemPercent{10};
+        int mumpsMemPercent{10};  ///< Ipopt mumps_mem_percent (%)
 
         /** \brief Initial barrier parameter from the corridor reference, and from a previous solution. */
         double coldStartMu{1e-2};
-        double warmStartMu{1e-3};
+        double warmStartMu{1e-3};  ///< mu_init when starting from a previous solution
     };
 
     /** \brief One corridor optimization problem (paper Eq. 1). */

@@ -14,8 +14,8 @@ namespace ompl_frtree
         has first == last; a hand-over knot lies in the intersection of two consecutive regions (last = first+1). */
     struct RegionAssignment
     {
-        int first{0};
-        int last{0};
+        int first{0};  ///< the first region the knot must lie in
+        int last{0};   ///< the last one (first, or first + 1 at a hand-over)
 
         /** \brief True iff the knot is a hand-over knot. */
         bool isHandOver() const { return last > first; }

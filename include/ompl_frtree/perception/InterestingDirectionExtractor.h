@@ -33,6 +33,7 @@ namespace ompl_frtree
     {
         double angle{0.0};       ///< world-frame angle of the ray from the sensor position
         double freeLength{0.0};  ///< free distance along the ray (up to the sensor range), m
+        /** \brief The rule that produced it. */
         DirectionRule rule{DirectionRule::FreeGapMiddle};
     };
 

@@ -24,8 +24,11 @@ namespace ompl_frtree
         FootprintMotionValidator(const ompl::base::SpaceInformationPtr &si, const Footprint &footprint,
                                  double resolution = 0.005);
 
+        /** \brief True iff every checked state from \e s1 (excluded) to \e s2 is valid. */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
+        /** \brief As checkMotion(s1, s2); on failure \e lastValid receives the last valid checked state (if its
+            state is allocated) and its fraction of the way from \e s1. */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
 

@@ -68,9 +68,16 @@ namespace ompl_frtree
         RecedingHorizonPlanner(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerAllocator &inner);
         ~RecedingHorizonPlanner() override;
 
+        /** \brief Scan, plan and drive cycles until the goal is satisfied, \e ptc fires or maxFailures cycles in a
+            row make no progress (see the class description). */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** \brief Forget the seen obstacles, the driven path and the statistics. */
         void clear() override;
+        /** \brief Set up the inner problem: seen-obstacle validity checker, dense motion validator, seen-free
+            grid over the state space's bounds. */
         void setup() override;
+        /** \brief The driven trajectory sampled where each cycle started (vertices, chained by edges), with
+            this planner's statistics as properties. */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** \brief The sensor that scans the (unknown) world. Required before solving. */
@@ -90,18 +97,23 @@ namespace ompl_frtree
 
         /** \brief Time budget of each inner planning query (s, > 0). */
         void setInnerTime(double seconds);
+        /** \brief Time budget of each inner planning query (s). */
         double getInnerTime() const { return params_.innerTime; }
         /** \brief Path length driven per cycle (m, >= 0; 0: half the sensor range). */
         void setHorizon(double horizon);
+        /** \brief Path length driven per cycle (m; 0: half the sensor range). */
         double getHorizon() const { return params_.horizon; }
         /** \brief Inflation of the footprint against seen points (m, >= 0). */
         void setMargin(double margin);
+        /** \brief Inflation of the footprint against seen points (m). */
         double getMargin() const { return params_.margin; }
         /** \brief Consecutive cycles without progress before giving up (>= 1). */
         void setMaxFailures(unsigned int failures);
+        /** \brief Consecutive cycles without progress before giving up. */
         unsigned int getMaxFailures() const { return params_.maxFailures; }
         /** \brief Whether driving stops where the footprint would leave seen-free space. */
         void setStayInSeenFree(bool stay);
+        /** \brief Whether driving stops where the footprint would leave seen-free space. */
         bool getStayInSeenFree() const { return params_.stayInSeenFree; }
 
         /** \brief The wrapped planner. */

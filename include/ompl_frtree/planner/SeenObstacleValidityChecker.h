@@ -21,6 +21,7 @@ namespace ompl_frtree
                                     std::shared_ptr<const SeenObstacleMap> map, const Footprint &footprint,
                                     const Box2 &bounds, double margin);
 
+        /** \brief True iff the footprint at \e state is valid in the sense above. */
         bool isValid(const ompl::base::State *state) const override;
 
         /** \brief True iff the footprint at \e pose is valid in the sense above. */

@@ -6,10 +6,10 @@ namespace ompl_frtree
     /** \brief A colour with opacity, each channel in [0, 1]. */
     struct RenderColour
     {
-        double r{0.0};
-        double g{0.0};
-        double b{0.0};
-        double a{1.0};
+        double r{0.0};  ///< red
+        double g{0.0};  ///< green
+        double b{0.0};  ///< blue
+        double a{1.0};  ///< opacity (1 = opaque)
     };
 
     /** \brief The colours of every drawn element. Status colours are distinct in hue and, with the markers

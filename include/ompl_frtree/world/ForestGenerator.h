@@ -17,18 +17,18 @@ namespace ompl_frtree
         std::uint64_t seed{0};       ///< everything random comes from std::mt19937_64(seed)
         double circleFraction{0.7};  ///< probability that an obstacle is a tree trunk (circle); else a box
         double minRadius{0.1};       ///< circle radius range (m), uniform
-        double maxRadius{0.2};
-        double minBoxSide{0.15};  ///< box side range (m), each side uniform; yaw uniform in [0, pi)
-        double maxBoxSide{0.35};
-        double clearance{1.0};      ///< no obstacle point within this distance of the start or goal position (m)
-        double minGap{0.1};         ///< smallest gap between two obstacles' bounding circles (m)
-        double endMargin{0.5};      ///< distance of start and goal from the short ends (m)
-        double lateralMargin{1.0};  ///< start and goal keep this far from the long sides (m), where they can
-        int maxAttempts{20000};     ///< rejection-sampling budget per obstacle
-        std::string name{"forest"};
-        RobotDescription robot;  ///< 0.6 x 0.4 m box
-        LidarParams sensor;      ///< range 5 m, 360 degrees, 720 beams
-        double goalTolerance{0.3};
+        double maxRadius{0.2};       ///< upper end of the circle radius range (m)
+        double minBoxSide{0.15};     ///< box side range (m), each side uniform; yaw uniform in [0, pi)
+        double maxBoxSide{0.35};     ///< upper end of the box side range (m)
+        double clearance{1.0};       ///< no obstacle point within this distance of the start or goal position (m)
+        double minGap{0.1};          ///< smallest gap between two obstacles' bounding circles (m)
+        double endMargin{0.5};       ///< distance of start and goal from the short ends (m)
+        double lateralMargin{1.0};   ///< start and goal keep this far from the long sides (m), where they can
+        int maxAttempts{20000};      ///< rejection-sampling budget per obstacle
+        std::string name{"forest"};  ///< Scenario::name of the result
+        RobotDescription robot;      ///< 0.6 x 0.4 m box
+        LidarParams sensor;          ///< range 5 m, 360 degrees, 720 beams
+        double goalTolerance{0.3};   ///< Scenario::goalTolerance of the result (m)
     };
 
     /** \brief A seeded random forest: circles (radius 0.1-0.2 m) and small rotated boxes (sides 0.15-0.35 m),

@@ -23,18 +23,18 @@ namespace ompl_frtree
         std::string image;                 ///< image path, relative to the YAML's directory unless absolute
         double resolution{0.05};           ///< m per cell
         Eigen::Vector2d origin{0.0, 0.0};  ///< world position of the lower-left pixel's lower-left corner
-        bool negate{false};
-        double occupiedThresh{0.65};
-        double freeThresh{0.196};
-        MapMode mode{MapMode::Trinary};
+        bool negate{false};                ///< negate: swap black and white before thresholding
+        double occupiedThresh{0.65};       ///< occupied_thresh: cells with occupancy above it are occupied
+        double freeThresh{0.196};          ///< free_thresh: cells below it are free (the rest is unknown)
+        MapMode mode{MapMode::Trinary};    ///< mode: how pixel values map to occupancy
     };
 
     /** \brief A grey image: rows from the top, values 0..maxValue. */
     struct GrayImage
     {
-        int width{0};
-        int height{0};
-        int maxValue{255};
+        int width{0};                       ///< columns
+        int height{0};                      ///< rows
+        int maxValue{255};                  ///< the PGM's maximum grey value (white)
         std::vector<std::uint16_t> pixels;  ///< row-major, top row first
 
         /** \brief The value at (row from the top, column). */

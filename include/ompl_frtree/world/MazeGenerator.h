@@ -21,17 +21,17 @@ namespace ompl_frtree
     /** \brief The edge between cells \e a and \e b (indices row * cols + col, a < b) and what is in it. */
     struct MazeEdge
     {
-        int a{0};
-        int b{0};
-        Opening opening{Opening::Wall};
+        int a{0};                        ///< the cell with the smaller index
+        int b{0};                        ///< the cell with the larger index
+        Opening opening{Opening::Wall};  ///< what separates them
     };
 
     /** \brief The maze as a graph of cells: cell (row, col) covers [col S, (col+1) S] x [row S, (row+1) S]. */
     struct MazeLayout
     {
-        int rows{0};
-        int cols{0};
-        double cell{2.0};
+        int rows{0};                  ///< cells along y
+        int cols{0};                  ///< cells along x
+        double cell{2.0};             ///< cell side S (m)
         std::vector<MazeEdge> edges;  ///< every interior edge, horizontal neighbours first
         int start{0};                 ///< start cell (corner (0, 0))
         int goal{0};                  ///< goal cell (the opposite corner)
@@ -85,17 +85,17 @@ namespace ompl_frtree
         double passMargin{0.05};     ///< m
         int minDeadEnds{2};          ///< redraw until there are at least this many dead ends
         int maxRedraws{1000};        ///< give up (std::invalid_argument) after this many draws
-        std::string name{"maze"};
-        RobotDescription robot;  ///< 0.6 x 0.4 m box
-        LidarParams sensor;      ///< range 5 m, 360 degrees, 720 beams
-        double goalTolerance{0.3};
+        std::string name{"maze"};    ///< Scenario::name of the result
+        RobotDescription robot;      ///< 0.6 x 0.4 m box
+        LidarParams sensor;          ///< range 5 m, 360 degrees, 720 beams
+        double goalTolerance{0.3};   ///< Scenario::goalTolerance of the result (m)
     };
 
     /** \brief A generated maze: the scenario and the layout it was built from. */
     struct Maze
     {
-        Scenario scenario;
-        MazeLayout layout;
+        Scenario scenario;  ///< the world, robot, sensor, start and goal
+        MazeLayout layout;  ///< the cells and openings it was built from
     };
 
     /** \brief A seeded maze: a perfect maze from a randomised depth-first search, plus extraOpenings loops; then

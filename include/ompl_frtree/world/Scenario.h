@@ -20,10 +20,10 @@ namespace ompl_frtree
     /** \brief The robot: exact footprint, motion model and limits. */
     struct RobotDescription
     {
-        Footprint footprint{Footprint::box(0.6, 0.4)};
-        RobotModel model{RobotModel::Omnidirectional};
-        double maxSpeed{1.0};    ///< m/s
-        double maxYawRate{1.5};  ///< rad/s
+        Footprint footprint{Footprint::box(0.6, 0.4)};  ///< exact shape (default a 0.6 x 0.4 m box)
+        RobotModel model{RobotModel::Omnidirectional};  ///< motion model of the trajectory optimization
+        double maxSpeed{1.0};                           ///< m/s
+        double maxYawRate{1.5};                         ///< rad/s
     };
 
     /** \brief A navigation problem: world, robot, sensor, start pose and goal position. */
@@ -46,9 +46,13 @@ namespace ompl_frtree
     class ScenarioError : public std::runtime_error
     {
     public:
+        /** \brief The error \e message about \e field at \e line (1-based, 0 for none) of \e file. */
         ScenarioError(const std::string &file, int line, const std::string &field, const std::string &message);
+        /** \brief The file the problem is in. */
         const std::string &file() const { return file_; }
+        /** \brief The 1-based line of the problem, 0 when it has none. */
         int line() const { return line_; }
+        /** \brief The field, as a path such as "obstacles[0].circle.radius" (empty when none). */
         const std::string &field() const { return field_; }
 
     private:

@@ -14,22 +14,22 @@ namespace ompl_frtree
     /** \brief A disc obstacle (a tree trunk). */
     struct CircleObstacle
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        double radius{0.1};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre (m, world frame)
+        double radius{0.1};                ///< radius (m)
     };
 
     /** \brief A rotated rectangle obstacle. */
     struct BoxObstacle
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        Eigen::Vector2d size{0.2, 0.2};
-        double yaw{0.0};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre (m, world frame)
+        Eigen::Vector2d size{0.2, 0.2};    ///< side lengths along the box's own x and y axes (m)
+        double yaw{0.0};                   ///< rotation of the box's x axis from the world x axis (rad)
     };
 
     /** \brief A convex polygon obstacle. */
     struct PolygonObstacle
     {
-        ConvexPolygon polygon;
+        ConvexPolygon polygon;  ///< the obstacle's shape (world frame)
     };
 
     /** \brief One obstacle of any supported shape. */
@@ -38,8 +38,8 @@ namespace ompl_frtree
     /** \brief A disc enclosing an obstacle, for cheap culling. */
     struct BoundingCircle
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        double radius{0.0};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre (m, world frame)
+        double radius{0.0};                ///< radius (m)
     };
 
     /** \brief The smallest disc around the obstacle's centre (circle: itself; box: its centre and half diagonal;
@@ -57,13 +57,14 @@ namespace ompl_frtree
         (world y increasing), cell (row, col) covers [origin + col*res, origin + (col+1)*res) in x, likewise y. */
     struct OccupancyGrid
     {
-        double resolution{0.05};
-        Eigen::Vector2d origin{0.0, 0.0};
-        int width{0};
-        int height{0};
+        double resolution{0.05};           ///< side of a cell (m)
+        Eigen::Vector2d origin{0.0, 0.0};  ///< world position of the lower-left corner of cell (0, 0) (m)
+        int width{0};                      ///< number of columns (cells along x)
+        int height{0};                     ///< number of rows (cells along y)
         /** \brief Row-major occupancy, size width*height, true = occupied. */
         std::vector<bool> occupied;
 
+        /** \brief True iff cell (\e row, \e col) is occupied (no range check). */
         bool isOccupied(int row, int col) const { return occupied[static_cast<std::size_t>(row) * width + col]; }
     };
 
@@ -72,19 +73,24 @@ namespace ompl_frtree
     class World
     {
     public:
+        /** \brief An empty world with the unit square [0, 1] x [0, 1] as bounds. */
         World() = default;
+        /** \brief An empty world with \e bounds. */
         explicit World(const Box2 &bounds) : bounds_(bounds) {}
 
         /** \brief The rectangular workspace; everything outside is wall. */
         const Box2 &bounds() const { return bounds_; }
+        /** \brief Replace the bounds. */
         void setBounds(const Box2 &bounds) { bounds_ = bounds; }
 
         /** \brief The obstacles. */
         const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+        /** \brief Add an obstacle (checked by validate(), not here). */
         void addObstacle(const Obstacle &o) { obstacles_.push_back(o); }
 
         /** \brief The occupancy grid, if any. */
         const std::optional<OccupancyGrid> &grid() const { return grid_; }
+        /** \brief Set the occupancy grid (checked by validate(), not here). */
         void setGrid(OccupancyGrid grid) { grid_ = std::move(grid); }
 
         /** \brief Throws std::invalid_argument naming the problem if the bounds are empty or not finite, an
