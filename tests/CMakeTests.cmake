@@ -3,3 +3,10 @@ add_test(NAME Package.OutsideProjectBuildsAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/outside_project -P ${CMAKE_CURRENT_SOURCE_DIR}/package/OutsideProject.cmake)
 set_tests_properties(Package.OutsideProjectBuildsAndRuns PROPERTIES TIMEOUT 600)
+
+# The API docs build without a single doxygen warning (skipped where doxygen is not installed).
+find_program(FRTREE_DOXYGEN doxygen)
+add_test(NAME Docs.DoxygenHasNoWarnings
+         COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${FRTREE_DOXYGEN} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/doxygen_check -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenNoWarnings.cmake)
+set_tests_properties(Docs.DoxygenHasNoWarnings PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: doxygen")
