@@ -56,12 +56,79 @@ namespace ompl_frtree
             return moves;
         }
 
+        /** \brief Distance from a point to the nearest obstacle or wall. Where it exceeds the footprint's circumscribed
+            radius every heading is free, so the search skips FCL there (most of an open world). Worlds with an
+            occupancy grid get no field (distance 0 everywhere: FCL decides). */
+        class ClearanceField
+        {
+        public:
+            explicit ClearanceField(const World &world) : bounds_(world.bounds()), enabled_(!world.grid())
+            {
+                for (const Obstacle &o : world.obstacles())
+                {
+                    if (const auto *c = std::get_if<CircleObstacle>(&o))
+                        circles_.push_back(*c);
+                    else
+                        polygons_.push_back({obstaclePolygon(o), boundingCircle(o)});
+                }
+            }
+
+            double at(const Eigen::Vector2d &p) const
+            {
+                if (!enabled_)
+                    return 0.0;
+                double best = std::min({p.x() - bounds_.min().x(), bounds_.max().x() - p.x(), p.y() - bounds_.min().y(),
+                                        bounds_.max().y() - p.y()});
+                for (const CircleObstacle &c : circles_)
+                    best = std::min(best, (p - c.center).norm() - c.radius);
+                for (const auto &poly : polygons_)
+                    if ((p - poly.second.center).norm() - poly.second.radius < best)
+                        best = std::min(best, polygonDistance(poly.first, p));
+                return std::max(0.0, best);
+            }
+
+        private:
+            static double polygonDistance(const ConvexPolygon &poly, const Eigen::Vector2d &p)
+            {
+                if (poly.contains(p, 0.0))
+                    return 0.0;
+                double best = std::numeric_limits<double>::infinity();
+                const auto &v = poly.vertices();
+                for (std::size_t i = 0; i < v.size(); ++i)
+                {
+                    const Eigen::Vector2d a = v[i], e = v[(i + 1) % v.size()] - a;
+                    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+                    best = std::min(best, (p - (a + t * e)).norm());
+                }
+                return best;
+            }
+
+            Box2 bounds_;
+            bool enabled_;
+            std::vector<CircleObstacle> circles_;
+            std::vector<std::pair<ConvexPolygon, BoundingCircle>> polygons_;
+        };
+
+        /** \brief The largest disc about the footprint's reference point that lies inside it. */
+        double inscribedRadius(const Footprint &footprint)
+        {
+            double r = std::numeric_limits<double>::infinity();
+            for (const HalfPlane &h : footprint.polygon().halfPlanes())
+                r = std::min(r, h.offset / h.normal.norm());
+            return std::max(0.0, r);
+        }
+
         /** \brief The lattice geometry and the per-node search state of one query. */
         class Lattice
         {
         public:
             Lattice(const CollisionChecker &checker, const LatticeParams &p, const Pose2 &start)
-                : checker_(checker), p_(p), start_(start)
+                : checker_(checker),
+                  p_(p),
+                  start_(start),
+                  field_(checker.world()),
+                  outer_(checker.footprint().circumscribedRadius() + kFieldSlack),
+                  inner_(inscribedRadius(checker.footprint()) - kFieldSlack)
             {
                 const Box2 &b = checker.world().bounds();
                 if (!b.contains(start.position()))
@@ -76,6 +143,7 @@ namespace ompl_frtree
                                                 std::to_string(static_cast<long long>(nodes)) +
                                                 " nodes, more than maxNodes");
                 state_.assign(static_cast<std::size_t>(nodes), Unknown);
+                clearance_.assign(static_cast<std::size_t>(nx_ * ny_), -1.0f);
                 g_.assign(state_.size(), kInf);
                 parent_.assign(state_.size(), kNone);
             }
@@ -120,8 +188,21 @@ namespace ompl_frtree
             {
                 std::uint8_t &s = state_[node];
                 if (s == Unknown)
-                    s = checker_.inCollision(pose(node)) ? Blocked : Free;
+                {
+                    const double c = clearance(node);
+                    const bool blocked = c > outer_ ? false : c < inner_ ? true : checker_.inCollision(pose(node));
+                    s = blocked ? Blocked : Free;
+                }
                 return s != Blocked;
+            }
+
+            /** \brief Clearance of the position of \e node (cached per cell). */
+            double clearance(std::uint32_t node)
+            {
+                float &c = clearance_[node / p_.headings];
+                if (c < 0.0f)
+                    c = static_cast<float>(field_.at(pose(node).position()));
+                return c;
             }
 
             bool closed(std::uint32_t node) const { return state_[node] == Closed; }
@@ -133,9 +214,15 @@ namespace ompl_frtree
                 g_[node] = g;
             }
 
-            bool edgeValid(std::uint32_t from, std::uint32_t to) const
+            /** \brief Dense check of the edge, skipped where the clearance field proves every pose along it free
+                (clearance is 1-Lipschitz: an end with clearance above radius + length covers the segment). */
+            bool edgeValid(std::uint32_t from, std::uint32_t to)
             {
-                return checker_.motionValid(pose(from), pose(to), p_.motionResolution);
+                const Pose2 a = pose(from), b = pose(to);
+                const double length = (b.position() - a.position()).norm();
+                if (std::min(clearance(from), clearance(to)) > outer_ + length)
+                    return true;
+                return checker_.motionValid(a, b, p_.motionResolution);
             }
 
             std::vector<Pose2> trace(std::uint32_t node) const
@@ -151,9 +238,16 @@ namespace ompl_frtree
             std::vector<float> &g() { return g_; }
 
         private:
+            // Margin (m) between the clearance field's verdicts and contact, covering FCL's contact tolerance.
+            static constexpr double kFieldSlack = 1e-3;
+
             const CollisionChecker &checker_;
             const LatticeParams &p_;
             Pose2 start_;
+            ClearanceField field_;
+            double outer_;                  ///< clearance above which every heading is free
+            double inner_;                  ///< clearance below which every heading collides
+            std::vector<float> clearance_;  ///< per cell; negative: not computed yet
             long ix0_, iy0_, nx_, ny_;
             std::vector<std::uint8_t> state_;
             std::vector<float> g_;  ///< best cost pushed so far (final once closed)

@@ -12,10 +12,13 @@ namespace ompl_frtree
     /** \brief Parameters of the SE(2) lattice search (defaults in brackets). */
     struct LatticeParams
     {
-        double resolution{0.05};         ///< spacing of the position grid (m) [0.05]
-        unsigned int headings{32};       ///< number of headings [32]
-        double motionResolution{0.01};   ///< footprint travel between checked poses along an edge (m) [0.01]
-        double rotationCost{0.02};       ///< cost per radian turned (m/rad), a tie-break toward fewer turns [0.02]
+        double resolution{0.05};        ///< spacing of the position grid (m) [0.05]
+        unsigned int headings{32};      ///< number of headings [32]
+        double motionResolution{0.01};  ///< footprint travel between checked poses along an edge (m) [0.01]
+        /** \brief Cost per radian turned (m/rad) [0.3]: about what the corners of a 0.6 x 0.4 m footprint travel.
+            Without it headings tie and A* expands every heading of every cell it reaches; the reported length is
+            the positions' length alone. */
+        double rotationCost{0.3};
         std::size_t maxNodes{40000000};  ///< guard on the lattice size (positions x headings) [4e7]
     };
 

@@ -1,0 +1,255 @@
+// frtree_benchmark: FRTree against RRTstar and RRTXstatic (with the full map, and with FRTree's sensor through the
+// receding-horizon wrapper) on generated and shipped worlds, with OMPL's Benchmark class. Every returned path is
+// checked against the true world; the logs become one SQLite database (ompl_benchmark_statistics), a summary in the
+// form of the paper's Table II, and plots. See docs/benchmarks.md.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <boost/program_options.hpp>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "suite/ReferencePath.h"
+#include "suite/SuiteConfig.h"
+#include "suite/WorldBenchmark.h"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using namespace ompl_frtree;
+using namespace ompl_frtree::bench;
+
+namespace
+{
+    struct Options
+    {
+        std::vector<std::string> configs;
+        std::string outputDir;
+        unsigned int jobs{1};
+        bool report{true};
+        std::string statistics{"/usr/bin/ompl_benchmark_statistics"};
+        std::string python{"/usr/bin/python3"};
+        std::string reportScript{FRTREE_REPORT_SCRIPT};
+    };
+
+    bool parseOptions(int argc, char **argv, Options &o)
+    {
+        po::options_description desc("frtree_benchmark --config FILE [--config FILE...] [--output-dir DIR]");
+        desc.add_options()("help,h", "this help")(
+            "config,c", po::value(&o.configs)->required(),
+            "benchmark configuration (.cfg): [problem], [benchmark], [planner]; or a [suite] of them; repeatable")(
+            "output-dir,o", po::value(&o.outputDir),
+            "directory for logs, database, summary and plots (default: ./benchmark-results/<output>)")(
+            "jobs,j", po::value(&o.jobs)->default_value(1),
+            "worlds benchmarked at the same time, one process each (planning times are only comparable when the "
+            "machine has a free core per job)")("no-report", "stop after the logs and the database")(
+            "statistics", po::value(&o.statistics)->default_value(o.statistics), "ompl_benchmark_statistics to run")(
+            "python", po::value(&o.python)->default_value(o.python), "python with matplotlib for the report")(
+            "report-script", po::value(&o.reportScript)->default_value(o.reportScript), "the report script");
+        po::variables_map vm;
+        try
+        {
+            po::store(po::parse_command_line(argc, argv, desc), vm);
+            if (vm.count("help"))
+            {
+                std::cout << desc << "\n";
+                return false;
+            }
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            std::cerr << "frtree_benchmark: " << e.what() << "\n" << desc << "\n";
+            return false;
+        }
+        o.report = vm.count("no-report") == 0;
+        o.jobs = std::max(1u, o.jobs);
+        return true;
+    }
+
+    /** \brief Quotes \e s for /bin/sh. */
+    std::string shellQuote(const std::string &s)
+    {
+        std::string q = "'";
+        for (char c : s)
+            q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    }
+
+    /** \brief The command line that reproduces this run (for the summary). */
+    std::string commandLine(int argc, char **argv)
+    {
+        std::string line;
+        for (int i = 0; i < argc; ++i)
+            line += (i > 0 ? " " : "") + std::string(argv[i]);
+        return line;
+    }
+
+    int run(const std::string &command)
+    {
+        std::cout << "frtree_benchmark: " << command << std::endl;
+        const int status = std::system(command.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    }
+
+    /** \brief References of every world, from the cache or computed (\e jobs threads). */
+    std::vector<Reference> references(const std::vector<WorldCase> &worlds, const fs::path &cacheDir, unsigned int jobs)
+    {
+        std::vector<Reference> refs(worlds.size());
+        const ReferenceCache cache(cacheDir.string());
+        std::atomic<std::size_t> next{0};
+        std::mutex print;
+        auto work = [&]
+        {
+            for (std::size_t i; (i = next++) < worlds.size();)
+            {
+                const BenchmarkSettings &b = worlds[i].config->benchmark;
+                const std::string key = ReferenceCache::key(worlds[i].scenario, b.reference, b.motionResolution);
+                const auto cached = cache.load(key);
+                refs[i] = cached ? *cached : computeReference(worlds[i].scenario, b.reference, b.motionResolution);
+                if (!cached)
+                    cache.store(key, refs[i]);
+                std::lock_guard<std::mutex> lock(print);
+                std::cout << "reference " << worlds[i].name << ": "
+                          << (refs[i].feasible ? std::to_string(refs[i].length) + " m (" + refs[i].method + ")"
+                                               : std::string("INFEASIBLE (left out of the rates)"))
+                          << (cached ? " [cached]" : " in " + std::to_string(refs[i].seconds) + " s") << std::endl;
+            }
+        };
+        std::vector<std::thread> threads;
+        for (unsigned int t = 0; t < jobs; ++t)
+            threads.emplace_back(work);
+        for (auto &t : threads)
+            t.join();
+        return refs;
+    }
+
+    /** \brief Benchmarks every world in its own process (at most \e jobs at once); returns the logs written. */
+    std::vector<std::string> benchmarkWorlds(const std::vector<WorldCase> &worlds, const std::vector<Reference> &refs,
+                                             const fs::path &dir, unsigned int jobs)
+    {
+        fs::create_directories(dir / "logs");
+        std::vector<std::string> logs;
+        std::vector<pid_t> running;
+        auto reap = [&](bool all)
+        {
+            while (!running.empty() && (all || running.size() >= jobs))
+            {
+                int status = 0;
+                const pid_t pid = wait(&status);
+                running.erase(std::remove(running.begin(), running.end(), pid), running.end());
+                if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+                    std::cerr << "frtree_benchmark: a world's benchmark process failed (status " << status << ")\n";
+            }
+        };
+        for (std::size_t i = 0; i < worlds.size(); ++i)
+        {
+            const std::string log = (dir / "logs" / (worlds[i].name + ".log")).string();
+            logs.push_back(log);
+            reap(false);
+            std::cout << "[" << i + 1 << "/" << worlds.size() << "] " << worlds[i].name << std::endl;
+            std::fflush(nullptr);
+            const pid_t pid = fork();
+            if (pid == 0)
+            {
+                int code = 0;
+                try
+                {
+                    runWorldBenchmark(worlds[i], refs[i], log, (dir / "console").string());
+                }
+                catch (const std::exception &e)
+                {
+                    std::cerr << "frtree_benchmark: " << worlds[i].name << ": " << e.what() << "\n";
+                    code = 1;
+                }
+                std::fflush(nullptr);
+                _exit(code);
+            }
+            if (pid < 0)
+                throw std::runtime_error("fork failed");
+            running.push_back(pid);
+        }
+        reap(true);
+        logs.erase(std::remove_if(logs.begin(), logs.end(), [](const std::string &l) { return !fs::exists(l); }),
+                   logs.end());
+        return logs;
+    }
+
+    /** \brief The database from the logs: the first creates it, the others are appended (-a); then the PDF (-p). */
+    int makeDatabase(const Options &o, const std::vector<std::string> &logs, const fs::path &db)
+    {
+        if (logs.empty())
+            return 1;
+        fs::remove(db);
+        std::string rest;
+        for (std::size_t i = 1; i < logs.size(); ++i)
+            rest += " " + shellQuote(logs[i]);
+        const std::string tool = shellQuote(o.statistics) + " -d " + shellQuote(db.string());
+        if (run(tool + " " + shellQuote(logs.front()) + " > /dev/null") != 0 ||
+            (!rest.empty() && run(tool + " -a" + rest + " > /dev/null") != 0))
+            return 1;
+        return run(tool + " -p > /dev/null 2>&1");
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options options;
+    if (!parseOptions(argc, argv, options))
+        return 2;
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::vector<Suite> suites;
+    std::vector<WorldCase> worlds;
+    std::string output;
+    try
+    {
+        for (const std::string &c : options.configs)
+            suites.push_back(loadSuite(c));
+        output = suites.front().output;
+        ompl::RNG::setSeed(suites.front().configs.front().benchmark.seed);
+        for (const Suite &s : suites)
+            for (const SuiteConfig &config : s.configs)
+            {
+                std::vector<WorldCase> w = makeWorlds(config);
+                if (w.empty())
+                    throw ConfigError(config.file, 0, "", "no worlds");
+                checkPlanners(config, w.front());
+                worlds.insert(worlds.end(), w.begin(), w.end());
+            }
+    }
+    catch (const ConfigError &e)
+    {
+        std::cerr << "frtree_benchmark: " << e.what() << "\n";
+        return 2;
+    }
+    const fs::path dir =
+        fs::absolute(options.outputDir.empty() ? fs::path("benchmark-results") / output : fs::path(options.outputDir));
+    fs::create_directories(dir);
+    std::cout << "frtree_benchmark: " << worlds.size() << " worlds, output in " << dir << std::endl;
+
+    const std::vector<Reference> refs = references(worlds, dir / "references", options.jobs);
+    const std::vector<std::string> logs = benchmarkWorlds(worlds, refs, dir, options.jobs);
+    const fs::path db = dir / (output + ".db");
+    if (makeDatabase(options, logs, db) != 0)
+    {
+        std::cerr << "frtree_benchmark: building the database " << db << " failed\n";
+        return 1;
+    }
+    if (options.report && run(shellQuote(options.python) + " " + shellQuote(options.reportScript) + " --db " +
+                              shellQuote(db.string()) + " --out-dir " + shellQuote(dir.string()) + " --stem " +
+                              shellQuote(output) + " --command " + shellQuote(commandLine(argc, argv))) != 0)
+    {
+        std::cerr << "frtree_benchmark: the report failed\n";
+        return 1;
+    }
+    std::cout << "frtree_benchmark: " << logs.size() << "/" << worlds.size() << " worlds logged; database " << db
+              << std::endl;
+    return logs.size() == worlds.size() ? 0 : 1;
+}

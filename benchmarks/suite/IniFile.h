@@ -1,0 +1,74 @@
+#ifndef OMPL_FRTREE_BENCHMARKS_SUITE_INI_FILE_
+#define OMPL_FRTREE_BENCHMARKS_SUITE_INI_FILE_
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ompl_frtree
+{
+    namespace bench
+    {
+        /** \brief A problem in a benchmark configuration. what() reads "FILE:LINE: KEY: message" (LINE and KEY are
+            left out when unknown). */
+        class ConfigError : public std::runtime_error
+        {
+        public:
+            ConfigError(const std::string &file, int line, const std::string &key, const std::string &message);
+        };
+
+        /** \brief One "key = value" line. */
+        struct IniEntry
+        {
+            std::string key;    ///< lower-cased, trimmed
+            std::string value;  ///< trimmed
+            int line{0};        ///< 1-based
+        };
+
+        /** \brief One "[name]" section and its entries in file order. */
+        struct IniSection
+        {
+            std::string name;  ///< lower-cased
+            int line{0};
+            std::vector<IniEntry> entries;
+
+            /** \brief The entry with \e key, or null. */
+            const IniEntry *find(const std::string &key) const;
+        };
+
+        /** \brief An INI file in the spirit of OMPL.app's benchmark .cfg: "[section]" headers, "key = value" lines
+            (keys are case-insensitive and may contain dots, e.g. "rrtstar.range"), comments from '#' or ';' at the
+            start of a line or after whitespace. Every entry keeps its line number for error messages. */
+        class IniFile
+        {
+        public:
+            /** \brief Reads \e path. Throws ConfigError for an unreadable file, a line outside any section, a line
+                without '=', an empty key, or a key repeated within a section. */
+            static IniFile load(const std::string &path);
+
+            /** \brief Parses \e text as if read from \e file. Same errors as load. */
+            static IniFile parse(const std::string &text, const std::string &file);
+
+            /** \brief The file name used in messages. */
+            const std::string &file() const { return file_; }
+
+            /** \brief Sections in file order (a repeated header continues the earlier section). */
+            const std::vector<IniSection> &sections() const { return sections_; }
+
+            /** \brief The section \e name, or null. */
+            const IniSection *section(const std::string &name) const;
+
+            /** \brief A ConfigError about \e entry of this file. */
+            ConfigError error(const IniEntry &entry, const std::string &message) const
+            {
+                return ConfigError(file_, entry.line, entry.key, message);
+            }
+
+        private:
+            std::string file_;
+            std::vector<IniSection> sections_;
+        };
+    }  // namespace bench
+}  // namespace ompl_frtree
+
+#endif

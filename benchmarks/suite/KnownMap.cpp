@@ -1,0 +1,32 @@
+#include "KnownMap.h"
+
+#include <cmath>
+
+#include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/planner/StatePose.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_frtree
+{
+    namespace bench
+    {
+        KnownMap::KnownMap(const Scenario &scenario, double motionResolution)
+            : world(std::make_shared<const World>(scenario.world)),
+              setup(std::make_shared<ompl::geometric::SimpleSetup>(makeSE2StateSpace(world->bounds())))
+        {
+            const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+            const Footprint &footprint = scenario.robot.footprint;
+            truth = std::make_shared<WorldValidityChecker>(si, world, footprint);
+            setup->setStateValidityChecker(truth);
+            si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, footprint, motionResolution));
+            ob::ScopedState<> start(si);
+            poseToState(scenario.start, start.get());
+            setup->setStartState(start);
+            const Eigen::Vector2d d = scenario.goal - scenario.start.position();
+            goal = std::make_shared<PositionGoal>(si, scenario.goal, scenario.goalTolerance, std::atan2(d.y(), d.x()));
+            setup->setGoal(goal);
+            si->setup();
+        }
+    }  // namespace bench
+}  // namespace ompl_frtree

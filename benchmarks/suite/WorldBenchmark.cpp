@@ -1,0 +1,155 @@
+#include "WorldBenchmark.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include "KnownMap.h"
+#include "PlannerFactory.h"
+#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/world/GroundTruth.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace fs = std::filesystem;
+
+namespace ompl_frtree
+{
+    namespace bench
+    {
+        namespace
+        {
+            std::string real(double v)
+            {
+                if (!std::isfinite(v))
+                    return "";  // stored as NULL by ompl_benchmark_statistics
+                std::ostringstream out;
+                out.precision(10);
+                out << v;
+                return out.str();
+            }
+
+            std::string boolean(bool b)
+            {
+                return b ? "1" : "0";
+            }
+
+            /** \brief The poses of the solution the planner left in the problem definition (empty if none). */
+            std::vector<Pose2> solutionPoses(const og::SimpleSetup &setup)
+            {
+                const ob::ProblemDefinitionPtr &pdef = setup.getProblemDefinition();
+                if (!pdef->hasSolution())
+                    return {};
+                return pathPoses(*pdef->getSolutionPath()->as<og::PathGeometric>());
+            }
+
+            /** \brief The run properties that judge the returned path against the true world. */
+            void judgeRun(const KnownMap &map, const WorldCase &world, const Reference &reference,
+                          const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+            {
+                const auto t0 = std::chrono::steady_clock::now();
+                const std::vector<Pose2> poses = solutionPoses(*map.setup);
+                const Scenario &s = world.scenario;
+                const bool reached =
+                    !poses.empty() && (poses.back().position() - s.goal).norm() <= s.goalTolerance + 1e-9;
+                const PathCheck check = checkPath(map.truth->checker(), poses);
+                const double straight = (s.goal - s.start.position()).norm();
+                run["reached goal BOOLEAN"] = boolean(reached);
+                if (!poses.empty())
+                {
+                    run["collision free BOOLEAN"] = boolean(check.collisionFree);
+                    run["path length REAL"] = real(check.length);
+                    run["path max step REAL"] = real(check.maxStep);
+                    run["reached safely BOOLEAN"] = boolean(reached && check.collisionFree);
+                }
+                run["straight line REAL"] = real(straight);
+                run["feasible BOOLEAN"] = boolean(reference.feasible);
+                run["optimal length REAL"] = reference.feasible ? real(reference.length) : "";
+                if (reached)
+                {
+                    run["length scale REAL"] = real(check.length / straight);
+                    if (reference.feasible)
+                        run["length over optimal REAL"] = real(check.length / reference.length);
+                }
+                const double scan = scanSeconds(planner);
+                run["scan time REAL"] = real(scan);
+                const auto time = run.find("time REAL");
+                if (time != run.end())
+                    run["planning time REAL"] = real(std::stod(time->second) - scan);
+                run["ground truth time REAL"] =
+                    real(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            }
+
+            void addExperimentParameters(ompl::tools::Benchmark &b, const WorldCase &w, const Reference &ref)
+            {
+                b.addExperimentParameter("suite", "STRING", w.config->problem.name);
+                b.addExperimentParameter("category", "STRING", w.group);
+                b.addExperimentParameter("world", "STRING", w.name);
+                b.addExperimentParameter("world seed", "INTEGER", w.seed >= 0 ? std::to_string(w.seed) : "");
+                b.addExperimentParameter("density", "REAL", real(w.density));
+                b.addExperimentParameter("feasible", "BOOLEAN", boolean(ref.feasible));
+                b.addExperimentParameter("optimal length", "REAL", ref.feasible ? real(ref.length) : "");
+                b.addExperimentParameter("straight line", "REAL",
+                                         real((w.scenario.goal - w.scenario.start.position()).norm()));
+                b.addExperimentParameter("reference method", "STRING", ref.method);
+                b.addExperimentParameter("reference time", "REAL", real(ref.seconds));
+            }
+
+            std::vector<ob::PlannerPtr> makePlanners(const SuiteConfig &config, const KnownMap &map,
+                                                     const WorldCase &world)
+            {
+                PlannerContext context{map.world, &world.scenario,
+                                       world.seed >= 0 ? static_cast<std::uint64_t>(world.seed) : 1};
+                std::vector<ob::PlannerPtr> planners;
+                for (const PlannerSpec &spec : config.planners)
+                    planners.push_back(makePlanner(spec, config.file, map.setup->getSpaceInformation(), context));
+                return planners;
+            }
+        }  // namespace
+
+        void checkPlanners(const SuiteConfig &config, const WorldCase &world)
+        {
+            const KnownMap map(world.scenario, config.benchmark.motionResolution);
+            makePlanners(config, map, world);
+        }
+
+        void runWorldBenchmark(const WorldCase &world, const Reference &reference, const std::string &logFile,
+                               const std::string &consoleDir)
+        {
+            const SuiteConfig &config = *world.config;
+            const BenchmarkSettings &settings = config.benchmark;
+            KnownMap map(world.scenario, settings.motionResolution);
+            ompl::tools::Benchmark benchmark(*map.setup, world.name);
+            addExperimentParameters(benchmark, world, reference);
+            for (const ob::PlannerPtr &planner : makePlanners(config, map, world))
+                benchmark.addPlanner(planner);
+            benchmark.setPreRunEvent(
+                [](const ob::PlannerPtr &planner)
+                {
+                    if (const SensorPtr sensor = sensorOf(planner))
+                        sensor->reset();
+                });
+            benchmark.setPostRunEvent([&](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                                      { judgeRun(map, world, reference, planner, run); });
+
+            ompl::tools::Benchmark::Request request(settings.timeLimit, settings.memLimit, settings.runCount);
+            request.displayProgress = true;
+            request.saveConsoleOutput = settings.saveConsole;
+            request.simplify = settings.simplify;
+            // Benchmark writes its .console file into the working directory.
+            const fs::path previous = fs::current_path();
+            if (settings.saveConsole)
+            {
+                fs::create_directories(consoleDir);
+                fs::current_path(consoleDir);
+            }
+            benchmark.benchmark(request);
+            fs::current_path(previous);
+            if (!benchmark.saveResultsToFile(logFile.c_str()))
+                throw std::runtime_error("cannot write " + logFile);
+        }
+    }  // namespace bench
+}  // namespace ompl_frtree
