@@ -193,6 +193,9 @@ namespace ompl_frtree
         if (!(params.margin >= 0.0) || !std::isfinite(params.margin))
             fail("DecompositionParams::margin must be finite and >= 0 (got " + std::to_string(params.margin) + ")");
         requirePositive(params.seedRadius, "seedRadius");
+        if (!(params.maxShortAxis > 0.0))
+            fail("DecompositionParams::maxShortAxis must be positive (got " + std::to_string(params.maxShortAxis) +
+                 ")");
     }
 
     ConvexPolygon LineSegmentDecomposition::decompose(const Eigen::Vector2d &p1, const Eigen::Vector2d &p2,
@@ -205,9 +208,10 @@ namespace ompl_frtree
         const Eigen::Vector2d t = length > kMinSemiAxis ? Eigen::Vector2d(d / length) : Eigen::Vector2d(1.0, 0.0);
         const Frame frame{0.5 * (p1 + p2), t, {-t.y(), t.x()}};
         const double s = 0.5 * length;
-        // Step 2: the disc through both end points, shrunk across the segment in step 3.
+        // Step 2: the ellipse through both end points, at most maxShortAxis across, shrunk in step 3.
         const double a = std::max(s, kMinSemiAxis);
-        return grow(frame, a, a, s, s + params_.extension, params_.halfWidth, params_.margin, true, obstacles);
+        const double b = std::max(std::min(a, params_.maxShortAxis), kMinSemiAxis);
+        return grow(frame, a, b, s, s + params_.extension, params_.halfWidth, params_.margin, true, obstacles);
     }
 
     ConvexPolygon LineSegmentDecomposition::seed(const Eigen::Vector2d &p,

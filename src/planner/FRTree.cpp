@@ -74,6 +74,8 @@ namespace ompl_frtree
         double recheckDistance{0.5};
         /** \brief Orientations tried for a region bridging two regions whose overlap cannot hold the footprint. */
         int bridgeOrientations{12};
+        /** \brief Bridging regions grow from a thin ellipse: strips as wide as the gap they pass (m). */
+        double bridgeShortAxis{0.1};
 
         Impl()
         {
@@ -114,6 +116,7 @@ namespace ompl_frtree
             DynamicTreeUpdate update;
             IntermediateGoalSelection selection;
             CorridorOptimizer optimizer;
+            CorridorOptimizer patientOptimizer;  // more knots and time: the second try after a failed solve
             LineSegmentDecomposition decomposition;
         };
 
@@ -130,6 +133,10 @@ namespace ompl_frtree
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
         void record(ReplanRecord &r) const;
+        OptimizerParams patientParams() const;
+        Eigen::Vector2d handOverPlacement(const CorridorRegion &a, const CorridorRegion &b) const;
+        CorridorProblem windowProblem(const std::vector<CorridorRegion> &corridor, std::size_t first, std::size_t last,
+                                      const Eigen::Vector2d &target) const;
     };
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -251,30 +258,29 @@ namespace ompl_frtree
         std::size_t first = 0;
         while (true)
         {
-            const std::size_t last = std::min(corridor.size() - 1, first + maxWindowRegions - 1);
-            CorridorProblem problem;
-            problem.start = pose;
-            problem.startVelocity = velocity;
-            for (std::size_t j = first; j <= last; ++j)
-                problem.corridor.push_back(corridor[j].region);
-            const bool final = last + 1 == corridor.size();
-            problem.target = final ? target : corridor[last].region.intersection(corridor[last + 1].region).centroid();
+            // The whole window first; if Ipopt fails there, only as far as the best placement in the next
+            // hand-over (short problems are solved far more reliably), and on from there.
+            std::size_t last = std::min(corridor.size() - 1, first + maxWindowRegions - 1);
+            auto windowTarget = [&](std::size_t end) {
+                return end + 1 == corridor.size() ? target : handOverPlacement(corridor[end], corridor[end + 1]);
+            };
             const auto t0 = Clock::now();
-            const OptimizationResult result = m.optimizer.solve(problem);
+            CorridorProblem problem = windowProblem(corridor, first, last, windowTarget(last));
+            OptimizationResult result = m.optimizer.solve(problem);
+            if (!result.success && last > first + 1)
+            {
+                last = first + 1;
+                problem = windowProblem(corridor, first, last, windowTarget(last));
+                result = m.optimizer.solve(problem);
+            }
+            if (!result.success)
+                result = m.patientOptimizer.solve(problem);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
+            const bool final = last + 1 == corridor.size();
             if (!result.success)
             {
                 OMPL_DEBUG("FRTree: trajectory optimization failed (%zu regions): %s", problem.corridor.size(),
                            result.message.c_str());
-                for (std::size_t j = 0; j < problem.corridor.size(); ++j)
-                {
-                    const auto &q = problem.corridor[j];
-                    const double inter = j + 1 < problem.corridor.size()
-                                             ? q.intersection(problem.corridor[j + 1]).chebyshevBall().radius
-                                             : -1;
-                    OMPL_DEBUG("   region %zu: area %.3f cheb %.3f, next-intersection cheb %.3f, start slack %.3f", j,
-                               q.area(), q.chebyshevBall().radius, inter, q.footprintSlack(robot.footprint, pose));
-                }
                 return false;
             }
             rec.corridor.insert(rec.corridor.end(), problem.corridor.begin(), problem.corridor.end());
@@ -291,6 +297,25 @@ namespace ompl_frtree
                 return true;
             first = last;
         }
+    }
+
+    Eigen::Vector2d FRTree::Impl::handOverPlacement(const CorridorRegion &a, const CorridorRegion &b) const
+    {
+        const ConvexPolygon meet = a.region.intersection(b.region);
+        const FootprintPlacement placement = meet.bestFootprintPlacement(robot.footprint);
+        return std::isfinite(placement.slack) ? placement.pose.position() : meet.centroid();
+    }
+
+    CorridorProblem FRTree::Impl::windowProblem(const std::vector<CorridorRegion> &corridor, std::size_t first,
+                                                std::size_t last, const Eigen::Vector2d &target) const
+    {
+        CorridorProblem problem;
+        problem.start = pose;
+        problem.startVelocity = velocity;
+        for (std::size_t j = first; j <= last; ++j)
+            problem.corridor.push_back(corridor[j].region);
+        problem.target = target;
+        return problem;
     }
 
     bool FRTree::Impl::seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
@@ -326,15 +351,20 @@ namespace ompl_frtree
         // orientations (a narrow gap is only passable along its axis); the one whose hand-overs with both leave
         // the footprint the most slack.
         const ConvexPolygon meet = a.intersection(b);
-        const Eigen::Vector2d centre = meet.isEmpty() ? 0.5 * (a.centroid() + b.centroid()) : meet.centroid();
-        const double half = robot.footprint.circumscribedRadius() + 0.2;
-        LineSegmentDecomposition decomposition(sequenceParams.decomposition);
+        const Eigen::Vector2d middle = 0.5 * (a.centroid() + b.centroid());
+        const std::vector<Eigen::Vector2d> centres{meet.isEmpty() ? middle : meet.centroid(), middle};
+        const double reach = robot.footprint.circumscribedRadius();
+        DecompositionParams strip = sequenceParams.decomposition;
+        strip.maxShortAxis = bridgeShortAxis;
+        LineSegmentDecomposition decomposition(strip);
         std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments{{a.centroid(), b.centroid()}};
-        for (int k = 0; k < bridgeOrientations; ++k)
-        {
-            const Eigen::Vector2d u = half * unitVector(M_PI * k / bridgeOrientations);
-            segments.emplace_back(centre - u, centre + u);
-        }
+        for (const Eigen::Vector2d &centre : centres)
+            for (double half : {reach + 0.2, 2.0 * reach + 0.2})
+                for (int k = 0; k < bridgeOrientations; ++k)
+                {
+                    const Eigen::Vector2d u = half * unitVector(M_PI * k / bridgeOrientations);
+                    segments.emplace_back(centre - u, centre + u);
+                }
         std::optional<ConvexPolygon> best;
         double bestSlack = optimizerParams.margin;
         for (const auto &[p, q] : segments)
@@ -361,12 +391,32 @@ namespace ompl_frtree
             if (handOverSlack(corridor[j].region, corridor[j + 1].region) >= optimizerParams.margin)
                 continue;
             std::optional<ConvexPolygon> region = bridge(corridor[j].region, corridor[j + 1].region);
+            if (!region && j + 2 < corridor.size())
+            {
+                // The next region itself may be too thin (a lens through a gap): bridge over it.
+                region = bridge(corridor[j].region, corridor[j + 2].region);
+                if (region)
+                    corridor.erase(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1));
+            }
             if (!region)
                 return false;
             corridor.insert(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1), {*region, corridor[j].node});
             ++j;
         }
         return true;
+    }
+
+    OptimizerParams FRTree::Impl::patientParams() const
+    {
+        // Twice the knots and half the nominal speed: room to turn the body where a hand-over is tight.
+        OptimizerParams p = optimizerParams;
+        p.knotSpacing *= 0.5;
+        p.knotYawSpacing *= 0.5;
+        p.maxSteps = std::max(p.maxSteps, 2 * p.maxSteps);
+        p.nominalSpeedRatio *= 0.5;
+        p.nominalYawRateRatio *= 0.5;
+        p.maxIterations *= 2;
+        return p;
     }
 
     void FRTree::Impl::record(ReplanRecord &r) const
@@ -385,6 +435,7 @@ namespace ompl_frtree
         Modules m{DynamicTreeUpdate(robot.footprint, treeParams, featureParams, directionParams, sequenceParams),
                   IntermediateGoalSelection(treeParams),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
+                  CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams()),
                   LineSegmentDecomposition(sequenceParams.decomposition)};
         tree = std::make_unique<FreeRegionTree>(start.position());
         pose = start;

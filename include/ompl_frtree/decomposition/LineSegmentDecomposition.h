@@ -1,6 +1,7 @@
 #ifndef OMPL_FRTREE_DECOMPOSITION_LINE_SEGMENT_DECOMPOSITION_
 #define OMPL_FRTREE_DECOMPOSITION_LINE_SEGMENT_DECOMPOSITION_
 
+#include <limits>
 #include <vector>
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
@@ -17,6 +18,12 @@ namespace ompl_frtree
             visibleBoundaryPoints() spacing 0.05 < 2 x 0.03), no region can cross the boundary between them. */
         double margin{0.03};
         double seedRadius{0.1};  ///< seed variant: the disc it starts from; contained when the points are clear of it
+        /** \brief Largest initial short semi-axis of the ellipse around a segment (m): the ellipse starts as the
+            disc through the end points, no wider than this across the segment. A thin ellipse makes the tangent
+            half-planes at points beside the segment nearly parallel to it, so a segment through a narrow gap
+            gets a strip as wide as the gap rather than a lens that narrows on both sides of it.
+            The default, infinity, gives the plain disc of Liu et al. */
+        double maxShortAxis{std::numeric_limits<double>::infinity()};
     };
 
     /** \brief Convex free region around a segment or a point, excluding a set of obstacle points
@@ -25,7 +32,7 @@ namespace ompl_frtree
         For a segment p1 -> p2 (length L, frame u along it from its midpoint, v across):
         1. keep the points with |u| <= L/2 + extension + margin and |v| <= halfWidth + margin (the local box,
            grown by margin because points just outside it can still be that close to the region);
-        2. the ellipse is the disc of radius a = L/2 through both end points;
+        2. the ellipse has semi-axes a = L/2 (through both end points) and b = min(a, maxShortAxis);
         3. its short semi-axis b shrinks until no point is strictly inside: b = min |v| / sqrt(1 - (u/a)^2);
         4. while points remain: for the one nearest in the ellipse metric, o, the half-plane tangent to the
            ellipse inflated to o, pulled in by margin; every point on or beyond the (unshifted) tangent is then
