@@ -85,6 +85,7 @@ namespace ompl_frtree
             treeParams.boundarySpacing = 0.03;
             sequenceParams.decomposition.margin = 0.02;
             optimizerParams.margin = 0.005;
+            sequenceParams.decomposition.maxShortAxis = 0.3;
         }
 
         // One navigation.
@@ -258,19 +259,26 @@ namespace ompl_frtree
         std::size_t first = 0;
         while (true)
         {
-            // The whole window first; if Ipopt fails there, only as far as the best placement in the next
-            // hand-over (short problems are solved far more reliably), and on from there.
-            std::size_t last = std::min(corridor.size() - 1, first + maxWindowRegions - 1);
-            auto windowTarget = [&](std::size_t end) {
-                return end + 1 == corridor.size() ? target : handOverPlacement(corridor[end], corridor[end + 1]);
-            };
+            // The whole window first; if Ipopt fails there, only into the next region, aiming at the hand-over
+            // after it, then just into the hand-over itself (short problems are solved far more reliably).
+            const std::size_t full = std::min(corridor.size() - 1, first + maxWindowRegions - 1);
+            auto windowTarget = [&](std::size_t end)
+            { return end + 1 == corridor.size() ? target : handOverPlacement(corridor[end], corridor[end + 1]); };
+            const std::size_t next = std::min(full, first + 1);
+            const std::vector<std::pair<std::size_t, Eigen::Vector2d>> attempts{
+                {full, windowTarget(full)},
+                {next, windowTarget(next)},
+                {next, next > first ? handOverPlacement(corridor[first], corridor[next]) : target}};
             const auto t0 = Clock::now();
-            CorridorProblem problem = windowProblem(corridor, first, last, windowTarget(last));
-            OptimizationResult result = m.optimizer.solve(problem);
-            if (!result.success && last > first + 1)
+            std::size_t last = full;
+            CorridorProblem problem;
+            OptimizationResult result;
+            for (std::size_t k = 0; k < attempts.size() && !result.success; ++k)
             {
-                last = first + 1;
-                problem = windowProblem(corridor, first, last, windowTarget(last));
+                if (k > 0 && attempts[k].first == attempts[k - 1].first && attempts[k].second == attempts[k - 1].second)
+                    continue;
+                last = attempts[k].first;
+                problem = windowProblem(corridor, first, last, attempts[k].second);
                 result = m.optimizer.solve(problem);
             }
             if (!result.success)

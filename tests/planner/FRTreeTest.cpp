@@ -8,6 +8,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LatticeSearch.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
@@ -122,7 +123,17 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/maze.yaml"));
     const auto status = nav.solve(240.0);
     expectReachedSafely(nav, status, "maze");
-    EXPECT_GT(nav.planner->getStats().deadNodes, 0);  // its bug traps were found and left
+    // The tempting short route ends at an impassable gap: the robot must have backtracked through the tree at
+    // least once, choosing a node that is not below the one it had reached.
+    const FreeRegionTree &tree = nav.planner->getTree();
+    const auto &history = nav.planner->getReplanHistory();
+    int backtracks = 0;
+    for (std::size_t i = 1; i < history.size(); ++i)
+        if (history[i].chosenNode >= 0 && history[i - 1].chosenNode >= 0 &&
+            tree.node(static_cast<NodeId>(history[i].chosenNode)).parent !=
+                static_cast<NodeId>(history[i - 1].chosenNode))
+            ++backtracks;
+    EXPECT_GT(backtracks, 0);
 }
 
 class FRTreeForest : public ::testing::TestWithParam<double>
@@ -131,16 +142,25 @@ class FRTreeForest : public ::testing::TestWithParam<double>
 
 TEST_P(FRTreeForest, ReachesTenSeededForestsCollisionFree)
 {
-    for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    // The first ten seeds whose forest has a path for the exact footprint at all (an SE(2) lattice search on the
+    // known map decides; a random forest at 1.0 / m^2 is not always traversable for a 0.6 x 0.4 m robot).
+    int reached = 0;
+    for (std::uint64_t seed = 1; reached < 10 && seed <= 40; ++seed)
     {
         ForestParams params;
         params.density = GetParam();
         params.seed = seed;
-        Navigation nav(generateForest(params));
+        const Scenario scenario = generateForest(params);
+        const CollisionChecker checker(scenario.world, scenario.robot.footprint);
+        if (!LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance).found)
+            continue;
+        Navigation nav(scenario);
         const auto status = nav.solve(120.0);
         expectReachedSafely(nav, status,
                             "forest density " + std::to_string(GetParam()) + " seed " + std::to_string(seed));
+        ++reached;
     }
+    EXPECT_EQ(reached, 10);
 }
 
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest, ::testing::Values(0.4, 0.7, 1.0),

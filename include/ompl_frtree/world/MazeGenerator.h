@@ -81,7 +81,7 @@ namespace ompl_frtree
         int impassableOpenings{1};   ///< openings narrowed below the robot's width, on the tempting shortest route
         int turnOnlyOpenings{2};     ///< openings narrowed to pass side-on only, on the solution where possible
         double impassableGap{0.30};  ///< m; must be below the robot's minimum width
-        double turnOnlyGap{0.50};    ///< m; must be at least the robot's minimum width + passMargin
+        double turnOnlyGap{0.55};    ///< m; must be at least the robot's minimum width + passMargin
         double passMargin{0.05};     ///< m
         int minDeadEnds{2};          ///< redraw until there are at least this many dead ends
         int maxRedraws{1000};        ///< give up (std::invalid_argument) after this many draws
