@@ -98,7 +98,9 @@ namespace
         j["trajectory_optimization_ms"] = median(stats.trajectoryOptimizationMs);
         j["replanning_cycle_ms"] = median(stats.cycleMs);
         j["scan_ms"] = median(stats.scanMs);
-        j["status"] = status.asString();
+        // OMPL 1.5.2 has no text for ABORT ("Unknown status"): say what happened in FRTree's terms.
+        j["status"] = stats.reached ? "reached" : stats.exhausted ? "unreachable" : "stopped";
+        j["ompl_status"] = status.asString();
         j["max_step_m"] = check.maxStep;
         j["max_yaw_step_rad"] = check.maxYawStep;
         nlohmann::json path = nlohmann::json::array();
@@ -172,7 +174,7 @@ int main(int argc, char **argv)
               << (check.collisionFree ? "collision-free" : "COLLISION") << " (checked against the true world)\n"
               << "  path " << check.length << " m, length scale " << j["length_scale"].get<double>() << ", "
               << stats.replans << " replans, " << stats.treeNodes << " tree nodes (" << stats.deadNodes
-              << " dead), status " << status.asString() << "\n"
+              << " dead), status " << j["status"].get<std::string>() << "\n"
               << std::setprecision(3) << "  median per cycle: tree construction "
               << j["tree_construction_ms"].get<double>() << " ms, goal selection "
               << j["goal_selection_ms"].get<double>() << " ms, trajectory optimization "

@@ -20,6 +20,15 @@ foreach(layer geometry world perception decomposition tree optimization planner 
     endforeach()
 endforeach()
 
+# Tests that run the command-line programs need them built first.
+foreach(pair "test_GeneratorTest;frtree_generate" "test_GeneratorTest;frtree_scenario_info" "test_NavigateTest;frtree_navigate")
+    list(GET pair 0 test_target)
+    list(GET pair 1 program)
+    if(TARGET ${test_target} AND TARGET ${program})
+        add_dependencies(${test_target} ${program})
+    endif()
+endforeach()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/CMakeTests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeTests.cmake)
 endif()

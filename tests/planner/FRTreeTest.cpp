@@ -260,8 +260,17 @@ TEST(FRTree, RejectsBadParameters)
     Navigation nav(openWorld());
     EXPECT_THROW(nav.planner->setSensorRange(-1.0), ompl::Exception);
     EXPECT_THROW(nav.planner->setKnots(2), ompl::Exception);
-    // Through the ParamSet, as benchmarks set them: an out-of-range string is refused.
-    EXPECT_FALSE(nav.planner->params().setParam("goal_tolerance", "-3"));
+    // Through the ParamSet, as benchmarks set them: not a number is refused, an invalid number names the parameter.
+    EXPECT_FALSE(nav.planner->params().setParam("goal_tolerance", "abc"));
+    try
+    {
+        nav.planner->params().setParam("goal_tolerance", "-3");
+        ADD_FAILURE() << "a negative goal tolerance was accepted";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_STREQ(e.what(), "FRTree: parameter goal_tolerance must be a positive number");
+    }
     EXPECT_TRUE(nav.planner->params().setParam("goal_tolerance", "0.25"));
     EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.25);
     for (const char *name : {"sensor_range", "theta0", "direction_bias", "min_direction_angle", "backward_angle",
