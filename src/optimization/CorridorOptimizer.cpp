@@ -285,6 +285,12 @@ namespace ompl_frtree
             return "target is not finite";
         if (problem.goal && !problem.goal->isFinite())
             return "goal pose is not finite";
+        if (!problem.handOverPoses.empty() && problem.handOverPoses.size() + 1 != corridor.size())
+            return "handOverPoses has " + std::to_string(problem.handOverPoses.size()) + " poses for " +
+                   std::to_string(corridor.size()) + " regions (needs one fewer)";
+        for (const Pose2 &pose : problem.handOverPoses)
+            if (!pose.isFinite())
+                return "a hand-over pose is not finite";
         for (std::size_t i = 0; i < corridor.size(); ++i)
         {
             if (!isFinite(corridor[i]))
@@ -410,12 +416,13 @@ namespace ompl_frtree
         ++result.solves;
         if (Ipopt::IsValid(app->Statistics()))
             result.iterations += app->Statistics()->IterationCount();
+        if (!adapter->solution().empty())
+            z = adapter->solution();
         if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level)
         {
             result.message = "Ipopt: " + statusName(status);
             return false;
         }
-        z = adapter->solution();
         return true;
     }
 
@@ -423,8 +430,13 @@ namespace ompl_frtree
     {
         OptimizationResult result;
         const bool omni = model == RobotModel::Omnidirectional;
-        const CorridorReference reference(problem.start, problem.corridor, problem.target, problem.goal, omni,
-                                          0.5 * footprint.minimumWidth());
+        ReferenceOptions options;
+        options.reversible = omni;
+        options.endClearance = 0.5 * footprint.minimumWidth();
+        options.comfortSlack = params.handOverComfortSlack;
+        options.yawStep = params.handOverYawStep;
+        options.yawRange = params.handOverYawRange;
+        const CorridorReference reference(problem, footprint, options);
         const std::vector<double> durations =
             reference.segmentDurations(params.nominalSpeedRatio * maxSpeed, params.nominalYawRateRatio * maxYawRate);
         double horizon = 0.0;
@@ -546,6 +558,9 @@ namespace ompl_frtree
         require(params.complementarityTolerance > 0.0, "OptimizerParams::complementarityTolerance must be positive");
         require(params.constraintTolerance > 0.0, "OptimizerParams::constraintTolerance must be positive");
         require(params.maxCpuTime > 0.0, "OptimizerParams::maxCpuTime must be positive");
+        require(params.handOverComfortSlack >= 0.0, "OptimizerParams::handOverComfortSlack must be non-negative");
+        require(params.handOverYawStep > 0.0, "OptimizerParams::handOverYawStep must be positive");
+        require(params.handOverYawRange >= 0.0, "OptimizerParams::handOverYawRange must be non-negative");
         require(params.mumpsMemPercent >= 0, "OptimizerParams::mumpsMemPercent must be non-negative");
         require(params.coldStartMu > 0.0, "OptimizerParams::coldStartMu must be positive");
         require(params.warmStartMu > 0.0, "OptimizerParams::warmStartMu must be positive");

@@ -35,23 +35,29 @@ namespace ompl_frtree
         }
     }  // namespace
 
-    CorridorReference::CorridorReference(const Pose2 &start, const std::vector<ConvexPolygon> &corridor,
-                                         const Eigen::Vector2d &target, const std::optional<Pose2> &goal,
-                                         bool reversible, double endClearance)
+    CorridorReference::CorridorReference(const CorridorProblem &problem, const Footprint &footprint,
+                                         const ReferenceOptions &options)
     {
-        points_.push_back(start.position());
+        const std::vector<ConvexPolygon> &corridor = problem.corridor;
+        const bool given = problem.handOverPoses.size() + 1 == corridor.size();
+        points_.push_back(problem.start.position());
+        std::vector<ConvexPolygon> intersections;
         for (std::size_t i = 0; i + 1 < corridor.size(); ++i)
-            points_.push_back(corridor[i].intersection(corridor[i + 1]).centroid());
+        {
+            intersections.push_back(corridor[i].intersection(corridor[i + 1]));
+            points_.push_back(given ? problem.handOverPoses[i].position() : intersections.back().centroid());
+        }
         const Eigen::Vector2d last = points_.back();
-        if (goal)
-            points_.push_back(goal->position());
+        if (problem.goal)
+            points_.push_back(problem.goal->position());
         else
-            points_.push_back(last + clipFraction(corridor.back(), last, target, endClearance) * (target - last));
+            points_.push_back(last + clipFraction(corridor.back(), last, problem.target, options.endClearance) *
+                                         (problem.target - last));
 
         // Anchor headings: segment directions (lines when reversible), bisected at hand-overs.
-        const double period = reversible ? M_PI : 2.0 * M_PI;
-        anchorYaws_.push_back(start.yaw);
-        double previousDirection = start.yaw;
+        const double period = options.reversible ? M_PI : 2.0 * M_PI;
+        anchorYaws_.push_back(problem.start.yaw);
+        double previousDirection = problem.start.yaw;
         std::vector<double> directions;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
         {
@@ -61,8 +67,42 @@ namespace ompl_frtree
             directions.push_back(previousDirection);
         }
         for (std::size_t i = 1; i + 1 < points_.size(); ++i)
-            anchorYaws_.push_back(0.5 * (directions[i - 1] + directions[i]));
-        anchorYaws_.push_back(goal ? unwrapNear(goal->yaw, directions.back(), 2.0 * M_PI) : directions.back());
+        {
+            if (given)
+                anchorYaws_.push_back(unwrapNear(problem.handOverPoses[i - 1].yaw, anchorYaws_.back(), 2.0 * M_PI));
+            else
+            {
+                anchorYaws_.push_back(0.5 * (directions[i - 1] + directions[i]));
+                fitHandOver(i - 1, intersections[i - 1], footprint, options);
+            }
+        }
+        anchorYaws_.push_back(problem.goal ? unwrapNear(problem.goal->yaw, directions.back(), 2.0 * M_PI)
+                                           : directions.back());
+    }
+
+    void CorridorReference::fitHandOver(std::size_t i, const ConvexPolygon &intersection, const Footprint &footprint,
+                                        const ReferenceOptions &options)
+    {
+        Eigen::Vector2d &point = points_[i + 1];
+        double &yaw = anchorYaws_[i + 1];
+        double best = intersection.footprintSlack(footprint, Pose2(point, yaw));
+        if (best >= options.comfortSlack)
+            return;
+        const Eigen::Vector2d candidates[2] = {point, intersection.chebyshevBall().center};
+        const double bisector = yaw;
+        const int steps = static_cast<int>(std::floor(options.yawRange / options.yawStep));
+        for (const Eigen::Vector2d &p : candidates)
+            for (int j = -steps; j <= steps; ++j)
+            {
+                const double candidateYaw = bisector + j * options.yawStep;
+                const double slack = intersection.footprintSlack(footprint, Pose2(p, candidateYaw));
+                if (slack > best)
+                {
+                    best = slack;
+                    point = p;
+                    yaw = candidateYaw;
+                }
+            }
     }
 
     double CorridorReference::length() const

@@ -377,16 +377,19 @@ TEST(Optimization, InvalidParametersThrow)
 
 TEST(Optimization, FixedGoalIsReachedExactly)
 {
-    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
-    CorridorProblem p = problem(Pose2(0.4, 0.3, 0.0), lCorridor(true), {1.7, 1.7});
-    p.goal = Pose2(1.7, 1.6, M_PI / 2);
-    const OptimizationResult result = optimizer.solve(p);
-    ASSERT_TRUE(result.success) << result.message;
-    const Pose2 &last = result.trajectory.knots.back();
-    EXPECT_NEAR(last.x, 1.7, 1e-9);
-    EXPECT_NEAR(last.y, 1.6, 1e-9);
-    EXPECT_NEAR(angleDifference(last.yaw, M_PI / 2), 0.0, 1e-9);
-    expectInsideCorridor(result.trajectory, p.corridor);
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        CorridorOptimizer optimizer(kRobot, model, kMaxSpeed, kMaxYawRate);
+        CorridorProblem p = problem(Pose2(0.4, 0.3, 0.0), lCorridor(true), {1.7, 1.7});
+        p.goal = Pose2(1.7, 1.6, M_PI / 2);
+        const OptimizationResult result = optimizer.solve(p);
+        ASSERT_TRUE(result.success) << result.message;
+        const Pose2 &last = result.trajectory.knots.back();
+        EXPECT_NEAR(last.x, 1.7, 1e-9);
+        EXPECT_NEAR(last.y, 1.6, 1e-9);
+        EXPECT_NEAR(angleDifference(last.yaw, M_PI / 2), 0.0, 1e-9);
+        expectInsideCorridor(result.trajectory, p.corridor);
+    }
 }
 
 TEST(Optimization, WarmStartFromShiftedSolution)

@@ -56,6 +56,12 @@ namespace ompl_frtree
         double denseStep{0.01};
         double denseYawStep{M_PI / 180.0};  ///< yaw step of the dense check (rad), 1 degree
 
+        /** \brief Reference hand-overs (see ReferenceOptions): the footprint slack at the intersection's centroid
+            above which the bisector heading is kept (m), and the heading search step and range (rad). */
+        double handOverComfortSlack{0.05};
+        double handOverYawStep{M_PI / 36.0};
+        double handOverYawRange{M_PI / 2.0};
+
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
 
@@ -105,6 +111,11 @@ namespace ompl_frtree
         /** \brief Optional fixed final pose (path post-processing: the path must still end at its goal state); it
             must lie in the last region. */
         std::optional<Pose2> goal;
+
+        /** \brief Optional hint, one pose per consecutive pair of regions: pose i should lie in Q_i n Q_{i+1}
+            (e.g. the input path's pose there when post-processing). The reference then passes through these poses
+            instead of the intersections' centroids; they are not required to be feasible. */
+        std::vector<Pose2> handOverPoses;
     };
 
     /** \brief Outcome of CorridorOptimizer::solve(). */

@@ -5,26 +5,41 @@
 #include <vector>
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Pose2.h"
+#include "ompl_frtree/optimization/CorridorOptimizer.h"
 #include "ompl_frtree/optimization/Trajectory.h"
 
 namespace ompl_frtree
 {
+    /** \brief How CorridorReference places its points and headings. */
+    struct ReferenceOptions
+    {
+        bool reversible{true};     ///< headings are lines: a direction may be flipped by pi to avoid turning round
+        double endClearance{0.2};  ///< the end point keeps this distance inside the last region (m)
+        /** \brief A hand-over keeps the bisector heading at the intersection's centroid when the footprint fits the
+            intersection there with this slack (m); otherwise the position (centroid or Chebyshev centre) and
+            heading (within +-yawRange of the bisector, in yawStep steps) with the largest slack are taken. */
+        double comfortSlack{0.05};
+        double yawStep{M_PI / 36.0};
+        double yawRange{M_PI / 2.0};
+    };
+
     /** \brief The reference path through a corridor Q_0..Q_{m-1} that seeds the optimization: the polyline
-        start -> C(Q_0 n Q_1) -> ... -> C(Q_{m-2} n Q_{m-1}) -> end, where end is the goal position when one is
-        fixed, else the target if it lies in Q_{m-1} with the given clearance, else the point where the segment
+        start -> H_1 -> ... -> H_{m-1} -> end, where H_i is the problem's hand-over pose i when given, else a pose in
+        Q_{i-1} n Q_i (its centroid, see ReferenceOptions::comfortSlack), and end is the goal position when one is
+        fixed, else the target if it lies in Q_{m-1} with the end clearance, else the point where the segment
         towards the target leaves Q_{m-1} shrunk by that clearance. Segment i lies in Q_i (both of its end points
         do, and Q_i is convex), so the whole reference stays in the corridor. Each point carries an anchor heading:
-        the start yaw, the bisector of the adjacent segment directions at hand-overs, the last direction (or the
-        goal yaw) at the end, unwrapped so that consecutive anchors differ by the smallest rotation (for a
-        reversible robot, directions may be flipped by pi to avoid turning round). */
+        the start yaw, the hand-over heading (given, or the bisector of the adjacent segment directions unless a
+        better fitting one was found), the last direction (or the goal yaw) at the end, unwrapped so that
+        consecutive anchors differ by the smallest rotation. */
     class CorridorReference
     {
     public:
-        /** \brief Build the reference; the corridor must be non-empty with overlapping consecutive regions
-            (CorridorOptimizer checks this first). */
-        CorridorReference(const Pose2 &start, const std::vector<ConvexPolygon> &corridor, const Eigen::Vector2d &target,
-                          const std::optional<Pose2> &goal, bool reversible, double endClearance);
+        /** \brief Build the reference for \e problem; its corridor must be non-empty with overlapping consecutive
+            regions (CorridorOptimizer checks this first). */
+        CorridorReference(const CorridorProblem &problem, const Footprint &footprint, const ReferenceOptions &options);
 
         /** \brief The polyline points (m + 1 of them for m regions). */
         const std::vector<Eigen::Vector2d> &points() const { return points_; }
@@ -56,6 +71,10 @@ namespace ompl_frtree
         std::vector<Pose2> knots(const std::vector<int> &handOvers, int steps) const;
 
     private:
+        /** \brief Refines hand-over i (point i + 1) so the footprint fits the intersection. */
+        void fitHandOver(std::size_t i, const ConvexPolygon &intersection, const Footprint &footprint,
+                         const ReferenceOptions &options);
+
         std::vector<Eigen::Vector2d> points_;
         std::vector<double> anchorYaws_;
     };
