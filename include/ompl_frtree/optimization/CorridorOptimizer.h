@@ -59,8 +59,8 @@ namespace ompl_frtree
         /** \brief Reference hand-overs (see ReferenceOptions): the footprint slack at the intersection's centroid
             above which the bisector heading is kept (m), and the heading search step and range (rad). */
         double handOverComfortSlack{0.05};
-        double handOverYawStep{M_PI / 36.0};
-        double handOverYawRange{M_PI / 2.0};
+        double handOverYawStep{M_PI / 36.0};  ///< heading search step at a tight hand-over (rad), 5 degrees
+        double handOverYawRange{M_PI / 2.0};  ///< heading search range (+-) around the bisector (rad)
 
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};

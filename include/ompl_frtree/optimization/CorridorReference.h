@@ -21,8 +21,8 @@ namespace ompl_frtree
             intersection there with this slack (m); otherwise the position (centroid or Chebyshev centre) and
             heading (within +-yawRange of the bisector, in yawStep steps) with the largest slack are taken. */
         double comfortSlack{0.05};
-        double yawStep{M_PI / 36.0};
-        double yawRange{M_PI / 2.0};
+        double yawStep{M_PI / 36.0};  ///< heading search step (rad)
+        double yawRange{M_PI / 2.0};  ///< heading search range (+-) around the bisector (rad)
     };
 
     /** \brief The reference path through a corridor Q_0..Q_{m-1} that seeds the optimization: the polyline
