@@ -34,16 +34,16 @@ namespace ompl_frtree
     /** \brief Per-run figures (module times are per replanning cycle, in milliseconds). */
     struct NavigationStats
     {
-        int replans{0};
-        int treeNodes{0};
-        int deadNodes{0};
-        int optimizationFailures{0};
+        int replans{0};               ///< replanning cycles
+        int treeNodes{0};             ///< nodes in the tree at the end (pruned ones included)
+        int deadNodes{0};             ///< nodes marked dead (dead ends, or corridors the robot cannot traverse)
+        int optimizationFailures{0};  ///< chosen nodes whose corridor could not be driven
         std::vector<double> treeConstructionMs;        ///< Algorithm 1 (features, directions, regions, pruning)
         std::vector<double> goalSelectionMs;           ///< Algorithm 2
         std::vector<double> trajectoryOptimizationMs;  ///< Eq. (1) with Ipopt, including the dense check
         std::vector<double> cycleMs;                   ///< the three above together, per cycle
         std::vector<double> scanMs;                    ///< sensor time (not planning time)
-        bool reached{false};
+        bool reached{false};    ///< the goal position was reached within the goal tolerance
         bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
     };
 
@@ -66,9 +66,18 @@ namespace ompl_frtree
         FRTree(const ompl::base::SpaceInformationPtr &si);
         ~FRTree() override;
 
+        /** \brief Navigate: scan, Algorithm 1, Algorithm 2, trajectory optimization, drive, until the goal is
+            within the goal tolerance (EXACT_SOLUTION), the tree is exhausted (ABORT: the goal is unreachable from
+            what was seen), or \e ptc fires (APPROXIMATE_SOLUTION with the path driven so far). Bad input gives an
+            OMPL_ERROR message and INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE or ABORT; never an
+            exception. The sensor is asked for each scan at the pose the robot has driven to. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** \brief Forget the last navigation (tree, driven path, records, figures). */
         void clear() override;
+        /** \brief Check the state space (it must be an SE2StateSpace). */
         void setup() override;
+        /** \brief The tree's kept nodes as vertices (their replan points; tag = NodeStatus) and its edges, and the
+            per-run figures as properties: replans, tree nodes, dead nodes, module time medians (ms). */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** \brief The sensor that scans the (unknown) world. */
@@ -83,36 +92,48 @@ namespace ompl_frtree
 
         /** \brief Perception range limit (m): scan points beyond it are ignored (<= the sensor's range). */
         void setSensorRange(double range);
+        /** \brief The perception range limit (m). */
         double getSensorRange() const;
         /** \brief theta0 of rule 3 (rad): wider free gaps get two directions. */
         void setTheta0(double theta0);
+        /** \brief theta0 (rad). */
         double getTheta0() const;
         /** \brief alpha (rad): every direction is biased toward free space by this angle. */
         void setDirectionBias(double alpha);
+        /** \brief alpha (rad). */
         double getDirectionBias() const;
         /** \brief Directions closer than this are merged (rad). */
         void setMinDirectionAngle(double angle);
+        /** \brief The merge angle of directions (rad). */
         double getMinDirectionAngle() const;
         /** \brief Directions further than this from the travel direction are pruned (rad). */
         void setBackwardAngle(double angle);
+        /** \brief The backward-angle threshold (rad). */
         double getBackwardAngle() const;
         /** \brief Maximum speed (m/s). */
         void setMaxSpeed(double speed);
+        /** \brief Maximum speed (m/s). */
         double getMaxSpeed() const;
         /** \brief Maximum yaw rate (rad/s). */
         void setMaxYawRate(double rate);
+        /** \brief Maximum yaw rate (rad/s). */
         double getMaxYawRate() const;
-        /** \brief Knots of each trajectory optimization. */
+        /** \brief Knots of each trajectory optimization (upper bound; the optimizer uses fewer on short
+            corridors). */
         void setKnots(unsigned int knots);
+        /** \brief Knots of each trajectory optimization (upper bound). */
         unsigned int getKnots() const;
         /** \brief Distance to the goal position at which the goal counts as reached (m). */
         void setGoalTolerance(double tolerance);
+        /** \brief The goal tolerance (m). FRTree uses it, not the goal's own threshold. */
         double getGoalTolerance() const;
         /** \brief Safety margin kept between the footprint and every free-region boundary (m). */
         void setSafetyMargin(double margin);
+        /** \brief The footprint's safety margin (m). */
         double getSafetyMargin() const;
         /** \brief Upper bound on replanning cycles in one solve (a guard; the tree bounds them anyway). */
         void setMaxReplans(unsigned int replans);
+        /** \brief The replanning guard. */
         unsigned int getMaxReplans() const;
 
         /** \brief The trajectory driven in the last solve (dense SE(2) poses). */
