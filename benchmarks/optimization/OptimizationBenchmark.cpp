@@ -1,14 +1,17 @@
-// Corridor trajectory optimization on a fixed set of forest-like corridors (3-6 regions, 15-30 knots): cold solves
-// from the corridor reference, and warm re-solves one replanning step later from the shifted previous solution.
+// Corridor trajectory optimization on a fixed set of forest corridors (3-6 regions, 15-30 knots): cold solves from
+// the corridor reference, and warm re-solves one replanning step later from the shifted previous solution.
+// Each corridor comes from the line-segment decomposition of a seeded circle forest around a random polyline.
 // Run: bench_Optimization --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
-#include <stdexcept>
 #include <vector>
 
+#include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
+#include "ompl_frtree/optimization/ObstacleSampling.h"
 
 using namespace ompl_frtree;
 using Eigen::Vector2d;
@@ -17,50 +20,80 @@ namespace
 {
     const Footprint kRobot = Footprint::box(0.6, 0.4);
     constexpr int kProblems = 8;
+    constexpr double kMaxSpeed = 1.0;
+    constexpr double kMaxYawRate = 1.5;
 
-    // A corridor like the forest's: a random polyline, one oriented box around each segment (overlapping the next),
-    // each cut by the tangent half-planes of a few random trunks beside it, as a decomposition would cut it.
-    CorridorProblem forestCorridor(int index)
+    /** \brief Distance from \e p to the polyline. */
+    double distanceTo(const std::vector<Vector2d> &polyline, const Vector2d &p)
     {
-        std::mt19937_64 rng(1000 + index);
+        double best = INFINITY;
+        for (std::size_t i = 0; i + 1 < polyline.size(); ++i)
+        {
+            const Vector2d a = polyline[i], d = polyline[i + 1] - a;
+            const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+            best = std::min(best, (a + t * d - p).norm());
+        }
+        return best;
+    }
+
+    // A random polyline of 3-6 segments through a forest at about 1 trunk per m^2 (the paper's densest is 1.0)
+    // whose trunks keep 0.45 m from it, so the robot fits; one decomposition region per segment.
+    CorridorProblem forestCorridor(int regions, std::uint64_t seed)
+    {
+        std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
-        const int regions = 3 + index % 4;
-        CorridorProblem problem;
-        Vector2d p(0.0, 0.0);
+        std::vector<Vector2d> polyline{Vector2d(0.0, 0.0)};
         double heading = 2.0 * M_PI * unit(rng);
-        problem.start = Pose2(p, heading + 0.3 * (unit(rng) - 0.5));
+        const double startYaw = heading + 0.3 * (unit(rng) - 0.5);
         for (int i = 0; i < regions; ++i)
         {
-            const double length = 0.9 + 0.6 * unit(rng), width = 0.8 + 0.5 * unit(rng);
-            const Vector2d direction = unitVector(heading), next = p + length * direction;
-            const Vector2d center = 0.5 * (p + next);
-            std::vector<HalfPlane> planes;
-            const ConvexPolygon box = ConvexPolygon::fromOrientedBox(center, {length + 0.8, width}, heading);
-            planes.insert(planes.end(), box.halfPlanes().begin(), box.halfPlanes().end());
-            for (int t = 0; t < 2; ++t)
-            {
-                // A trunk beside the segment, its tangent towards the segment (away from the path's end points).
-                const double along = (unit(rng) - 0.5) * length, side = unit(rng) < 0.5 ? -1.0 : 1.0;
-                const Vector2d normal = Eigen::Rotation2Dd(side * M_PI / 2 + 0.4 * (unit(rng) - 0.5)) * direction;
-                const Vector2d touch = center + along * direction +
-                                       side * (0.38 + 0.2 * unit(rng)) * Vector2d(-direction.y(), direction.x());
-                planes.push_back(HalfPlane::through(touch, normal));
-            }
-            problem.corridor.push_back(ConvexPolygon::fromHalfPlanes(planes, box.boundingBox()));
-            p = next;
-            heading += (unit(rng) - 0.5) * 1.2;
+            polyline.push_back(polyline.back() + (0.8 + 0.6 * unit(rng)) * unitVector(heading));
+            heading += (unit(rng) - 0.5) * 1.4;
         }
-        problem.target = p + 0.5 * unitVector(heading);
+        Box2 area;
+        for (const Vector2d &p : polyline)
+            area.extend(p);
+        area = Box2(area.min() - Vector2d(2, 2), area.max() + Vector2d(2, 2));
+        World world(area);
+        const int trunks = static_cast<int>(area.volume());
+        for (int placed = 0; placed < trunks;)
+        {
+            const CircleObstacle c{area.min() + area.sizes().cwiseProduct(Vector2d(unit(rng), unit(rng))),
+                                   0.08 + 0.15 * unit(rng)};
+            if (distanceTo(polyline, c.center) < c.radius + 0.45)
+                continue;
+            world.addObstacle(c);
+            ++placed;
+        }
+        const std::vector<Vector2d> points = sampleObstacleBoundaries(world, 0.02);
+        DecompositionParams decomposition;
+        decomposition.extension = 0.6;
+        const LineSegmentDecomposition decompose(decomposition);
+        CorridorProblem problem;
+        problem.start = Pose2(polyline.front(), startYaw);
+        for (std::size_t i = 0; i + 1 < polyline.size(); ++i)
+            problem.corridor.push_back(decompose.decompose(polyline[i], polyline[i + 1], points));
+        problem.target = polyline.back() + 0.5 * unitVector(heading);
         return problem;
     }
 
+    // The fixed set: 3, 4, 5, 6, 3, ... regions; a draw whose start pose does not fit its first region (a trunk
+    // cut it off) is replaced by the next seed's.
     const std::vector<CorridorProblem> &problems()
     {
         static const std::vector<CorridorProblem> set = []
         {
+            const CorridorOptimizer validator(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
             std::vector<CorridorProblem> s;
+            std::uint64_t seed = 1000;
             for (int i = 0; i < kProblems; ++i)
-                s.push_back(forestCorridor(i));
+            {
+                CorridorProblem problem;
+                do
+                    problem = forestCorridor(3 + i % 4, seed++);
+                while (!validator.validate(problem).empty());
+                s.push_back(problem);
+            }
             return s;
         }();
         return set;
@@ -82,7 +115,7 @@ namespace
 
     void BM_SolveCold(benchmark::State &state)
     {
-        CorridorOptimizer optimizer(kRobot, modelOf(state), 1.0, 1.5);
+        CorridorOptimizer optimizer(kRobot, modelOf(state), kMaxSpeed, kMaxYawRate);
         const CorridorProblem &problem = problems()[state.range(0)];
         OptimizationResult result;
         for (auto _ : state)
@@ -96,7 +129,7 @@ namespace
     // One replanning step later: the robot has driven two knots along the previous solution.
     void BM_SolveWarm(benchmark::State &state)
     {
-        CorridorOptimizer optimizer(kRobot, modelOf(state), 1.0, 1.5);
+        CorridorOptimizer optimizer(kRobot, modelOf(state), kMaxSpeed, kMaxYawRate);
         const CorridorProblem &problem = problems()[state.range(0)];
         const OptimizationResult previous = optimizer.solve(problem);
         if (!previous.success)

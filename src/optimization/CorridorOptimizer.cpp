@@ -8,6 +8,7 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <map>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -20,11 +21,19 @@ namespace ompl_frtree
 {
     namespace
     {
-        /** \brief The NLP as Ipopt sees it: a thin adapter over CorridorNlp. */
+        /** \brief Ipopt's multipliers at the end of a solve: bounds (lower, upper) and constraints. */
+        struct Duals
+        {
+            std::vector<double> lower, upper, constraints;
+        };
+
+        /** \brief The NLP as Ipopt sees it: a thin adapter over CorridorNlp. Starts from \e initial, and from
+            \e duals when Ipopt asks for multipliers (warm_start_init_point). */
         class IpoptAdapter : public Ipopt::TNLP
         {
         public:
-            IpoptAdapter(const CorridorNlp &nlp, std::vector<double> initial) : nlp_(nlp), initial_(std::move(initial))
+            IpoptAdapter(const CorridorNlp &nlp, std::vector<double> initial, const Duals *duals)
+                : nlp_(nlp), initial_(std::move(initial)), startDuals_(duals)
             {
             }
 
@@ -46,12 +55,21 @@ namespace ompl_frtree
                 return true;
             }
 
-            bool get_starting_point(Ipopt::Index, bool initX, Ipopt::Number *x, bool initZ, Ipopt::Number *,
-                                    Ipopt::Number *, Ipopt::Index, bool initLambda, Ipopt::Number *) override
+            bool get_starting_point(Ipopt::Index, bool initX, Ipopt::Number *x, bool initZ, Ipopt::Number *zL,
+                                    Ipopt::Number *zU, Ipopt::Index, bool initLambda, Ipopt::Number *lambda) override
             {
                 if (initX)
                     std::copy(initial_.begin(), initial_.end(), x);
-                return !initZ && !initLambda;
+                if ((initZ || initLambda) && startDuals_ == nullptr)
+                    return false;
+                if (initZ)
+                {
+                    std::copy(startDuals_->lower.begin(), startDuals_->lower.end(), zL);
+                    std::copy(startDuals_->upper.begin(), startDuals_->upper.end(), zU);
+                }
+                if (initLambda)
+                    std::copy(startDuals_->constraints.begin(), startDuals_->constraints.end(), lambda);
+                return true;
             }
 
             bool eval_f(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Number &f) override
@@ -93,15 +111,22 @@ namespace ompl_frtree
                 return true;
             }
 
-            void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number *x, const Ipopt::Number *,
-                                   const Ipopt::Number *, Ipopt::Index, const Ipopt::Number *, const Ipopt::Number *,
-                                   Ipopt::Number, const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *) override
+            void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number *x, const Ipopt::Number *zL,
+                                   const Ipopt::Number *zU, Ipopt::Index m, const Ipopt::Number *,
+                                   const Ipopt::Number *lambda, Ipopt::Number, const Ipopt::IpoptData *,
+                                   Ipopt::IpoptCalculatedQuantities *) override
             {
                 solution_.assign(x, x + n);
+                duals_.lower.assign(zL, zL + n);
+                duals_.upper.assign(zU, zU + n);
+                duals_.constraints.assign(lambda, lambda + m);
             }
 
             /** \brief The last iterate Ipopt reported (empty if none). */
             const std::vector<double> &solution() const { return solution_; }
+
+            /** \brief Its multipliers. */
+            const Duals &duals() const { return duals_; }
 
         private:
             static void copyStructure(const std::vector<int> &r, const std::vector<int> &c, Ipopt::Index *rows,
@@ -113,7 +138,9 @@ namespace ompl_frtree
 
             const CorridorNlp &nlp_;
             std::vector<double> initial_;
+            const Duals *startDuals_;
             std::vector<double> solution_;
+            Duals duals_;
         };
 
         /** \brief A constraint left out by the filter counts as violated below margin - kViolation (m). */
@@ -241,10 +268,11 @@ namespace ompl_frtree
         std::vector<Pose2> warmKnots(const Trajectory &warm, const CorridorProblem &problem, double dt,
                                      const std::vector<Pose2> &reference) const;
         bool selectRows(const CorridorProblem &problem, const std::vector<RegionAssignment> &assignment,
-                        const std::vector<Pose2> &knots, double yawWindow, double violatedBelow,
+                        const std::vector<Pose2> &knots, std::size_t lastFree, double yawWindow, double violatedBelow,
                         ConstraintSet &selected) const;
         std::vector<double> initialPoint(const CorridorNlp &nlp, const std::vector<Pose2> &knots) const;
-        bool runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm, OptimizationResult &result);
+        bool runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm, Duals &duals, bool useDuals,
+                      OptimizationResult &result);
         OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart);
     };
 
@@ -263,12 +291,15 @@ namespace ompl_frtree
         options->SetNumericValue("acceptable_constr_viol_tol", params.constraintTolerance);
         options->SetStringValue("fast_step_computation", "yes");
         options->SetNumericValue("constr_mult_init_max", 0.0);
+        for (const char *push : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                                 "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+            options->SetNumericValue(push, params.resolvePush);
         options->SetNumericValue("max_cpu_time", params.maxCpuTime);
         options->SetStringValue("hessian_approximation", "exact");
         options->SetStringValue("linear_solver", "mumps");
         options->SetIntegerValue("mumps_pivot_order", params.mumpsPivotOrder);
         options->SetIntegerValue("mumps_mem_percent", params.mumpsMemPercent);
-        if (app->Initialize() != Ipopt::Solve_Succeeded)
+        if (app->Initialize("") != Ipopt::Solve_Succeeded)  // "": read no ipopt.opt from the working directory
             throw std::runtime_error("CorridorOptimizer: Ipopt failed to initialize");
     }
 
@@ -362,14 +393,14 @@ namespace ompl_frtree
 
     bool CorridorOptimizer::Impl::selectRows(const CorridorProblem &problem,
                                              const std::vector<RegionAssignment> &assignment,
-                                             const std::vector<Pose2> &knots, double yawWindow, double violatedBelow,
-                                             ConstraintSet &selected) const
+                                             const std::vector<Pose2> &knots, std::size_t lastFree, double yawWindow,
+                                             double violatedBelow, ConstraintSet &selected) const
     {
         // A (knot, row, vertex) constraint can bind only if the vertex can get near the row: estimate its slack
         // from the knot's pose, letting the heading vary by yawWindow.
         const std::vector<Eigen::Vector2d> &vertices = footprint.vertices();
         bool added = false;
-        for (std::size_t k = 1; k < knots.size(); ++k)
+        for (std::size_t k = 1; k <= lastFree; ++k)
             for (int r = assignment[k].first; r <= assignment[k].last; ++r)
             {
                 const std::vector<HalfPlane> &planes = problem.corridor[r].halfPlanes();
@@ -405,19 +436,26 @@ namespace ompl_frtree
         return nlp.pack(knots, controls);
     }
 
-    bool CorridorOptimizer::Impl::runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm,
-                                           OptimizationResult &result)
+    bool CorridorOptimizer::Impl::runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm, Duals &duals,
+                                           bool useDuals, OptimizationResult &result)
     {
         // A small initial barrier parameter keeps Ipopt near a good starting point instead of pushing it to the
-        // analytic centre first.
-        app->Options()->SetNumericValue("mu_init", warm ? params.warmStartMu : params.coldStartMu);
-        Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z);
+        // analytic centre first; with the multipliers of the previous solve it can start almost where it stopped.
+        Ipopt::SmartPtr<Ipopt::OptionsList> options = app->Options();
+        options->SetNumericValue("mu_init", useDuals ? params.resolveMu
+                                            : warm   ? params.warmStartMu
+                                                     : params.coldStartMu);
+        options->SetStringValue("warm_start_init_point", useDuals ? "yes" : "no");
+        Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z, useDuals ? &duals : nullptr);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
         ++result.solves;
         if (Ipopt::IsValid(app->Statistics()))
             result.iterations += app->Statistics()->IterationCount();
         if (!adapter->solution().empty())
+        {
             z = adapter->solution();
+            duals = adapter->duals();
+        }
         if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level)
         {
             result.message = "Ipopt: " + statusName(status);
@@ -453,10 +491,14 @@ namespace ompl_frtree
         const std::vector<int> handOvers = reference.handOverKnots(durations, steps, problem.goal.has_value());
         const std::vector<RegionAssignment> assignment = CorridorReference::assignment(handOvers, steps);
         std::vector<Pose2> knots = reference.knots(handOvers, steps);
-        if (warmStart != nullptr && warmStart->knots.size() >= 2)
+        const bool warmGuess = warmStart != nullptr && warmStart->knots.size() >= 2;
+        if (warmGuess)
             knots = warmKnots(*warmStart, problem, dt, knots);
         else
             unwrapYaws(knots, problem.start.yaw);
+        CorridorReference::smooth(knots, assignment, problem.corridor, problem.target, problem.goal.has_value(),
+                                  params.smoothingClearance * footprint.minimumWidth(),
+                                  warmGuess ? 0 : params.smoothingSweeps);
 
         CorridorNlpSetup setup;
         setup.model = model;
@@ -475,23 +517,43 @@ namespace ompl_frtree
         setup.margin = params.margin;
 
         ConstraintSet selected;
-        selectRows(problem, assignment, knots, params.filterYawWindow, -INFINITY, selected);
-        bool warm = warmStart != nullptr;
+        const std::size_t lastFree = problem.goal ? steps - 1 : steps;
+        selectRows(problem, assignment, knots, lastFree, params.filterYawWindow, -INFINITY, selected);
+        const bool warm = warmStart != nullptr;
+        std::vector<double> z;
+        Duals duals;
+        std::map<std::array<int, 4>, double> containmentDuals;  // by constraint, from the last solve
         for (int attempt = 0; attempt <= params.maxRetries; ++attempt)
         {
             setup.containment.clear();
             for (const auto &[k, r, j, i] : selected)
                 setup.containment.push_back({k, problem.corridor[r].halfPlanes()[j], i});
             const CorridorNlp nlp(setup);
-            std::vector<double> z = initialPoint(nlp, knots);
-            if (!runIpopt(nlp, z, warm, result))
+            if (attempt == 0)
+                z = initialPoint(nlp, knots);
+            else
+            {
+                // Same variables; the constraints kept their multipliers, the added ones start at zero.
+                const int shared = nlp.numConstraints() - nlp.numContainmentConstraints();
+                duals.constraints.resize(shared);
+                for (const std::array<int, 4> &key : selected)
+                {
+                    const auto it = containmentDuals.find(key);
+                    duals.constraints.push_back(it == containmentDuals.end() ? 0.0 : it->second);
+                }
+            }
+            if (!runIpopt(nlp, z, warm, duals, attempt > 0, result))
                 return result;
+            containmentDuals.clear();
+            const int shared = nlp.numConstraints() - nlp.numContainmentConstraints();
+            int index = shared;
+            for (const std::array<int, 4> &key : selected)
+                containmentDuals[key] = duals.constraints[index++];
             std::vector<Eigen::Vector3d> controls;
             nlp.unpack(z.data(), knots, controls);
-            warm = true;
             // Constraints hold to Ipopt's tolerance; one the filter left out may be violated by a wide margin.
             result.constraints = nlp.numConstraints();
-            if (selectRows(problem, assignment, knots, 0.0, setup.margin - kViolation, selected))
+            if (selectRows(problem, assignment, knots, lastFree, 0.0, setup.margin - kViolation, selected))
             {
                 result.message = "a region row omitted by the filter is violated";
                 continue;
@@ -562,6 +624,10 @@ namespace ompl_frtree
         require(params.handOverYawStep > 0.0, "OptimizerParams::handOverYawStep must be positive");
         require(params.handOverYawRange >= 0.0, "OptimizerParams::handOverYawRange must be non-negative");
         require(params.mumpsMemPercent >= 0, "OptimizerParams::mumpsMemPercent must be non-negative");
+        require(params.smoothingSweeps >= 0, "OptimizerParams::smoothingSweeps must be non-negative");
+        require(params.smoothingClearance >= 0.0, "OptimizerParams::smoothingClearance must be non-negative");
+        require(params.resolveMu > 0.0, "OptimizerParams::resolveMu must be positive");
+        require(params.resolvePush > 0.0, "OptimizerParams::resolvePush must be positive");
         require(params.coldStartMu > 0.0, "OptimizerParams::coldStartMu must be positive");
         require(params.warmStartMu > 0.0, "OptimizerParams::warmStartMu must be positive");
         impl_->initializeIpopt();

@@ -105,6 +105,52 @@ namespace ompl_frtree
             }
     }
 
+    namespace
+    {
+        /** \brief Approximate projection of \e p into the regions first..last shrunk by \e clearance: a few passes
+            of projections onto the violated half-planes (exact for one violated row, close for corners). */
+        Eigen::Vector2d projectInto(Eigen::Vector2d p, const std::vector<ConvexPolygon> &corridor, int first, int last,
+                                    double clearance)
+        {
+            constexpr int kPasses = 3;
+            for (int pass = 0; pass < kPasses; ++pass)
+                for (int r = first; r <= last; ++r)
+                    for (const HalfPlane &h : corridor[r].halfPlanes())
+                    {
+                        const double excess = clearance - h.slack(p);
+                        if (excess > 0.0)
+                            p -= excess * h.normal;
+                    }
+            return p;
+        }
+    }  // namespace
+
+    void CorridorReference::smooth(std::vector<Pose2> &knots, const std::vector<RegionAssignment> &assignment,
+                                   const std::vector<ConvexPolygon> &corridor, const Eigen::Vector2d &target,
+                                   bool lastFixed, double clearance, int sweeps)
+    {
+        const std::size_t last = knots.size() - 1;
+        for (int sweep = 0; sweep < sweeps; ++sweep)
+            for (std::size_t k = 1; k <= last; ++k)
+            {
+                if (k == last && lastFixed)
+                    break;
+                const Eigen::Vector2d pull = k < last ? 0.5 * (knots[k - 1].position() + knots[k + 1].position())
+                                                      : 0.5 * (knots[k].position() + target);
+                const Eigen::Vector2d moved =
+                    projectInto(pull, corridor, assignment[k].first, assignment[k].last, clearance);
+                // Keep the knot where it was if the shrunk region has no room (the projection did not converge).
+                bool inside = true;
+                for (int r = assignment[k].first; r <= assignment[k].last; ++r)
+                    inside = inside && corridor[r].slack(moved) >= 0.0;
+                if (inside)
+                {
+                    knots[k].x = moved.x();
+                    knots[k].y = moved.y();
+                }
+            }
+    }
+
     double CorridorReference::length() const
     {
         double total = 0.0;

@@ -18,7 +18,9 @@ namespace ompl_frtree
         double speedSmoothness{2.0};    ///< sum of squared differences of consecutive linear velocity components
         double yawRateSmoothness{0.5};  ///< sum of squared differences of consecutive yaw rates
         double terminal{20.0};          ///< squared distance of the last knot to the target (m^-2)
-        double progress{1.0};           ///< mean over knots 1..N of the squared distance to the target (m^-2)
+        /** \brief Mean over knots 1..N of the squared distance to the target (m^-2). Small: a strong pull presses
+            the knots against the region boundaries and costs iterations (1.0 took half as many again as 0.3). */
+        double progress{0.3};
     };
 
     /** \brief One containment constraint: footprint vertex \e vertex of knot \e knot must satisfy \e halfPlane

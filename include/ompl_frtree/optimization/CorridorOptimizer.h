@@ -49,7 +49,7 @@ namespace ompl_frtree
             slack, estimated at the knot's initial position with the heading free within +-filterYawWindow of the
             initial heading, is at most rowFilterDistance: constraints farther away cannot bind. After each solve
             every row of every assigned region is checked at every knot, and violated ones are added (re-solve). */
-        double rowFilterDistance{0.2};  ///< m
+        double rowFilterDistance{0.3};  ///< m
         double filterYawWindow{0.4};    ///< rad
 
         /** \brief Dense check resolution: position (m) and yaw (rad) steps between checked poses. */
@@ -61,6 +61,11 @@ namespace ompl_frtree
         double handOverComfortSlack{0.05};
         double handOverYawStep{M_PI / 36.0};  ///< heading search step at a tight hand-over (rad), 5 degrees
         double handOverYawRange{M_PI / 2.0};  ///< heading search range (+-) around the bisector (rad)
+
+        /** \brief Cold starts: elastic smoothing of the reference knots (CorridorReference::smooth), sweeps and
+            the clearance kept from region boundaries as a fraction of the footprint's minimum width. */
+        int smoothingSweeps{20};
+        double smoothingClearance{0.5};
 
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
@@ -91,6 +96,12 @@ namespace ompl_frtree
         /** \brief Initial barrier parameter from the corridor reference, and from a previous solution. */
         double coldStartMu{1e-2};
         double warmStartMu{1e-3};  ///< mu_init when starting from a previous solution
+
+        /** \brief A re-solve within one solve() call (added constraints or a larger margin) starts from the last
+            solution and its multipliers (Ipopt's warm_start_init_point) with this barrier parameter, and pushes the
+            start only this far from its bounds. */
+        double resolveMu{1e-4};
+        double resolvePush{1e-6};  ///< Ipopt warm_start_*_bound_push and _frac of a re-solve
     };
 
     /** \brief One corridor optimization problem (paper Eq. 1). */

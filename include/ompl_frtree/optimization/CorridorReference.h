@@ -70,6 +70,15 @@ namespace ompl_frtree
             hand-overs evenly along the segment joining them; yaw interpolated linearly between anchors. */
         std::vector<Pose2> knots(const std::vector<int> &handOvers, int steps) const;
 
+        /** \brief Elastic smoothing of the knot positions (headings untouched): \e sweeps times, each free knot
+            moves to the midpoint of its neighbours (the last one, when free, towards \e target), projected into its
+            assigned region(s) shrunk by \e clearance. It pulls the reference's corners tight, which is where the
+            optimum lies, so the initial guess and the constraint filter start close to the solution. Knot 0 (and
+            the last knot when \e lastFixed) stay. */
+        static void smooth(std::vector<Pose2> &knots, const std::vector<RegionAssignment> &assignment,
+                           const std::vector<ConvexPolygon> &corridor, const Eigen::Vector2d &target, bool lastFixed,
+                           double clearance, int sweeps);
+
     private:
         /** \brief Refines hand-over i (point i + 1) so the footprint fits the intersection. */
         void fitHandOver(std::size_t i, const ConvexPolygon &intersection, const Footprint &footprint,
