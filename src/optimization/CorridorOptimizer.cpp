@@ -143,6 +143,34 @@ namespace ompl_frtree
             Duals duals_;
         };
 
+        /** \brief The containment multipliers of the last solve by constraint, so a re-solve with more constraints
+            starts from them (the added ones from zero). The other constraints and the variables do not change
+            between re-solves. */
+        class ContainmentDuals
+        {
+        public:
+            void remember(const std::set<std::array<int, 4>> &selected, int shared, const Duals &duals)
+            {
+                byKey_.clear();
+                int index = shared;
+                for (const std::array<int, 4> &key : selected)
+                    byKey_[key] = duals.constraints[index++];
+            }
+
+            void restore(const std::set<std::array<int, 4>> &selected, int shared, Duals &duals) const
+            {
+                duals.constraints.resize(shared);
+                for (const std::array<int, 4> &key : selected)
+                {
+                    const auto it = byKey_.find(key);
+                    duals.constraints.push_back(it == byKey_.end() ? 0.0 : it->second);
+                }
+            }
+
+        private:
+            std::map<std::array<int, 4>, double> byKey_;
+        };
+
         /** \brief A constraint left out by the filter counts as violated below margin - kViolation (m). */
         constexpr double kViolation = 1e-6;
 
@@ -273,6 +301,17 @@ namespace ompl_frtree
         std::vector<double> initialPoint(const CorridorNlp &nlp, const std::vector<Pose2> &knots) const;
         bool runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm, Duals &duals, bool useDuals,
                       OptimizationResult &result);
+
+        /** \brief Knot count, time step, region assignment and initial knots of one problem. */
+        struct Schedule
+        {
+            int steps{0};
+            double dt{0.0};
+            std::vector<RegionAssignment> assignment;
+            std::vector<Pose2> knots;
+        };
+        Schedule schedule(const CorridorProblem &problem, const Trajectory *warmStart) const;
+        CorridorNlpSetup nlpSetup(const CorridorProblem &problem, const Schedule &s) const;
         OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart);
     };
 
@@ -464,12 +503,11 @@ namespace ompl_frtree
         return true;
     }
 
-    OptimizationResult CorridorOptimizer::Impl::solve(const CorridorProblem &problem, const Trajectory *warmStart)
+    CorridorOptimizer::Impl::Schedule CorridorOptimizer::Impl::schedule(const CorridorProblem &problem,
+                                                                        const Trajectory *warmStart) const
     {
-        OptimizationResult result;
-        const bool omni = model == RobotModel::Omnidirectional;
         ReferenceOptions options;
-        options.reversible = omni;
+        options.reversible = model == RobotModel::Omnidirectional;
         options.endClearance = 0.5 * footprint.minimumWidth();
         options.comfortSlack = params.handOverComfortSlack;
         options.yawStep = params.handOverYawStep;
@@ -484,87 +522,80 @@ namespace ompl_frtree
         const int regionCount = static_cast<int>(problem.corridor.size());
         const int wanted = static_cast<int>(
             std::ceil(reference.length() / params.knotSpacing + reference.totalRotation() / params.knotYawSpacing));
-        const int steps =
-            std::max(std::clamp(wanted, params.minSteps, params.maxSteps), regionCount + (problem.goal ? 1 : 0));
-        const double dt = horizon / steps;
-
-        const std::vector<int> handOvers = reference.handOverKnots(durations, steps, problem.goal.has_value());
-        const std::vector<RegionAssignment> assignment = CorridorReference::assignment(handOvers, steps);
-        std::vector<Pose2> knots = reference.knots(handOvers, steps);
-        const bool warmGuess = warmStart != nullptr && warmStart->knots.size() >= 2;
-        if (warmGuess)
-            knots = warmKnots(*warmStart, problem, dt, knots);
+        Schedule s;
+        s.steps = std::max(std::clamp(wanted, params.minSteps, params.maxSteps), regionCount + (problem.goal ? 1 : 0));
+        s.dt = horizon / s.steps;
+        const std::vector<int> handOvers = reference.handOverKnots(durations, s.steps, problem.goal.has_value());
+        s.assignment = CorridorReference::assignment(handOvers, s.steps);
+        s.knots = reference.knots(handOvers, s.steps);
+        if (warmStart != nullptr && warmStart->knots.size() >= 2)
+            s.knots = warmKnots(*warmStart, problem, s.dt, s.knots);
         else
-            unwrapYaws(knots, problem.start.yaw);
-        CorridorReference::smooth(knots, assignment, problem.corridor, problem.target, problem.goal.has_value(),
-                                  params.smoothingClearance * footprint.minimumWidth(),
-                                  warmGuess ? 0 : params.smoothingSweeps);
+        {
+            unwrapYaws(s.knots, problem.start.yaw);
+            CorridorReference::smooth(s.knots, s.assignment, problem.corridor, problem.target, problem.goal.has_value(),
+                                      params.smoothingClearance * footprint.minimumWidth(), params.smoothingSweeps);
+        }
+        return s;
+    }
 
+    CorridorNlpSetup CorridorOptimizer::Impl::nlpSetup(const CorridorProblem &problem, const Schedule &s) const
+    {
         CorridorNlpSetup setup;
         setup.model = model;
         setup.footprintVertices = footprint.vertices();
         setup.maxSpeed = maxSpeed;
         setup.maxYawRate = maxYawRate;
         setup.allowReverse = params.allowReverse;
-        setup.steps = steps;
-        setup.dt = dt;
+        setup.steps = s.steps;
+        setup.dt = s.dt;
         setup.start = problem.start;
         setup.startVelocity = problem.startVelocity;
         setup.target = problem.target;
         if (problem.goal)
-            setup.goal = knots.back();
+            setup.goal = s.knots.back();
         setup.weights = params.weights;
         setup.margin = params.margin;
+        return setup;
+    }
 
+    OptimizationResult CorridorOptimizer::Impl::solve(const CorridorProblem &problem, const Trajectory *warmStart)
+    {
+        OptimizationResult result;
+        Schedule s = schedule(problem, warmStart);
+        CorridorNlpSetup setup = nlpSetup(problem, s);
         ConstraintSet selected;
-        const std::size_t lastFree = problem.goal ? steps - 1 : steps;
-        selectRows(problem, assignment, knots, lastFree, params.filterYawWindow, -INFINITY, selected);
-        const bool warm = warmStart != nullptr;
+        const std::size_t lastFree = problem.goal ? s.steps - 1 : s.steps;
+        selectRows(problem, s.assignment, s.knots, lastFree, params.filterYawWindow, -INFINITY, selected);
         std::vector<double> z;
         Duals duals;
-        std::map<std::array<int, 4>, double> containmentDuals;  // by constraint, from the last solve
+        ContainmentDuals kept;
         for (int attempt = 0; attempt <= params.maxRetries; ++attempt)
         {
             setup.containment.clear();
             for (const auto &[k, r, j, i] : selected)
                 setup.containment.push_back({k, problem.corridor[r].halfPlanes()[j], i});
             const CorridorNlp nlp(setup);
-            if (attempt == 0)
-                z = initialPoint(nlp, knots);
-            else
-            {
-                // Same variables; the constraints kept their multipliers, the added ones start at zero.
-                const int shared = nlp.numConstraints() - nlp.numContainmentConstraints();
-                duals.constraints.resize(shared);
-                for (const std::array<int, 4> &key : selected)
-                {
-                    const auto it = containmentDuals.find(key);
-                    duals.constraints.push_back(it == containmentDuals.end() ? 0.0 : it->second);
-                }
-            }
-            if (!runIpopt(nlp, z, warm, duals, attempt > 0, result))
-                return result;
-            containmentDuals.clear();
             const int shared = nlp.numConstraints() - nlp.numContainmentConstraints();
-            int index = shared;
-            for (const std::array<int, 4> &key : selected)
-                containmentDuals[key] = duals.constraints[index++];
+            if (attempt == 0)
+                z = initialPoint(nlp, s.knots);
+            else
+                kept.restore(selected, shared, duals);
+            if (!runIpopt(nlp, z, warmStart != nullptr, duals, attempt > 0, result))
+                return result;
+            kept.remember(selected, shared, duals);
             std::vector<Eigen::Vector3d> controls;
-            nlp.unpack(z.data(), knots, controls);
-            // Constraints hold to Ipopt's tolerance; one the filter left out may be violated by a wide margin.
+            nlp.unpack(z.data(), s.knots, controls);
             result.constraints = nlp.numConstraints();
-            if (selectRows(problem, assignment, knots, lastFree, 0.0, setup.margin - kViolation, selected))
+            // Constraints hold to Ipopt's tolerance; one the filter left out may be violated by a wide margin.
+            if (selectRows(problem, s.assignment, s.knots, lastFree, 0.0, setup.margin - kViolation, selected))
             {
                 result.message = "a region row omitted by the filter is violated";
                 continue;
             }
-            Trajectory trajectory;
-            trajectory.knots = knots;
+            Trajectory trajectory{s.knots, controls, s.dt, s.assignment};
             for (Pose2 &pose : trajectory.knots)
                 pose.yaw = wrapAngle(pose.yaw);
-            trajectory.controls = controls;
-            trajectory.dt = dt;
-            trajectory.regions = assignment;
             const CorridorCheck check =
                 checkInCorridor(trajectory, problem.corridor, footprint, params.denseStep, params.denseYawStep);
             result.minSlack = check.minSlack;
