@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -37,6 +38,7 @@ namespace
         std::string statistics{"/usr/bin/ompl_benchmark_statistics"};
         std::string python{"/usr/bin/python3"};
         std::string reportScript{FRTREE_REPORT_SCRIPT};
+        std::string logLevel{"warn"};
     };
 
     bool parseOptions(int argc, char **argv, Options &o)
@@ -52,7 +54,9 @@ namespace
             "machine has a free core per job)")("no-report", "stop after the logs and the database")(
             "statistics", po::value(&o.statistics)->default_value(o.statistics), "ompl_benchmark_statistics to run")(
             "python", po::value(&o.python)->default_value(o.python), "python with matplotlib for the report")(
-            "report-script", po::value(&o.reportScript)->default_value(o.reportScript), "the report script");
+            "report-script", po::value(&o.reportScript)->default_value(o.reportScript), "the report script")(
+            "log-level", po::value(&o.logLevel)->default_value(o.logLevel),
+            "OMPL log level in the console files: debug, info, warn or error");
         po::variables_map vm;
         try
         {
@@ -204,7 +208,16 @@ int main(int argc, char **argv)
     Options options;
     if (!parseOptions(argc, argv, options))
         return 2;
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::map<std::string, ompl::msg::LogLevel> levels{{"debug", ompl::msg::LOG_DEBUG},
+                                                            {"info", ompl::msg::LOG_INFO},
+                                                            {"warn", ompl::msg::LOG_WARN},
+                                                            {"error", ompl::msg::LOG_ERROR}};
+    if (!levels.count(options.logLevel))
+    {
+        std::cerr << "frtree_benchmark: --log-level must be debug, info, warn or error\n";
+        return 2;
+    }
+    ompl::msg::setLogLevel(levels.at(options.logLevel));
     std::vector<Suite> suites;
     std::vector<WorldCase> worlds;
     std::string output;

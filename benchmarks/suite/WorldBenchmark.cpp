@@ -64,6 +64,13 @@ namespace ompl_frtree
                     run["path length REAL"] = real(check.length);
                     run["path max step REAL"] = real(check.maxStep);
                     run["reached safely BOOLEAN"] = boolean(reached && check.collisionFree);
+                    if (!check.collisionFree)
+                    {
+                        const Pose2 &hit = poses[check.firstCollision];
+                        run["first collision x REAL"] = real(hit.x);
+                        run["first collision y REAL"] = real(hit.y);
+                        run["first collision yaw REAL"] = real(hit.yaw);
+                    }
                 }
                 run["straight line REAL"] = real(straight);
                 run["feasible BOOLEAN"] = boolean(reference.feasible);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/planner/FreeRadiusProvider.h"
 
 namespace ompl_frtree
 {
@@ -37,14 +38,25 @@ namespace ompl_frtree
     {
         const Pose2 from = stateToPose(s1);
         const Pose2 to = stateToPose(s2);
-        const unsigned int n = stepCount(from, to, radius_, resolution_);
+        const double travel = (to.position() - from.position()).norm() +
+                              radius_ * std::abs(angleDifference(to.yaw, from.yaw));  // per unit of t
+        const auto *world = dynamic_cast<const FreeRadiusProvider *>(si_->getStateValidityChecker().get());
         ompl::base::State *probe = si_->allocState();
+        double t = 0.0;
         bool valid = true;
-        unsigned int k = 1;
-        for (; k <= n && valid; ++k)
+        while (valid && t < 1.0)
         {
-            poseToState(from.interpolate(to, static_cast<double>(k) / n), probe);
-            valid = si_->isValid(probe);
+            // Where the checker proves a free radius, stride over it (no point moves further than that);
+            // otherwise step by the resolution and check the next pose.
+            const double free = world != nullptr ? world->freeRadius(from.interpolate(to, t)) : 0.0;
+            const double next = travel > 0.0 ? std::min(1.0, t + std::max(free, resolution_) / travel) : 1.0;
+            if (free < resolution_)
+            {
+                poseToState(from.interpolate(to, next), probe);
+                valid = si_->isValid(probe);
+            }
+            if (valid)
+                t = next;
         }
         si_->freeState(probe);
         if (valid)
@@ -52,8 +64,6 @@ namespace ompl_frtree
             ++valid_;
             return true;
         }
-        // k was incremented past the failing sample k-1; the last valid one is k-2 steps along.
-        const double t = static_cast<double>(k - 2) / n;
         if (lastValid.first != nullptr)
             poseToState(from.interpolate(to, t), lastValid.first);
         lastValid.second = t;

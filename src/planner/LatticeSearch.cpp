@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "ompl_frtree/planner/ObstacleClearance.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -56,68 +58,6 @@ namespace ompl_frtree
             return moves;
         }
 
-        /** \brief Distance from a point to the nearest obstacle or wall. Where it exceeds the footprint's circumscribed
-            radius every heading is free, so the search skips FCL there (most of an open world). Worlds with an
-            occupancy grid get no field (distance 0 everywhere: FCL decides). */
-        class ClearanceField
-        {
-        public:
-            explicit ClearanceField(const World &world) : bounds_(world.bounds()), enabled_(!world.grid())
-            {
-                for (const Obstacle &o : world.obstacles())
-                {
-                    if (const auto *c = std::get_if<CircleObstacle>(&o))
-                        circles_.push_back(*c);
-                    else
-                        polygons_.push_back({obstaclePolygon(o), boundingCircle(o)});
-                }
-            }
-
-            double at(const Eigen::Vector2d &p) const
-            {
-                if (!enabled_)
-                    return 0.0;
-                double best = std::min({p.x() - bounds_.min().x(), bounds_.max().x() - p.x(), p.y() - bounds_.min().y(),
-                                        bounds_.max().y() - p.y()});
-                for (const CircleObstacle &c : circles_)
-                    best = std::min(best, (p - c.center).norm() - c.radius);
-                for (const auto &poly : polygons_)
-                    if ((p - poly.second.center).norm() - poly.second.radius < best)
-                        best = std::min(best, polygonDistance(poly.first, p));
-                return std::max(0.0, best);
-            }
-
-        private:
-            static double polygonDistance(const ConvexPolygon &poly, const Eigen::Vector2d &p)
-            {
-                if (poly.contains(p, 0.0))
-                    return 0.0;
-                double best = std::numeric_limits<double>::infinity();
-                const auto &v = poly.vertices();
-                for (std::size_t i = 0; i < v.size(); ++i)
-                {
-                    const Eigen::Vector2d a = v[i], e = v[(i + 1) % v.size()] - a;
-                    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-                    best = std::min(best, (p - (a + t * e)).norm());
-                }
-                return best;
-            }
-
-            Box2 bounds_;
-            bool enabled_;
-            std::vector<CircleObstacle> circles_;
-            std::vector<std::pair<ConvexPolygon, BoundingCircle>> polygons_;
-        };
-
-        /** \brief The largest disc about the footprint's reference point that lies inside it. */
-        double inscribedRadius(const Footprint &footprint)
-        {
-            double r = std::numeric_limits<double>::infinity();
-            for (const HalfPlane &h : footprint.polygon().halfPlanes())
-                r = std::min(r, h.offset / h.normal.norm());
-            return std::max(0.0, r);
-        }
-
         /** \brief The lattice geometry and the per-node search state of one query. */
         class Lattice
         {
@@ -128,7 +68,7 @@ namespace ompl_frtree
                   start_(start),
                   field_(checker.world()),
                   outer_(checker.footprint().circumscribedRadius() + kFieldSlack),
-                  inner_(inscribedRadius(checker.footprint()) - kFieldSlack)
+                  inner_(ObstacleClearance::inscribedRadius(checker.footprint()) - kFieldSlack)
             {
                 const Box2 &b = checker.world().bounds();
                 if (!b.contains(start.position()))
@@ -244,7 +184,7 @@ namespace ompl_frtree
             const CollisionChecker &checker_;
             const LatticeParams &p_;
             Pose2 start_;
-            ClearanceField field_;
+            ObstacleClearance field_;
             double outer_;                  ///< clearance above which every heading is free
             double inner_;                  ///< clearance below which every heading collides
             std::vector<float> clearance_;  ///< per cell; negative: not computed yet

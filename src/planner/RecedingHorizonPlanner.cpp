@@ -24,6 +24,14 @@ namespace ompl_frtree
     {
         using Clock = std::chrono::steady_clock;
 
+        // Neighbouring hits closer than this fraction of the robot's minimum width are joined into a surface.
+        constexpr double kSurfaceGapFraction = 0.75;
+        // Spacing of the points added along a joined surface (m).
+        constexpr double kSurfaceSpacing = 0.01;
+        // Cell and cap of the seen points' distance field (m): the inner planner strides over proven-free space.
+        constexpr double kFieldCell = 0.05;
+        constexpr double kFieldCap = 0.75;
+
         double secondsSince(Clock::time_point start)
         {
             return std::chrono::duration<double>(Clock::now() - start).count();
@@ -48,12 +56,15 @@ namespace ompl_frtree
             requirePositive(p.innerTime, "innerTime");
             requireNonNegative(p.horizon, "horizon");
             requireNonNegative(p.margin, "margin");
+            if (p.maxInnerTimeFactor < 1)
+                throw std::invalid_argument("RecedingHorizonPlanner: maxInnerTimeFactor must be at least 1");
             if (p.maxFailures < 1)
                 throw std::invalid_argument("RecedingHorizonPlanner: maxFailures must be at least 1");
             requirePositive(p.motionResolution, "motionResolution");
             requirePositive(p.pathStep, "pathStep");
             requirePositive(p.pathYawStep, "pathYawStep");
             requireNonNegative(p.minProgress, "minProgress");
+            requireNonNegative(p.surfaceGap, "surfaceGap");
             requirePositive(p.pointCellSize, "pointCellSize");
             requirePositive(p.freeCellSize, "freeCellSize");
             requireNonNegative(p.freeHitClearance, "freeHitClearance");
@@ -167,6 +178,7 @@ namespace ompl_frtree
         const auto *space = si_->getStateSpace()->as<ob::SE2StateSpace>();
         const ob::RealVectorBounds &b = space->getBounds();
         bounds_ = Box2(Eigen::Vector2d(b.low[0], b.low[1]), Eigen::Vector2d(b.high[0], b.high[1]));
+        seen_->enableDistanceField(bounds_, kFieldCell, kFieldCap);
         innerChecker_ =
             std::make_shared<SeenObstacleValidityChecker>(innerSi_, seen_, footprint_, bounds_, params_.margin);
         innerSi_->setStateValidityChecker(innerChecker_);
@@ -231,10 +243,15 @@ namespace ompl_frtree
         return satisfied;
     }
 
+    double RecedingHorizonPlanner::clearanceAt(const Pose2 &pose) const
+    {
+        return std::min(seen_->footprintClearance(footprint_, pose, params_.margin),
+                        wallClearance(footprint_, pose, bounds_));
+    }
+
     double RecedingHorizonPlanner::marginAt(const Pose2 &pose) const
     {
-        const double clearance = std::min(seen_->footprintClearance(footprint_, pose, params_.margin),
-                                          wallClearance(footprint_, pose, bounds_));
+        const double clearance = clearanceAt(pose);
         // Keep the start valid for the inner planner when a later scan shows a point nearer than the margin.
         return clearance >= params_.margin ? params_.margin : std::max(0.0, 0.5 * clearance);
     }
@@ -243,12 +260,15 @@ namespace ompl_frtree
     {
         const auto start = Clock::now();
         const Scan scan = sensor_->scan(pose);
-        seen_->addPoints(scan.hitPoints());
+        const double gap =
+            params_.surfaceGap > 0.0 ? params_.surfaceGap : kSurfaceGapFraction * footprint_.minimumWidth();
+        seen_->addPoints(SeenObstacleMap::surfacePoints(scan, gap, kSurfaceSpacing));
         free_->addScan(scan, params_.freeHitClearance);
         stats_.scanSeconds += secondsSince(start);
     }
 
-    std::vector<Pose2> RecedingHorizonPlanner::planFrom(const Pose2 &pose, const ob::PlannerTerminationCondition &ptc)
+    std::vector<Pose2> RecedingHorizonPlanner::planFrom(const Pose2 &pose, double budget,
+                                                        const ob::PlannerTerminationCondition &ptc)
     {
         innerChecker_->setMargin(marginAt(pose));
         inner_->clear();
@@ -260,8 +280,8 @@ namespace ompl_frtree
         innerSi_->freeState(start);
 
         const auto t0 = Clock::now();
-        const ob::PlannerStatus status = inner_->solve(
-            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(params_.innerTime)));
+        const ob::PlannerStatus status =
+            inner_->solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(budget)));
         stats_.innerSeconds += secondsSince(t0);
         ++stats_.replans;
         if (status != ob::PlannerStatus::EXACT_SOLUTION || !innerPdef_->hasExactSolution())
@@ -277,19 +297,56 @@ namespace ompl_frtree
         waypoints.front() = executed_.back();  // the inner start is this pose; keep it bit-identical
         const std::vector<Pose2> dense = densify(waypoints, params_.pathStep, params_.pathYawStep);
         double driven = 0.0;
+        double clearance = clearanceAt(executed_.back());
         for (std::size_t i = 1; i < dense.size(); ++i)
         {
             const Pose2 &next = dense[i];
-            if (!innerChecker_->isValidPose(next))
-                break;  // a seen obstacle: never drive into it
+            // Never closer than the margin to what was seen; inside it (a later scan showed a point nearer), only
+            // moves that do not get closer still.
+            const double c = clearanceAt(next);
+            if (!innerChecker_->isValidPose(next) || (c < params_.margin && c < clearance))
+            {
+                OMPL_DEBUG("%s: stopped %.2f m along: a seen obstacle ahead", getName().c_str(), driven);
+                break;
+            }
+            clearance = c;
             if (params_.stayInSeenFree && !free_->containsAll(freeSamples_, next))
-                break;  // unseen space ahead: rescan first
+            {
+                OMPL_DEBUG("%s: stopped %.2f m along: unseen space ahead", getName().c_str(), driven);
+                break;  // rescan first
+            }
             driven += (next.position() - executed_.back().position()).norm();
             executed_.push_back(next);
             if (goalSatisfied(next) || driven >= horizon)
                 break;
         }
         return driven;
+    }
+
+    double RecedingHorizonPlanner::escape()
+    {
+        const SeenObstacleMap::Nearest nearest =
+            seen_->nearestToFootprint(footprint_, executed_.back(), params_.margin);
+        if (!nearest.point)
+            return 0.0;
+        // Straight away from the nearest seen point, heading kept, while that gains clearance.
+        const Eigen::Vector2d away = executed_.back().position() - *nearest.point;
+        if (away.norm() < 1e-9)
+            return 0.0;
+        const Eigen::Vector2d step = params_.pathStep * away.normalized();
+        double clearance = clearanceAt(executed_.back()), moved = 0.0;
+        while (clearance < params_.margin && moved < 2.0 * params_.margin)
+        {
+            const Pose2 next(executed_.back().position() + step, executed_.back().yaw);
+            const double c = clearanceAt(next);
+            if (c <= clearance || (params_.stayInSeenFree && !free_->containsAll(freeSamples_, next)))
+                break;
+            executed_.push_back(next);
+            clearance = c;
+            moved += step.norm();
+        }
+        OMPL_DEBUG("%s: escaped %.3f m from a seen point %.3f m away", getName().c_str(), moved, nearest.clearance);
+        return moved;
     }
 
     ob::PlannerStatus RecedingHorizonPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -317,8 +374,17 @@ namespace ompl_frtree
             cycleStarts_.push_back(executed_.size() - 1);
             progressCycles_ = ++stats_.cycles;
             scanAt(executed_.back());
-            const std::vector<Pose2> plan = planFrom(executed_.back(), ptc);
+            if (clearanceAt(executed_.back()) < params_.margin)
+                escape();  // a scan showed a point inside the margin: back off before planning
+            // After a failed cycle the inner planner gets twice the time (up to maxInnerTimeFactor times).
+            const double budget =
+                params_.innerTime * std::min(std::pow(2.0, failures), static_cast<double>(params_.maxInnerTimeFactor));
+            const std::vector<Pose2> plan = planFrom(executed_.back(), budget, ptc);
             const double driven = plan.size() >= 2 ? drive(plan) : 0.0;
+            OMPL_DEBUG("%s: cycle %d at (%.2f, %.2f, %.2f): %s, drove %.2f m, margin %.3f", getName().c_str(),
+                       stats_.cycles, executed_[cycleStarts_.back()].x, executed_[cycleStarts_.back()].y,
+                       executed_[cycleStarts_.back()].yaw, plan.empty() ? "no inner solution" : "planned", driven,
+                       innerChecker_->getMargin());
             failures = driven >= params_.minProgress ? 0 : failures + 1;
             stats_.failures += driven >= params_.minProgress ? 0 : 1;
         }

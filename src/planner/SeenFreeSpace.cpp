@@ -6,6 +6,12 @@
 
 namespace ompl_frtree
 {
+    namespace
+    {
+        // Beams at most this far apart (rad) are neighbours; sparser scans have none.
+        constexpr double kNeighbourAngle = 0.05;
+    }  // namespace
+
     SeenFreeSpace::SeenFreeSpace(const Box2 &bounds, double cellSize) : bounds_(bounds), cellSize_(cellSize)
     {
         if (!(cellSize > 0.0 && std::isfinite(cellSize)))
@@ -50,9 +56,17 @@ namespace ompl_frtree
         // the safe side.
         const double step = cellSize_ / 3.0;
         const Eigen::Vector2d origin = scan.pose.position();
-        for (std::size_t i = 0; i < scan.size(); ++i)
+        const std::size_t n = scan.size();
+        auto range = [&](std::size_t i) { return scan.hit(i) ? scan.ranges[i] : scan.maxRange; };
+        for (std::size_t i = 0; i < n; ++i)
         {
-            const double reach = scan.hit(i) ? scan.ranges[i] - hitClearance : scan.maxRange;
+            // A beam vouches for free space only up to the nearest hit among itself and its two neighbours: a beam
+            // grazing past an obstacle's silhouette corner would otherwise mark cells holding its unseen back side.
+            double nearest = range(i);
+            for (const std::size_t j : {(i + 1) % n, (i + n - 1) % n})
+                if (j != i && std::abs(angleDifference(scan.angles[j], scan.angles[i])) <= kNeighbourAngle)
+                    nearest = std::min(nearest, range(j));
+            const double reach = nearest < scan.maxRange ? nearest - hitClearance : scan.maxRange;
             if (!(reach > 0.0))
                 continue;
             const Eigen::Vector2d dir = unitVector(scan.worldAngle(i));

@@ -18,6 +18,65 @@ namespace ompl_frtree
     {
         cells_.clear();
         size_ = 0;
+        if (field_)
+            std::fill(field_->distance.begin(), field_->distance.end(), static_cast<float>(field_->cap));
+    }
+
+    void SeenObstacleMap::enableDistanceField(const Box2 &bounds, double cellSize, double cap)
+    {
+        if (bounds.isEmpty() || !(cellSize > 0.0 && std::isfinite(cellSize)) || !(cap > 0.0 && std::isfinite(cap)))
+            throw std::invalid_argument(
+                "SeenObstacleMap::enableDistanceField: needs non-empty bounds, positive cell and cap");
+        Field f;
+        f.bounds = bounds;
+        f.cell = cellSize;
+        f.cap = cap;
+        f.width = static_cast<long>(std::ceil(bounds.sizes().x() / cellSize));
+        f.height = static_cast<long>(std::ceil(bounds.sizes().y() / cellSize));
+        f.distance.assign(static_cast<std::size_t>(f.width * f.height), static_cast<float>(cap));
+        field_ = std::move(f);
+        for (const auto &cell : cells_)
+            for (const Eigen::Vector2d &p : cell.second)
+                updateField(p);
+    }
+
+    long SeenObstacleMap::fieldCell(const Eigen::Vector2d &q) const
+    {
+        const Eigen::Vector2d rel = (q - field_->bounds.min()) / field_->cell;
+        const long ix = static_cast<long>(std::floor(rel.x())), iy = static_cast<long>(std::floor(rel.y()));
+        if (ix < 0 || iy < 0 || ix >= field_->width || iy >= field_->height)
+            return -1;
+        return iy * field_->width + ix;
+    }
+
+    void SeenObstacleMap::updateField(const Eigen::Vector2d &point)
+    {
+        Field &f = *field_;
+        const Eigen::Vector2d lo = (point - f.bounds.min()).array() / f.cell - f.cap / f.cell;
+        const Eigen::Vector2d hi = (point - f.bounds.min()).array() / f.cell + f.cap / f.cell;
+        const long x0 = std::max(0L, static_cast<long>(std::floor(lo.x())));
+        const long y0 = std::max(0L, static_cast<long>(std::floor(lo.y())));
+        const long x1 = std::min(f.width - 1, static_cast<long>(std::floor(hi.x())));
+        const long y1 = std::min(f.height - 1, static_cast<long>(std::floor(hi.y())));
+        for (long iy = y0; iy <= y1; ++iy)
+            for (long ix = x0; ix <= x1; ++ix)
+            {
+                const Eigen::Vector2d centre = f.bounds.min() + f.cell * Eigen::Vector2d(ix + 0.5, iy + 0.5);
+                float &d = f.distance[static_cast<std::size_t>(iy * f.width + ix)];
+                d = std::min(d, static_cast<float>((centre - point).norm()));
+            }
+    }
+
+    double SeenObstacleMap::distanceLowerBound(const Eigen::Vector2d &q) const
+    {
+        if (!field_)
+            return 0.0;
+        const long c = fieldCell(q);
+        if (c < 0)
+            return 0.0;
+        // q lies within half a cell diagonal of its cell's centre (float rounding is covered by the 1e-6 slack).
+        const double halfDiagonal = field_->cell * std::sqrt(0.5);
+        return std::max(0.0, static_cast<double>(field_->distance[static_cast<std::size_t>(c)]) - halfDiagonal - 1e-6);
     }
 
     SeenObstacleMap::Key SeenObstacleMap::key(std::int64_t ix, std::int64_t iy) const
@@ -61,6 +120,8 @@ namespace ompl_frtree
             return false;
         cells_[key(cellIndex(point.x()), cellIndex(point.y()))].push_back(point);
         ++size_;
+        if (field_)
+            updateField(point);
         return true;
     }
 
@@ -84,14 +145,22 @@ namespace ompl_frtree
 
     double SeenObstacleMap::footprintClearance(const Footprint &footprint, const Pose2 &pose, double maxDistance) const
     {
-        double best = maxDistance;
+        return nearestToFootprint(footprint, pose, maxDistance).clearance;
+    }
+
+    SeenObstacleMap::Nearest SeenObstacleMap::nearestToFootprint(const Footprint &footprint, const Pose2 &pose,
+                                                                 double maxDistance) const
+    {
+        Nearest best{maxDistance, std::nullopt};
         const double reach = footprint.circumscribedRadius() + maxDistance;
         const Eigen::Vector2d r(reach, reach);
         const ConvexPolygon &body = footprint.polygon();
         anyInBox(Box2(pose.position() - r, pose.position() + r),
                  [&](const Eigen::Vector2d &p)
                  {
-                     best = std::min(best, -body.slack(pose.inverseTransform(p)));
+                     const double d = -body.slack(pose.inverseTransform(p));
+                     if (d < best.clearance)
+                         best = {d, p};
                      return false;
                  });
         return best;
@@ -108,6 +177,35 @@ namespace ompl_frtree
                      return false;
                  });
         return best;
+    }
+
+    std::vector<Eigen::Vector2d> SeenObstacleMap::surfacePoints(const Scan &scan, double maxGap, double spacing)
+    {
+        if (!(spacing > 0.0 && std::isfinite(spacing)))
+            throw std::invalid_argument("SeenObstacleMap::surfacePoints: spacing must be positive and finite");
+        std::vector<Eigen::Vector2d> out;
+        const std::size_t n = scan.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!scan.hit(i))
+                continue;
+            const Eigen::Vector2d a = scan.endpoint(i);
+            out.push_back(a);
+            const std::size_t j = (i + 1) % n;  // a full circle wraps around; otherwise the last beam has no next
+            if (j == 0 &&
+                scan.angles.back() - scan.angles.front() < 2.0 * M_PI - 2.0 * (scan.angles[1] - scan.angles[0]))
+                continue;
+            if (n < 2 || !scan.hit(j))
+                continue;
+            const Eigen::Vector2d b = scan.endpoint(j);
+            const double gap = (b - a).norm();
+            if (gap >= maxGap)
+                continue;
+            const int steps = static_cast<int>(std::ceil(gap / spacing));
+            for (int k = 1; k < steps; ++k)
+                out.push_back(a + (b - a) * (static_cast<double>(k) / steps));
+        }
+        return out;
     }
 
     std::vector<Eigen::Vector2d> SeenObstacleMap::points() const

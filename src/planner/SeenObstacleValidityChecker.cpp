@@ -1,5 +1,6 @@
 #include "ompl_frtree/planner/SeenObstacleValidityChecker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,6 +39,18 @@ namespace ompl_frtree
             if (!innerBounds_.contains(pose.transform(v)))
                 return false;
         return !map_->footprintHits(footprint_, pose, margin_);
+    }
+
+    double SeenObstacleValidityChecker::freeRadius(const Pose2 &pose) const
+    {
+        if (!pose.isFinite() || !bounds_.contains(pose.position()))
+            return 0.0;
+        const Eigen::Vector2d p = pose.position();
+        const double walls = std::min({p.x() - bounds_.min().x(), bounds_.max().x() - p.x(), p.y() - bounds_.min().y(),
+                                       bounds_.max().y() - p.y()}) -
+                             margin_;
+        const double points = map_->distanceLowerBound(p) - std::sqrt(2.0) * margin_;
+        return std::max(0.0, std::min(walls, points) - footprint_.circumscribedRadius() - kSlack);
     }
 
     bool SeenObstacleValidityChecker::isValid(const ompl::base::State *state) const

@@ -1,5 +1,6 @@
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "ompl_frtree/planner/StatePose.h"
@@ -21,14 +22,37 @@ namespace ompl_frtree
                                                const CollisionParams &params)
         : ompl::base::StateValidityChecker(si),
           world_(std::move(world)),
-          checker_(std::make_unique<CollisionChecker>(requireWorld(world_), footprint, params))
+          checker_(std::make_unique<CollisionChecker>(requireWorld(world_), footprint, params)),
+          clearance_(*world_),
+          outer_(footprint.circumscribedRadius() + params.contactTolerance + kSlack),
+          inner_(ObstacleClearance::inscribedRadius(footprint) - params.contactTolerance - kSlack)
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
+    bool WorldValidityChecker::isValidPose(const Pose2 &pose) const
+    {
+        if (clearance_.enabled() && pose.isFinite())
+        {
+            const double c = clearance_.at(pose.position());
+            if (c > outer_)
+                return true;
+            if (c < inner_)
+                return false;
+        }
+        return !checker_->inCollision(pose);
+    }
+
+    double WorldValidityChecker::freeRadius(const Pose2 &pose) const
+    {
+        if (!clearance_.enabled() || !pose.isFinite())
+            return 0.0;
+        return std::max(0.0, clearance_.at(pose.position()) - outer_);
+    }
+
     bool WorldValidityChecker::isValid(const ompl::base::State *state) const
     {
-        return !checker_->inCollision(stateToPose(state));
+        return isValidPose(stateToPose(state));
     }
 
     bool WorldValidityChecker::isValid(const ompl::base::State *state, double &dist) const

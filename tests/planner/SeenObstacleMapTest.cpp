@@ -2,6 +2,8 @@
 // seen-free space (SeenFreeSpace).
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <ompl/base/SpaceInformation.h>
 
 #include "ompl_frtree/planner/SeenFreeSpace.h"
@@ -113,4 +115,84 @@ TEST(SeenFreeSpace, FootprintSamplesCoverTheFootprint)
         }
     for (const auto &s : samples)
         EXPECT_TRUE(kBox.polygon().contains(s, 1e-9));
+}
+
+TEST(SeenObstacleMap, SurfacePointsJoinCloseNeighboursOnly)
+{
+    // Three beams from the origin: two hit a wall 0.1 m apart, the third hits 1 m further away.
+    Scan scan;
+    scan.pose = Pose2(0.0, 0.0, 0.0);
+    scan.maxRange = 5.0;
+    scan.angles = {-0.05, 0.0, 0.02};
+    scan.ranges = {2.0, 2.0, 3.0};
+    const auto points = SeenObstacleMap::surfacePoints(scan, 0.3, 0.01);
+    // 3 hits, plus the ~0.1 m segment between the first two sampled every 1 cm (9 inner points); the 1 m depth jump
+    // is not joined.
+    EXPECT_EQ(points.size(), 3u + 9u);
+    for (const auto &p : points)
+        EXPECT_TRUE(std::abs(p.norm() - 2.0) < 0.01 || std::abs(p.norm() - 3.0) < 1e-9);
+    EXPECT_EQ(SeenObstacleMap::surfacePoints(scan, 0.05, 0.01).size(), 3u);
+}
+
+TEST(SeenObstacleMap, DistanceFieldIsALowerBound)
+{
+    SeenObstacleMap map(0.1);
+    map.enableDistanceField(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 4)), 0.05, 0.75);
+    map.addPoints({{1.0, 1.0}, {3.0, 2.5}});
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 4.0);
+    for (int i = 0; i < 2000; ++i)
+    {
+        const Eigen::Vector2d q(u(rng), u(rng));
+        const double truth = std::min((q - Eigen::Vector2d(1.0, 1.0)).norm(), (q - Eigen::Vector2d(3.0, 2.5)).norm());
+        const double bound = map.distanceLowerBound(q);
+        ASSERT_LE(bound, truth + 1e-9);
+        ASSERT_GE(bound, std::min(truth, 0.75) - 0.08);  // tight up to a cell diagonal
+    }
+    EXPECT_DOUBLE_EQ(map.distanceLowerBound({5.0, 1.0}), 0.0);  // outside the field
+}
+
+TEST(SeenObstacleValidityChecker, FreeRadiusNeverClaimsAnInvalidPose)
+{
+    const Box2 bounds(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4));
+    auto si = std::make_shared<ompl::base::SpaceInformation>(makeSE2StateSpace(bounds));
+    auto map = std::make_shared<SeenObstacleMap>();
+    map->enableDistanceField(bounds, 0.05, 0.75);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> x(0.0, 6.0), y(0.0, 4.0), yaw(-M_PI, M_PI);
+    for (int i = 0; i < 60; ++i)
+        map->addPoint({x(rng), y(rng)});
+    SeenObstacleValidityChecker checker(si, map, kBox, bounds, 0.05);
+    int proven = 0;
+    for (int i = 0; i < 4000; ++i)
+    {
+        const Pose2 p(x(rng), y(rng), yaw(rng));
+        const double r = checker.freeRadius(p);
+        if (r <= 0.0)
+            continue;
+        ++proven;
+        // Any pose whose footprint points move at most r: here a translation by r in a random direction.
+        const double a = yaw(rng);
+        const Pose2 moved(p.x + r * std::cos(a), p.y + r * std::sin(a), p.yaw);
+        ASSERT_TRUE(checker.isValidPose(p));
+        ASSERT_TRUE(checker.isValidPose(moved));
+    }
+    EXPECT_GT(proven, 100);
+}
+
+TEST(SeenFreeSpace, GrazingBeamsPastASilhouetteVouchOnlyUpToTheCorner)
+{
+    // Beam 1 (0.0 rad) hits at 2 m; its neighbour beam 2 (0.01 rad) sees nothing within 5 m. Beam 2 passes just
+    // beside the corner the first beam hit, so it vouches for free space only up to 2 m.
+    SeenFreeSpace free(Box2(Eigen::Vector2d(-1, -1), Eigen::Vector2d(9, 9)), 0.02);
+    Scan scan;
+    scan.pose = Pose2(0.0, 0.0, 0.0);
+    scan.maxRange = 5.0;
+    scan.angles = {-0.01, 0.0, 0.01, 0.5};
+    scan.ranges = {2.0, 2.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    free.addScan(scan, 0.01);
+    const Eigen::Vector2d beyond = 3.0 * unitVector(0.01);
+    EXPECT_FALSE(free.isSeenFree(beyond));
+    EXPECT_TRUE(free.isSeenFree(1.5 * unitVector(0.01)));
+    EXPECT_TRUE(free.isSeenFree(4.5 * unitVector(0.5)));  // a lone beam (neighbours far in angle) keeps its range
 }

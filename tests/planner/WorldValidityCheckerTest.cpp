@@ -2,12 +2,14 @@
 // worked out by hand.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <thread>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/planner/ObstacleClearance.h"
 #include "ompl_frtree/planner/StatePose.h"
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 
@@ -148,4 +150,50 @@ TEST(FootprintMotionValidator, StepCountBoundsFootprintTravel)
     auto si =
         std::make_shared<ob::SpaceInformation>(makeSE2StateSpace(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1))));
     EXPECT_THROW(FootprintMotionValidator(si, Footprint::box(0.6, 0.4), 0.0), std::invalid_argument);
+}
+
+TEST(WorldValidityChecker, ClosedFormShortcutsAgreeWithTheExactCheck)
+{
+    // A cluttered 6 m x 4 m world: circles, rotated boxes and a polygon; the shortcut must never change a verdict.
+    World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 4)));
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> x(0.0, 6.0), y(0.0, 4.0), r(0.05, 0.3), yaw(-M_PI, M_PI);
+    for (int i = 0; i < 12; ++i)
+        w.addObstacle(CircleObstacle{{x(rng), y(rng)}, r(rng)});
+    for (int i = 0; i < 8; ++i)
+        w.addObstacle(BoxObstacle{{x(rng), y(rng)}, {r(rng) + 0.1, r(rng)}, yaw(rng)});
+    w.addObstacle(PolygonObstacle{ConvexPolygon::fromPoints({{4.0, 0.5}, {4.6, 0.7}, {4.3, 1.2}})});
+    auto world = std::make_shared<const World>(w);
+    auto si = std::make_shared<ob::SpaceInformation>(makeSE2StateSpace(world->bounds()));
+    const WorldValidityChecker checker(si, world, Footprint::box(0.6, 0.4));
+    int free = 0;
+    for (int i = 0; i < 5000; ++i)
+    {
+        const Pose2 p(x(rng), y(rng), yaw(rng));
+        const bool exact = !checker.checker().inCollision(p);
+        ASSERT_EQ(checker.isValidPose(p), exact) << "pose " << p.x << " " << p.y << " " << p.yaw;
+        free += exact ? 1 : 0;
+        if (checker.freeRadius(p) > 0.0)
+        {
+            ASSERT_TRUE(exact);
+        }
+    }
+    EXPECT_GT(free, 500);  // both verdicts occur
+    EXPECT_LT(free, 4500);
+}
+
+TEST(ObstacleClearance, DistancesToCirclesBoxesAndWalls)
+{
+    World w(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 10)));
+    w.addObstacle(CircleObstacle{{2.0, 2.0}, 0.5});
+    w.addObstacle(BoxObstacle{{7.0, 7.0}, {2.0, 1.0}, 0.0});  // x in [6, 8], y in [6.5, 7.5]
+    const ObstacleClearance c(w);
+    EXPECT_NEAR(c.at({3.5, 2.0}), 1.0, 1e-12);  // circle
+    EXPECT_NEAR(c.at({7.0, 8.5}), 1.0, 1e-12);  // box face
+    EXPECT_NEAR(c.at({8.3, 7.9}), 0.5, 1e-12);  // box corner (8, 7.5)
+    EXPECT_NEAR(c.at({9.5, 5.0}), 0.5, 1e-12);  // wall
+    EXPECT_DOUBLE_EQ(c.at({7.0, 7.0}), 0.0);    // inside the box
+    EXPECT_DOUBLE_EQ(c.at({-1.0, 5.0}), 0.0);   // outside the bounds
+    EXPECT_TRUE(c.enabled());
+    EXPECT_NEAR(ObstacleClearance::inscribedRadius(Footprint::box(0.6, 0.4)), 0.2, 1e-12);
 }

@@ -15,7 +15,10 @@ namespace ompl_frtree
         moves more than \e resolution between two checked states (translation plus circumscribed radius times the
         rotation). Unlike DiscreteMotionValidator, the density is in metres of footprint travel, independent of the
         size of the workspace and of the heading weight of the state space's metric. Uses the SpaceInformation's
-        StateValidityChecker; as OMPL's validators do, it assumes the first state is valid. */
+        StateValidityChecker; as OMPL's validators do, it assumes the first state is valid. With a checker that is a
+        FreeRadiusProvider (WorldValidityChecker, SeenObstacleValidityChecker) it strides over the free radius proven
+        around each checked pose (conservative advancement), so motions through open space cost a few distance
+        evaluations instead of one check per resolution step. */
     class FootprintMotionValidator : public ompl::base::MotionValidator
     {
     public:

@@ -23,15 +23,18 @@ namespace ompl_frtree
         double innerTime{0.5};  ///< time budget of each inner planning query (s) [0.5]
         double horizon{0.0};    ///< path length driven per cycle before rescanning (m); 0: half the sensor range [0]
         double margin{0.05};    ///< the footprint is inflated by this much against seen points (m) [0.05]
-        unsigned int maxFailures{5};     ///< consecutive cycles without progress before giving up [5]
-        double motionResolution{0.01};   ///< footprint travel between states the inner planner checks (m) [0.01]
-        double pathStep{0.01};           ///< position step of the driven trajectory (m) [0.01]
-        double pathYawStep{0.0174533};   ///< heading step of the driven trajectory (rad) [1 degree]
-        double minProgress{0.02};        ///< a cycle that drives less than this is a failure (m) [0.02]
+        unsigned int maxFailures{5};         ///< consecutive cycles without progress before giving up [5]
+        unsigned int maxInnerTimeFactor{8};  ///< the inner time doubles after each failed cycle, up to this factor [8]
+        double motionResolution{0.01};       ///< footprint travel between states the inner planner checks (m) [0.01]
+        double pathStep{0.01};               ///< position step of the driven trajectory (m) [0.01]
+        double pathYawStep{0.0174533};       ///< heading step of the driven trajectory (rad) [1 degree]
+        double minProgress{0.02};            ///< a cycle that drives less than this is a failure (m) [0.02]
+        double surfaceGap{
+            0.0};  ///< neighbouring hits closer than this are joined (m); 0: 0.75 x footprint min width [0]
         double pointCellSize{0.1};       ///< cell size of the seen-point hash (m) [0.1]
-        double freeCellSize{0.05};       ///< cell size of the seen-free grid (m) [0.05]
+        double freeCellSize{0.02};       ///< cell size of the seen-free grid (m) [0.02]
         double freeHitClearance{0.01};   ///< beams mark cells free up to this short of their hit (m) [0.01]
-        double freeSampleSpacing{0.05};  ///< spacing of the footprint points tested against seen-free space (m) [0.05]
+        double freeSampleSpacing{0.02};  ///< spacing of the footprint points tested against seen-free space (m) [0.02]
         bool stayInSeenFree{true};       ///< stop driving where the footprint would leave seen-free space [true]
     };
 
@@ -130,12 +133,19 @@ namespace ompl_frtree
         bool prepareInner();
         /** \brief Scans at \e pose and adds what it saw to the maps. */
         void scanAt(const Pose2 &pose);
-        /** \brief An exact inner solution from \e pose, or no poses. */
-        std::vector<Pose2> planFrom(const Pose2 &pose, const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief An exact inner solution from \e pose within \e budget seconds, or no poses. */
+        std::vector<Pose2> planFrom(const Pose2 &pose, double budget,
+                                    const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief Drives a prefix of \e plan from the last executed pose; returns the distance driven. */
         double drive(const std::vector<Pose2> &plan);
+        /** \brief Backs straight away from the nearest seen point while that gains clearance, up to the margin
+            (a scan showed a point inside it); returns the distance moved. */
+        double escape();
         /** \brief True iff the outer goal is satisfied at \e pose; \e distance receives the goal distance. */
         bool goalSatisfied(const Pose2 &pose, double *distance = nullptr) const;
+        /** \brief Edge-offset distance from the footprint at \e pose to the nearest seen point or wall, capped at
+            the margin. */
+        double clearanceAt(const Pose2 &pose) const;
         /** \brief The margin usable at \e pose: the configured one, or less if seen points are nearer. */
         double marginAt(const Pose2 &pose) const;
         void declareParams();

@@ -22,7 +22,8 @@ namespace ompl_frtree
         /** \brief Forgets everything seen. */
         void clear();
 
-        /** \brief Marks the cells that \e scan's beams traverse, stopping \e hitClearance (m) short of each hit. */
+        /** \brief Marks the cells that \e scan's beams traverse, each up to \e hitClearance (m) short of the nearest
+            hit among the beam and its two neighbours (the full range for a beam whose neighbourhood saw nothing). */
         void addScan(const Scan &scan, double hitClearance);
 
         /** \brief True iff \e point lies in a cell seen free. Points outside the bounds are never free. */

@@ -2,10 +2,12 @@
 #define OMPL_FRTREE_PLANNER_SEEN_OBSTACLE_MAP_
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
 #include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Scan.h"
 
 namespace ompl_frtree
 {
@@ -36,6 +38,16 @@ namespace ompl_frtree
             pushed out by \e margin, i.e. the mitred offset polygon, which contains the rounded one). */
         bool footprintHits(const Footprint &footprint, const Pose2 &pose, double margin) const;
 
+        /** \brief The stored point nearest the footprint (edge-offset distance) and that distance. */
+        struct Nearest
+        {
+            double clearance;                      ///< distance, negative inside; maxDistance when none is nearer
+            std::optional<Eigen::Vector2d> point;  ///< the point, if one is nearer than maxDistance
+        };
+
+        /** \brief The stored point nearest the footprint at \e pose within \e maxDistance. */
+        Nearest nearestToFootprint(const Footprint &footprint, const Pose2 &pose, double maxDistance) const;
+
         /** \brief The smallest edge-offset distance from the footprint at \e pose to a stored point (negative for a
             point inside), or \e maxDistance if no point is nearer: the largest margin footprintHits accepts. */
         double footprintClearance(const Footprint &footprint, const Pose2 &pose, double maxDistance) const;
@@ -43,6 +55,21 @@ namespace ompl_frtree
         /** \brief Distance from \e point to the nearest stored point within \e maxDistance, or \e maxDistance if
             there is none that close. */
         double nearestDistance(const Eigen::Vector2d &point, double maxDistance) const;
+
+        /** \brief The hit points of \e scan, plus points every \e spacing (m) on the segment between the hits of
+            neighbouring beams that lie less than \e maxGap (m) apart: a surface seen at a grazing angle is sampled
+            sparsely, and its unsampled stretch would otherwise count as free. With \e maxGap below the robot's
+            minimum width no passable gap is closed (the robot cannot pass between two points closer than that). */
+        static std::vector<Eigen::Vector2d> surfacePoints(const Scan &scan, double maxGap, double spacing);
+
+        /** \brief Keeps, on a grid of \e cellSize over \e bounds, the distance from each cell centre to the nearest
+            stored point, capped at \e cap (m), updated as points are added; distanceLowerBound reads it. Throws
+            std::invalid_argument for empty bounds or a non-positive cell size or cap. */
+        void enableDistanceField(const Box2 &bounds, double cellSize, double cap);
+
+        /** \brief A lower bound on the distance from \e q to the nearest stored point (at most the cap); 0 outside
+            the field's bounds or without a field. */
+        double distanceLowerBound(const Eigen::Vector2d &q) const;
 
         /** \brief Every stored point (unordered). */
         std::vector<Eigen::Vector2d> points() const;
@@ -57,8 +84,22 @@ namespace ompl_frtree
         template <typename Visit>
         bool anyInBox(const Box2 &box, Visit &&visit) const;
 
+        /** \brief Lowers the distance field around a newly stored point. */
+        void updateField(const Eigen::Vector2d &point);
+        long fieldCell(const Eigen::Vector2d &q) const;
+
         double cellSize_;
         double minSpacing_;
+        struct Field
+        {
+            Box2 bounds;
+            double cell{0.0};
+            double cap{0.0};
+            long width{0};
+            long height{0};
+            std::vector<float> distance;  ///< per cell, from its centre; cap when no point is nearer
+        };
+        std::optional<Field> field_;
         std::size_t size_{0};
         std::unordered_map<Key, std::vector<Eigen::Vector2d>> cells_;
     };

@@ -5,6 +5,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
+#include "ompl_frtree/planner/FreeRadiusProvider.h"
 #include "ompl_frtree/planner/SeenObstacleMap.h"
 
 namespace ompl_frtree
@@ -12,7 +13,7 @@ namespace ompl_frtree
     /** \brief What a sensor-only planner knows: an SE(2) state is valid iff the footprint, inflated by \e margin,
         stays inside the bounds and contains no obstacle point seen so far. Unknown space counts as free. The map
         may grow between planning queries (never during one); concurrent const queries are safe. */
-    class SeenObstacleValidityChecker : public ompl::base::StateValidityChecker
+    class SeenObstacleValidityChecker : public ompl::base::StateValidityChecker, public FreeRadiusProvider
     {
     public:
         /** \brief Checks states of \e si against \e map (shared, not owned exclusively). Throws
@@ -27,6 +28,10 @@ namespace ompl_frtree
         /** \brief True iff the footprint at \e pose is valid in the sense above. */
         bool isValidPose(const Pose2 &pose) const;
 
+        /** \brief From the map's distance field (SeenObstacleMap::enableDistanceField; 0 without one) and the walls:
+            the footprint inflated by the margin lies within the circumscribed radius plus sqrt(2) margin. */
+        double freeRadius(const Pose2 &pose) const override;
+
         /** \brief Changes the margin (m, non-negative, finite; throws std::invalid_argument otherwise). Not during a
             query. */
         void setMargin(double margin);
@@ -35,6 +40,8 @@ namespace ompl_frtree
         double getMargin() const { return margin_; }
 
     private:
+        static constexpr double kSlack = 1e-6;  ///< keeps proven-free poses strictly clear
+
         std::shared_ptr<const SeenObstacleMap> map_;
         Footprint footprint_;
         Box2 bounds_;
