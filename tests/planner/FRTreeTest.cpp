@@ -279,17 +279,23 @@ TEST(FRTree, RejectsBadParameters)
     Navigation nav(openWorld());
     EXPECT_THROW(nav.planner->setSensorRange(-1.0), ompl::Exception);
     EXPECT_THROW(nav.planner->setKnots(2), ompl::Exception);
-    // Through the ParamSet, as benchmarks set them: not a number is refused, an invalid number names the parameter.
-    EXPECT_FALSE(nav.planner->params().setParam("goal_tolerance", "abc"));
-    try
+    // Through the ParamSet, as benchmarks set them: what is not a number, and an invalid number, are refused
+    // with an exception that says why (OMPL 1.5.2's ParamSet throws for both).
+    auto refusal = [&](const std::string &value)
     {
-        nav.planner->params().setParam("goal_tolerance", "-3");
-        ADD_FAILURE() << "a negative goal tolerance was accepted";
-    }
-    catch (const ompl::Exception &e)
-    {
-        EXPECT_STREQ(e.what(), "FRTree: parameter goal_tolerance must be a positive number");
-    }
+        try
+        {
+            nav.planner->params().setParam("goal_tolerance", value);
+        }
+        catch (const std::exception &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be a positive number");
+    EXPECT_NE(refusal("abc"), "accepted");
+    EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.3);
     EXPECT_TRUE(nav.planner->params().setParam("goal_tolerance", "0.25"));
     EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.25);
     for (const char *name : {"sensor_range", "theta0", "direction_bias", "min_direction_angle", "backward_angle",

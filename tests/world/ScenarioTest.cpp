@@ -110,8 +110,8 @@ TEST(Scenario, NarrowGapHasOneTooNarrowAndOneWideEnoughOpening)
     const double straight = pieces[1].first - pieces[0].second, other = pieces[2].first - pieces[1].second;
     EXPECT_LT(straight, width);
     EXPECT_GT(straight, width - 0.05);
-    EXPECT_GT(other, width);
-    EXPECT_LT(other, width + 0.1);
+    EXPECT_GT(other, width + 0.05);  // room for FRTree's 2.5 cm from what it saw, on each side
+    EXPECT_LT(other, width + 0.2);
     EXPECT_LT(pieces[0].second, s.start.y);  // the narrow one is on the straight line y = 2.5
     EXPECT_GT(pieces[1].first, s.start.y);
     // The robot fits the wide opening facing along x, not the narrow one.
