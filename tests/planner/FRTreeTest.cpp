@@ -137,7 +137,7 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 }
 
 // A forest density and how many of its first ten traversable seeds FRTree must reach (measured: all at 0.4 and
-// 0.7; at 1.0 obstacles / m^2 five to ten of fifteen, see docs/benchmarks.md). Every run, reached
+// 0.7; at 1.0 obstacles / m^2 between half and two thirds, see docs/benchmarks.md). Every run, reached
 // or not, must be collision-free against the true world.
 struct ForestCase
 {
