@@ -160,16 +160,20 @@ namespace ompl_frtree
     /** \brief Geometry-aware trajectory optimization through a corridor of convex regions with Ipopt (exact
         Hessian): the whole footprint, not a point, stays inside the regions (see CorridorNlp for the NLP).
 
-        Knots are assigned monotonically to the regions in proportion to the reference's nominal time in each;
-        hand-over knots lie in both neighbouring regions, so consecutive knots always share one convex region.
-        After every solve the motion is checked densely (checkInCorridor); success is never reported for a
-        trajectory that leaves the corridor.
+        Knots are assigned monotonically to the regions in proportion to the reference's nominal time in each
+        (CorridorReference); hand-over knots lie in both neighbouring regions, so consecutive knots always share one
+        convex region. A cold start begins at the reference, pulled tight by elastic smoothing; a warm start at the
+        given previous trajectory, shifted to the new start. Only containment constraints that can bind are passed
+        to Ipopt; after each solve every row is checked at every knot and violated ones are added, and the motion
+        is checked densely (checkInCorridor). A failed check grows the margin. Each such re-solve starts from the
+        last solution and its multipliers. Success is never reported for a trajectory that leaves the corridor.
 
         Bad input (empty corridor, an empty region, disjoint consecutive regions, the start footprint outside the
         first region, a goal outside the last, NaN anywhere) never throws: solve() returns success = false with a
-        message naming the problem, so a planner can call it in its loop. Only the constructor throws
-        (std::invalid_argument) for invalid limits or parameters. One instance is not safe for concurrent solve()
-        calls (it keeps one Ipopt application); use one per thread. */
+        message naming the problem, so a planner can call it in its loop. So does a corridor the robot cannot fit
+        (a region or consecutive intersection narrower than its minimum width plus margins). Only the constructor
+        throws (std::invalid_argument) for invalid limits or parameters. One instance is not safe for concurrent
+        solve() calls (it keeps one Ipopt application); use one per thread. */
     class CorridorOptimizer
     {
     public:

@@ -62,9 +62,11 @@ namespace ompl_frtree
         /** \brief True iff the footprint stays inside the corridor for the whole continuous motion. */
         bool inside{false};
 
-        /** \brief A lower bound on the containment slack over the whole motion (m): at each dense pose the best
-            slack over its allowed regions, minus half the largest footprint-vertex displacement to its
-            neighbouring dense poses (so a positive value certifies the motion between the dense poses too). */
+        /** \brief A lower bound on the containment slack over the whole motion (m): for each step between
+            neighbouring dense poses, the smaller of their best slacks over the allowed regions minus half the
+            largest footprint-vertex displacement along the step (every vertex stays within that distance of one of
+            the two poses' vertices, so a non-negative value certifies the continuous motion). A step whose poses
+            are inside but too close to a boundary for this is halved, up to six times, before it counts. */
         double minSlack{-INFINITY};
 
         /** \brief The knot interval [k, k+1] where minSlack occurs (-1 if the trajectory is empty). */
@@ -73,8 +75,8 @@ namespace ompl_frtree
 
     /** \brief The dense check: between knots k and k+1, every pose of the densified motion must have the whole
         footprint inside one region assigned to knot k or k+1, with the slack that certifies the motion up to the
-        neighbouring dense poses. \e maxStep and \e maxYawStep as in Trajectory::densify(). A trajectory whose
-        region indices do not fit the corridor fails. */
+        neighbouring dense poses (CorridorCheck::minSlack). \e maxStep and \e maxYawStep as in
+        Trajectory::densify(). A trajectory whose region indices do not fit the corridor fails. */
     CorridorCheck checkInCorridor(const Trajectory &trajectory, const std::vector<ConvexPolygon> &corridor,
                                   const Footprint &footprint, double maxStep = 0.01, double maxYawStep = M_PI / 180.0);
 }  // namespace ompl_frtree
