@@ -406,3 +406,35 @@ TEST(Optimization, WarmStartFromShiftedSolution)
     expectInsideCorridor(warm.trajectory, corridor);
     EXPECT_GT(warm.trajectory.knots.back().y, 1.2);
 }
+
+TEST(Optimization, DenseCheckCatchesTheSweepBetweenKnots)
+{
+    // Both knots fit the 1 x 0.62 m box (at 0 and at 90 degrees), but half-way, at 45 degrees, the body spans
+    // 0.71 m across it: only the dense check sees that the motion leaves the box.
+    const std::vector<ConvexPolygon> corridor{box(0.0, 0.0, 1.0, 0.62)};
+    Trajectory turn;
+    turn.knots = {Pose2(0.5, 0.31, 0.0), Pose2(0.5, 0.31, M_PI / 2)};
+    turn.regions = {{0, 0}, {0, 0}};
+    turn.dt = 1.0;
+    for (const Pose2 &knot : turn.knots)
+        EXPECT_GE(corridor[0].footprintSlack(kRobot, knot), 0.01 - 1e-12);
+    const CorridorCheck swept = checkInCorridor(turn, corridor, kRobot);
+    EXPECT_FALSE(swept.inside);
+    EXPECT_LT(swept.minSlack, -0.03);
+    EXPECT_EQ(swept.worstInterval, 0);
+    // A translation ends 0.05 m from either end of the box; the bound loses half a dense step (at most 5 mm).
+    Trajectory slide = turn;
+    slide.knots = {Pose2(0.35, 0.31, 0.0), Pose2(0.65, 0.31, 0.0)};
+    const CorridorCheck straight = checkInCorridor(slide, corridor, kRobot);
+    EXPECT_TRUE(straight.inside);
+    EXPECT_GE(straight.minSlack, 0.05 - 0.005 - 1e-12);
+    EXPECT_LT(straight.minSlack, 0.05);
+    // Region indices outside the corridor fail the check.
+    slide.regions = {{0, 0}, {0, 1}};
+    EXPECT_FALSE(checkInCorridor(slide, corridor, kRobot).inside);
+    // densify keeps both knots and the step bounds.
+    const std::vector<Pose2> dense = turn.densify(0.01, M_PI / 180.0);
+    EXPECT_EQ(dense.size(), 91u);
+    EXPECT_EQ(dense.front().yaw, 0.0);
+    EXPECT_NEAR(dense.back().yaw, M_PI / 2, 1e-12);
+}
