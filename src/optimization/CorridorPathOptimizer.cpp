@@ -205,6 +205,17 @@ namespace ompl_frtree
             return false;
         }
 
+        /** \brief Runs one optimize() call: fresh stats, and its wall time. */
+        template <typename Work>
+        bool timed(Work &&work)
+        {
+            stats = PathOptimizationStats();
+            const auto begin = std::chrono::steady_clock::now();
+            const bool accepted = work();
+            stats.timeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+            return accepted;
+        }
+
         PathQuality measure(const ompl::geometric::PathGeometric &path) const
         {
             PathQuality quality = PathQuality::measure(posesOf(path), params.qualityResolution);
@@ -425,34 +436,24 @@ namespace ompl_frtree
     bool CorridorPathOptimizer::optimize(ompl::geometric::PathGeometric &path,
                                          const ob::PlannerTerminationCondition &ptc)
     {
-        impl_->stats = PathOptimizationStats();
-        const auto begin = std::chrono::steady_clock::now();
-        bool accepted = false;
-        if (!impl_->world)
-            impl_->fail("no world is set (setWorld) to build the corridor from");
-        else
-        {
-            const std::vector<Pose2> poses = posesOf(path);
-            std::vector<Pose2> handOvers;
-            const std::vector<ConvexPolygon> corridor =
-                poses.empty() ? std::vector<ConvexPolygon>() : impl_->corridorFor(poses, handOvers);
-            accepted = impl_->run(path, corridor, handOvers, ptc);
-        }
-        impl_->stats.timeMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-        return accepted;
+        return impl_->timed(
+            [&]
+            {
+                if (!impl_->world)
+                    return impl_->fail("no world is set (setWorld) to build the corridor from");
+                const std::vector<Pose2> poses = posesOf(path);
+                std::vector<Pose2> handOvers;
+                const std::vector<ConvexPolygon> corridor =
+                    poses.empty() ? std::vector<ConvexPolygon>() : impl_->corridorFor(poses, handOvers);
+                return impl_->run(path, corridor, handOvers, ptc);
+            });
     }
 
     bool CorridorPathOptimizer::optimize(ompl::geometric::PathGeometric &path,
                                          const std::vector<ConvexPolygon> &corridor,
                                          const ob::PlannerTerminationCondition &ptc)
     {
-        impl_->stats = PathOptimizationStats();
-        const auto begin = std::chrono::steady_clock::now();
-        const bool accepted = impl_->run(path, corridor, {}, ptc);
-        impl_->stats.timeMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-        return accepted;
+        return impl_->timed([&] { return impl_->run(path, corridor, {}, ptc); });
     }
 
     const PathOptimizationStats &CorridorPathOptimizer::lastStats() const
