@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/StatePose.h"
 #include "ompl_frtree/render/NavigationPictures.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
@@ -130,13 +131,7 @@ int main(int argc, char **argv)
 
     auto world = std::make_shared<const World>(scenario.world);
     const CollisionChecker truth(*world, scenario.robot.footprint);
-    auto space = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, world->bounds().min().x());
-    bounds.setLow(1, world->bounds().min().y());
-    bounds.setHigh(0, world->bounds().max().x());
-    bounds.setHigh(1, world->bounds().max().y());
-    space->setBounds(bounds);
+    const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
     auto si = std::make_shared<ob::SpaceInformation>(space);
     // FRTree does not see the world; this checker only confirms the start pose, as any OMPL pipeline would.
     si->setStateValidityChecker(

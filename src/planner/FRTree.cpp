@@ -12,6 +12,7 @@
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
+#include "ompl_frtree/planner/StatePose.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/tree/IntermediateGoalSelection.h"
@@ -40,12 +41,6 @@ namespace ompl_frtree
         double msSince(Clock::time_point t0)
         {
             return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        }
-
-        Pose2 toPose(const ob::State *state)
-        {
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            return {s->getX(), s->getY(), s->getYaw()};
         }
 
         // A corridor region and the tree node it belongs to (NO_NODE: built around the robot this cycle).
@@ -769,7 +764,7 @@ namespace ompl_frtree
         }
         ob::State *goalState = si_->allocState();
         goalRegion->sampleGoal(goalState);
-        const Pose2 goalPose = toPose(goalState);
+        const Pose2 goalPose = stateToPose(goalState);
         const bool goalInBounds = si_->satisfiesBounds(goalState);
         si_->freeState(goalState);
         if (!goalInBounds || !goalPose.isFinite())
@@ -781,7 +776,7 @@ namespace ompl_frtree
 
         clear();
         sensor_->reset();
-        const Pose2 start = toPose(startState);
+        const Pose2 start = stateToPose(startState);
         const Eigen::Vector2d goal = goalPose.position();
         Impl::Outcome outcome;
         try
@@ -809,15 +804,7 @@ namespace ompl_frtree
             return ob::PlannerStatus::ABORT;
         }
         auto path = std::make_shared<og::PathGeometric>(si_);
-        ob::State *s = si_->allocState();
-        for (const Pose2 &p : impl_->path)
-        {
-            auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            se2->setXY(p.x, p.y);
-            se2->setYaw(p.yaw);
-            path->append(s);
-        }
-        si_->freeState(s);
+        appendPoses(impl_->path, *path);
         const double distance = (impl_->pose.position() - goal).norm();
         pdef_->addSolutionPath(path, !stats.reached, stats.reached ? 0.0 : distance, getName());
         OMPL_INFORM("%s: %s after %d replans, %zu tree nodes", getName().c_str(),
@@ -848,9 +835,7 @@ namespace ompl_frtree
                 continue;
             ob::State *s = si_->allocState();
             impl_->dataStates.push_back(s);
-            auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            se2->setXY(n.replanPoint.x(), n.replanPoint.y());
-            se2->setYaw(n.isRoot() ? 0.0 : n.direction.angle);
+            poseToState(Pose2(n.replanPoint, n.isRoot() ? 0.0 : n.direction.angle), s);
             ob::PlannerDataVertex vertex(s, static_cast<int>(n.status));
             index[n.id] = n.isRoot() ? data.addStartVertex(vertex) : data.addVertex(vertex);
             if (!n.isRoot() && index[n.parent] != ob::PlannerData::INVALID_INDEX)

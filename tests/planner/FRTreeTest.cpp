@@ -9,6 +9,7 @@
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/planner/StatePose.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
@@ -39,13 +40,7 @@ namespace
         explicit Navigation(const Scenario &s) : scenario(s), world(std::make_shared<const World>(s.world))
         {
             checker = std::make_shared<CollisionChecker>(*world, scenario.robot.footprint);
-            auto space = std::make_shared<ob::SE2StateSpace>();
-            ob::RealVectorBounds bounds(2);
-            bounds.setLow(0, world->bounds().min().x());
-            bounds.setLow(1, world->bounds().min().y());
-            bounds.setHigh(0, world->bounds().max().x());
-            bounds.setHigh(1, world->bounds().max().y());
-            space->setBounds(bounds);
+            const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
             si = std::make_shared<ob::SpaceInformation>(space);
             auto c = checker;
             si->setStateValidityChecker(
