@@ -27,6 +27,8 @@ namespace ompl_frtree
             // Bump when the way references are computed changes: old cache entries are then ignored.
             constexpr const char *kVersion = "reference-v1";
             constexpr int kShortcutRounds = 6;
+            // checkPath's motion resolution (CollisionChecker::motionValid's default), m.
+            constexpr double kVerifyResolution = 0.005;
 
             /** \brief \e poses shortened by PathSimplifier (vertex reduction and shortcuts), or \e poses unchanged if
                 the shortened path fails the dense ground-truth check or is not shorter. */
@@ -63,6 +65,28 @@ namespace ompl_frtree
                 if (!checkPath(map.truth->checker(), poses).collisionFree)
                     return std::nullopt;
                 return poses;
+            }
+
+            /** \brief The reference from the lattice: the lattice path (edges checked at \e params' resolution),
+                shortened if asked; if the result fails the dense ground-truth check (an edge clipped an obstacle
+                between its samples), the search is repeated at the check's resolution. */
+            std::optional<std::vector<Pose2>> latticeReference(const KnownMap &map, const Scenario &scenario,
+                                                               LatticeParams params, bool shortcut)
+            {
+                for (double resolution : {params.motionResolution, 2.0 * kVerifyResolution, kVerifyResolution})
+                {
+                    if (resolution > params.motionResolution)
+                        continue;
+                    params.motionResolution = resolution;
+                    const LatticePath lattice = LatticeSearch(map.truth->checker(), params)
+                                                    .search(scenario.start, scenario.goal, scenario.goalTolerance);
+                    if (!lattice.found)
+                        return std::nullopt;
+                    std::vector<Pose2> path = shortcut ? shorten(map, lattice.poses) : lattice.poses;
+                    if (checkPath(map.truth->checker(), path).collisionFree)
+                        return path;
+                }
+                return std::nullopt;
             }
 
             void hashInto(std::uint64_t &h, const std::string &text)
@@ -108,16 +132,15 @@ namespace ompl_frtree
         Reference computeReference(const Scenario &scenario, const ReferenceSettings &settings, double motionResolution)
         {
             const auto t0 = std::chrono::steady_clock::now();
-            const KnownMap map(scenario, motionResolution);
+            // Shortcuts are checked at the resolution of the final ground-truth check, so they survive it.
+            const KnownMap map(scenario, std::min(motionResolution, kVerifyResolution));
             Reference ref;
             ref.method = "none";
-            const LatticePath lattice = LatticeSearch(map.truth->checker(), settings.lattice)
-                                            .search(scenario.start, scenario.goal, scenario.goalTolerance);
-            if (lattice.found)
+            if (auto path = latticeReference(map, scenario, settings.lattice, settings.shortcut))
             {
                 ref.feasible = true;
-                ref.path = settings.shortcut ? shorten(map, lattice.poses) : lattice.poses;
-                ref.method = ref.path.size() != lattice.poses.size() ? "lattice+shortcut" : "lattice";
+                ref.path = std::move(*path);
+                ref.method = settings.shortcut ? "lattice+shortcut" : "lattice";
             }
             else if (auto found = rrtstarPath(map, settings.fallbackTime))
             {

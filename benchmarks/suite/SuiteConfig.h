@@ -33,7 +33,9 @@ namespace ompl_frtree
         /** \brief How reference (shortest known-map) paths are computed. */
         struct ReferenceSettings
         {
-            LatticeParams lattice;      ///< reference_resolution, reference_headings
+            /** \brief reference_resolution, reference_headings, reference_rotation_cost; edges are searched at 2 cm
+                of footprint travel and the result is verified at 5 mm (searched again at 5 mm if that fails). */
+            LatticeParams lattice{0.05, 32, 0.02};
             double fallbackTime{10.0};  ///< reference_time: RRTstar time when the lattice finds nothing (s)
             bool shortcut{true};        ///< reference_shortcut: shorten the lattice path (PathSimplifier)
         };

@@ -19,7 +19,10 @@ namespace ompl_frtree
             Without it headings tie and A* expands every heading of every cell it reaches; the reported length is
             the positions' length alone. */
         double rotationCost{0.3};
-        std::size_t maxNodes{40000000};  ///< guard on the lattice size (positions x headings) [4e7]
+        double verifyResolution{
+            0.005};  ///< the path found is re-checked at this travel (m); failing edges are dropped [0.005]
+        unsigned int maxVerifyRounds{20};  ///< searches repeated after failed verifications before giving up [20]
+        std::size_t maxNodes{40000000};    ///< guard on the lattice size (positions x headings) [4e7]
     };
 
     /** \brief The result of a lattice search. */
@@ -35,13 +38,16 @@ namespace ompl_frtree
     /** \brief Shortest known-map paths for the exact footprint on an SE(2) lattice: positions on a grid anchored at
         the start, headings k 2 pi / headings (aligned with the world axes, so axis-aligned narrow openings are
         representable), moves to the 16 grid neighbours within a knight's move (optionally turning one heading step)
-        and turns in place; the path begins with the exact start pose turning onto the nearest lattice heading. A* with
-       the planar distance to the goal disc as heuristic; every pose is checked with the CollisionChecker, and every
-       edge densely when the search closes its end node (lazy evaluation: only edges on the search frontier are ever
-       checked), so the path returned is collision free for the exact footprint. Holonomic (the robot may translate in
-       any direction), like the geometric baselines. Used for the benchmark's reference lengths and feasibility
-       detection; a lattice path is at most a few percent longer than the continuous optimum in its homotopy class, and
-       shortcutting it closes most of that gap. */
+        and turns in place; the path begins with the exact start pose turning onto the nearest lattice heading.
+
+        A* with, as heuristic, the larger of the planar distance to the goal disc and a 2D Dijkstra over the positions
+        that can hold the footprint's inscribed disc (a relaxation that also proves many worlds infeasible at once).
+        Every pose is checked exactly, every edge at motionResolution when the search closes its end node (lazy
+        evaluation: only edges on the search frontier are ever checked), and the path found is re-checked at
+        verifyResolution (that of the ground-truth checkPath); edges that fail are excluded and the search repeated.
+        Holonomic (the robot may translate in any direction), like the geometric baselines. Used for the benchmark's
+        reference lengths and feasibility detection; a lattice path is at most a few percent longer than the
+        continuous optimum in its homotopy class, and shortcutting it closes most of that gap. */
     class LatticeSearch
     {
     public:
