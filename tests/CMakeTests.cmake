@@ -10,3 +10,8 @@ add_test(NAME Docs.DoxygenHasNoWarnings
          COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${FRTREE_DOXYGEN} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/doxygen_check -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenNoWarnings.cmake)
 set_tests_properties(Docs.DoxygenHasNoWarnings PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: doxygen")
+
+# Benchmark.*: frtree_benchmark end to end (the test runs the program, so it must be built first).
+if(TARGET test_BenchmarkTest AND TARGET frtree_benchmark)
+    add_dependencies(test_BenchmarkTest frtree_benchmark)
+endif()

@@ -92,17 +92,23 @@ namespace ompl_frtree
 
             void addExperimentParameters(ompl::tools::Benchmark &b, const WorldCase &w, const Reference &ref)
             {
-                b.addExperimentParameter("suite", "STRING", w.config->problem.name);
-                b.addExperimentParameter("category", "STRING", w.group);
-                b.addExperimentParameter("world", "STRING", w.name);
-                b.addExperimentParameter("world seed", "INTEGER", w.seed >= 0 ? std::to_string(w.seed) : "");
-                b.addExperimentParameter("density", "REAL", real(w.density));
-                b.addExperimentParameter("feasible", "BOOLEAN", boolean(ref.feasible));
-                b.addExperimentParameter("optimal length", "REAL", ref.feasible ? real(ref.length) : "");
-                b.addExperimentParameter("straight line", "REAL",
-                                         real((w.scenario.goal - w.scenario.start.position()).norm()));
-                b.addExperimentParameter("reference method", "STRING", ref.method);
-                b.addExperimentParameter("reference time", "REAL", real(ref.seconds));
+                // ompl_benchmark_statistics cannot read an empty experiment property: undefined ones are left out
+                // (their column is NULL for this experiment).
+                auto add = [&](const std::string &name, const std::string &type, const std::string &value)
+                {
+                    if (!value.empty())
+                        b.addExperimentParameter(name, type, value);
+                };
+                add("suite", "STRING", w.config->problem.name);
+                add("category", "STRING", w.group);
+                add("world", "STRING", w.name);
+                add("world seed", "INTEGER", w.seed >= 0 ? std::to_string(w.seed) : "");
+                add("density", "REAL", real(w.density));
+                add("feasible", "BOOLEAN", boolean(ref.feasible));
+                add("optimal length", "REAL", ref.feasible ? real(ref.length) : "");
+                add("straight line", "REAL", real((w.scenario.goal - w.scenario.start.position()).norm()));
+                add("reference method", "STRING", ref.method);
+                add("reference time", "REAL", real(ref.seconds));
             }
 
             std::vector<ob::PlannerPtr> makePlanners(const SuiteConfig &config, const KnownMap &map,
