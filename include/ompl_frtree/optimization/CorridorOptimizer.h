@@ -65,7 +65,7 @@ namespace ompl_frtree
         /** \brief Cold starts: elastic smoothing of the reference knots (CorridorReference::smooth), sweeps and
             the clearance kept from region boundaries as a fraction of the footprint's minimum width. */
         int smoothingSweeps{20};
-        double smoothingClearance{0.5};
+        double smoothingClearance{0.5};  ///< clearance from region boundaries, times the minimum width
 
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
