@@ -25,7 +25,7 @@ RUN_COLUMNS = ["reached_goal", "collision_free", "reached_safely", "length_scale
 # The paper's Table II (forest, five start-goal pairs per density): complete rate, length scale, collision free.
 PAPER = {"0.4": {"FRTree": (1.0, 1.12, True), "RRTX": (0.7, 1.46, True), "FASTER": (0.8, 1.45, True)},
          "0.7": {"FRTree": (1.0, 1.65, True), "RRTX": (0.0, None, None), "FASTER": (1.0, 1.73, False)},
-         "1": {"FRTree": (1.0, 1.10, True), "RRTX": (0.0, None, None), "FASTER": (1.0, 1.25, False)}}
+         "1.0": {"FRTree": (1.0, 1.10, True), "RRTX": (0.0, None, None), "FASTER": (1.0, 1.25, False)}}
 
 
 def planner_key(name):
@@ -138,14 +138,16 @@ def markdown(rows, runs, info, args):
     out = ["# Benchmark summary: %s" % args.stem, ""]
     if args.command:
         out += ["Reproduce: `%s`" % args.command, ""]
+    limits = fmt(info[1], 1) if info[1] == info[2] else "%s-%s" % (fmt(info[1], 1), fmt(info[2], 1))
     out += ["%d experiments (one per world), %d runs; time limit %s s per run; %s run(s) per planner and world; "
-            "host %s; started %s." % (info[0], len(runs), fmt(info[2], 1), info[4], info[5], info[6]), "",
+            "host %s; started %s." % (info[0], len(runs), limits, info[4], info[5], info[6]), "",
             "Rates count the runs on worlds with a feasible known-map reference path only. *Complete*: the returned "
             "path ends within the goal tolerance (the paper's definition, collisions or not). *Collision free*: "
             "every returned path passed the dense exact-footprint check against the true world. *Length scale*: "
             "path length / straight-line start-goal distance (the paper's; paths stop within the goal tolerance, so "
             "it can dip below 1). *Length / optimal*: path length / reference length. Both are means over completed "
-            "runs. Planning time excludes the sensor scans.", ""]
+            "runs. Planning time excludes the sensor scans. A sensor-based planner that returned no path is judged on the "
+            "trajectory it drove.", ""]
     for g in groups:
         present = [p for p in planners if (g, p) in rows]
         first = rows[(g, present[0])]
@@ -165,7 +167,7 @@ def markdown(rows, runs, info, args):
     if forest:
         out += ["## The paper's Table II (forest, 5 start-goal pairs per density)", "",
                 "| density | FRTree | RRTX | FASTER |", "|---|---|---|---|"]
-        for d in ["0.4", "0.7", "1"]:
+        for d in ["0.4", "0.7", "1.0"]:
             cells = []
             for p in ["FRTree", "RRTX", "FASTER"]:
                 rate, scale, safe = PAPER[d][p]
@@ -219,7 +221,7 @@ def plots(rows, runs, out_dir, stem):
         ax.set_xticks(range(len(groups)))
         ax.set_xticklabels(groups)
         ax.set_ylabel(ylabel)
-        ax.legend(fontsize="small")
+        ax.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3)
         ax.grid(axis="y", alpha=0.3)
         fig.tight_layout()
         path = os.path.join(out_dir, "plots", "%s_%s.png" % (stem, name))

@@ -96,6 +96,15 @@ namespace ompl_frtree
             return nullptr;
         }
 
+        std::vector<Pose2> drivenPath(const ob::PlannerPtr &planner)
+        {
+            if (const auto *f = dynamic_cast<const FRTree *>(planner.get()))
+                return f->getExecutedPath();
+            if (const auto *rh = dynamic_cast<const RecedingHorizonPlanner *>(planner.get()))
+                return rh->getExecutedPath();
+            return {};
+        }
+
         double scanSeconds(const ob::PlannerPtr &planner)
         {
             if (const auto *f = dynamic_cast<const FRTree *>(planner.get()))

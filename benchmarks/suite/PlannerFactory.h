@@ -30,6 +30,9 @@ namespace ompl_frtree
         /** \brief The sensor of a sensor-based planner (FRTree, RecedingHorizonPlanner), or null. */
         SensorPtr sensorOf(const ompl::base::PlannerPtr &planner);
 
+        /** \brief The trajectory a sensor-based planner drove in its last solve (empty for the others). */
+        std::vector<Pose2> drivenPath(const ompl::base::PlannerPtr &planner);
+
         /** \brief Wall time the planner spent in sensor scans during its last solve (s); 0 for known-map planners. */
         double scanSeconds(const ompl::base::PlannerPtr &planner);
     }  // namespace bench

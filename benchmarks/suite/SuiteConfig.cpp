@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -277,9 +278,12 @@ namespace ompl_frtree
                 return (seed < 10 ? "0" : "") + std::to_string(seed);
             }
 
+            /** \brief "0.4", "1.0": one decimal when that is exact, as the paper and the config names write them. */
             std::string formatDensity(double d)
             {
                 std::ostringstream out;
+                if (std::abs(d * 10.0 - std::round(d * 10.0)) < 1e-9)
+                    out << std::fixed << std::setprecision(1);
                 out << d;
                 return out.str();
             }

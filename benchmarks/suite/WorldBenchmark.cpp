@@ -51,7 +51,10 @@ namespace ompl_frtree
                           const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 const auto t0 = std::chrono::steady_clock::now();
-                const std::vector<Pose2> poses = solutionPoses(*map.setup);
+                // A sensor-based planner that returns no solution may still have driven: judge what it drove.
+                const std::vector<Pose2> returned = solutionPoses(*map.setup);
+                const std::vector<Pose2> poses = returned.empty() ? drivenPath(planner) : returned;
+                run["returned path BOOLEAN"] = boolean(!returned.empty());
                 const Scenario &s = world.scenario;
                 const bool reached =
                     !poses.empty() && (poses.back().position() - s.goal).norm() <= s.goalTolerance + 1e-9;
