@@ -1,5 +1,6 @@
 #include "KnownMap.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
@@ -18,7 +19,13 @@ namespace ompl_frtree
             const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
             const Footprint &footprint = scenario.robot.footprint;
             truth = std::make_shared<WorldValidityChecker>(si, world, footprint);
-            setup->setStateValidityChecker(truth);
+            // The planners' checker grows the footprint by half the motion resolution: each footprint point then
+            // stays inside the grown footprint at one of two consecutive checked states, so an accepted motion is
+            // free in between too and passes the ground-truth check, whatever its sampling.
+            CollisionParams grown;
+            grown.contactTolerance = std::max(grown.contactTolerance, 0.5 * motionResolution);
+            planning = std::make_shared<WorldValidityChecker>(si, world, footprint, grown);
+            setup->setStateValidityChecker(planning);
             si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, footprint, motionResolution));
             ob::ScopedState<> start(si);
             poseToState(scenario.start, start.get());
