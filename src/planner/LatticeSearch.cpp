@@ -159,7 +159,8 @@ namespace ompl_frtree
             void resetSearch()
             {
                 for (std::uint8_t &st : state_)
-                    st = st == Closed ? Free : st;
+                    if (st == Closed)
+                        st = Free;
                 std::fill(g_.begin(), g_.end(), kInf);
                 std::fill(parent_.begin(), parent_.end(), kNone);
             }
