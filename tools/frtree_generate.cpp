@@ -57,63 +57,92 @@ namespace
         return std::filesystem::path(output).stem().string();
     }
 
-    int run(const po::variables_map &vm)
+    // A scenario, the command line that reproduces it (recorded in the file) and, for a maze, its drawing.
+    struct Generated
+    {
+        Scenario scenario;
+        std::string command;
+        std::string drawing;
+    };
+
+    // The name and seed that every generator takes.
+    template <typename Params>
+    Params identified(const std::string &name, std::uint64_t seed)
+    {
+        Params p;
+        p.name = name;
+        p.seed = seed;
+        return p;
+    }
+
+    // " --name value", as the recorded command lists an option.
+    template <typename T>
+    std::string arg(const char *name, const T &value)
+    {
+        std::ostringstream s;
+        s << " --" << name << " " << value;
+        return s.str();
+    }
+
+    Generated forest(const po::variables_map &vm, const std::string &name, std::uint64_t seed)
+    {
+        refuse(vm, "forest", {"rows", "cols", "cell"});
+        if (!vm.count("density"))
+            throw UsageError("--density: required for 'forest'");
+        auto p = identified<ForestParams>(name, seed);
+        p.density = vm["density"].as<double>();
+        p.length = vm["length"].as<double>();
+        p.width = vm["width"].as<double>();
+        const std::string command = "frtree_generate forest" + arg("density", p.density) + arg("seed", seed) +
+                                    arg("length", p.length) + arg("width", p.width);
+        return {generateForest(p), command, ""};
+    }
+
+    Generated maze(const po::variables_map &vm, const std::string &name, std::uint64_t seed)
+    {
+        refuse(vm, "maze", {"density", "length", "width"});
+        auto p = identified<MazeParams>(name, seed);
+        p.rows = vm["rows"].as<int>();
+        p.cols = vm["cols"].as<int>();
+        p.cell = vm["cell"].as<double>();
+        const std::string command = "frtree_generate maze" + arg("seed", seed) + arg("rows", p.rows) +
+                                    arg("cols", p.cols) + arg("cell", p.cell);
+        const Maze generated = generateMaze(p);
+        return {generated.scenario, command, generated.layout.ascii()};
+    }
+
+    Generated generate(const po::variables_map &vm, const std::string &name, std::uint64_t seed)
     {
         const std::string mode = vm["mode"].as<std::string>();
-        const std::string output = vm["output"].as<std::string>();
-        const std::uint64_t seed = parseSeed(vm["seed"].as<std::string>());
-        const std::string name = vm.count("name") ? vm["name"].as<std::string>() : defaultName(output);
-        std::ostringstream command;
-        Scenario scenario;
-        std::string drawing;
         try
         {
             if (mode == "forest")
-            {
-                refuse(vm, mode, {"rows", "cols", "cell"});
-                if (!vm.count("density"))
-                    throw UsageError("--density: required for 'forest'");
-                ForestParams p;
-                p.seed = seed;
-                p.name = name;
-                p.density = vm["density"].as<double>();
-                p.length = vm["length"].as<double>();
-                p.width = vm["width"].as<double>();
-                command << "frtree_generate forest --density " << p.density << " --seed " << seed << " --length "
-                        << p.length << " --width " << p.width;
-                scenario = generateForest(p);
-            }
-            else if (mode == "maze")
-            {
-                refuse(vm, mode, {"density", "length", "width"});
-                MazeParams p;
-                p.seed = seed;
-                p.name = name;
-                p.rows = vm["rows"].as<int>();
-                p.cols = vm["cols"].as<int>();
-                p.cell = vm["cell"].as<double>();
-                command << "frtree_generate maze --seed " << seed << " --rows " << p.rows << " --cols " << p.cols
-                        << " --cell " << p.cell;
-                const Maze maze = generateMaze(p);
-                scenario = maze.scenario;
-                drawing = maze.layout.ascii();
-            }
-            else
-                throw UsageError("mode: expected 'forest' or 'maze', got '" + mode + "'");
+                return forest(vm, name, seed);
+            if (mode == "maze")
+                return maze(vm, name, seed);
         }
         catch (const std::invalid_argument &e)
         {
             throw UsageError(asOption(e.what()));
         }
+        throw UsageError("mode: expected 'forest' or 'maze', got '" + mode + "'");
+    }
+
+    int run(const po::variables_map &vm)
+    {
+        const std::string output = vm["output"].as<std::string>();
+        const std::uint64_t seed = parseSeed(vm["seed"].as<std::string>());
+        const std::string name = vm.count("name") ? vm["name"].as<std::string>() : defaultName(output);
+        const Generated g = generate(vm, name, seed);
         try
         {
-            saveScenario(scenario, output, "generated by: " + command.str());
+            saveScenario(g.scenario, output, "generated by: " + g.command);
         }
         catch (const ScenarioError &e)
         {
             throw UsageError(std::string("--output: ") + e.what());
         }
-        std::cout << "wrote " << output << "\n" << drawing << describeScenario(scenario);
+        std::cout << "wrote " << output << "\n" << g.drawing << describeScenario(g.scenario);
         return 0;
     }
 }  // namespace

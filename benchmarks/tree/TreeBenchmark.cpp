@@ -157,22 +157,33 @@ namespace
         return f;
     }
 
-    void selectFrom(benchmark::State &state, const FreeRegionTree &prototype)
+    // Times \e work on a fresh copy of \e prototype in every iteration, for work that changes the tree; the copy
+    // is made, and the last one destroyed, outside the timed region.
+    template <typename Work>
+    void onFreshCopies(benchmark::State &state, const FreeRegionTree &prototype, Work work)
     {
-        const SelectionFixture &f = selectionFixture();
         std::optional<FreeRegionTree> tree;
-        std::size_t candidates = 0;
         for (auto _ : state)
         {
-            // Selection marks its choice visited: every iteration starts from a fresh copy (made, and the last
-            // one destroyed, outside the timed region).
             state.PauseTiming();
             tree.emplace(prototype);
             state.ResumeTiming();
-            const GoalSelectionResult r = f.selection.select(*tree, f.current, f.goal);
-            benchmark::DoNotOptimize(r.node);
-            candidates = r.candidates.size();
+            work(*tree);
         }
+    }
+
+    void selectFrom(benchmark::State &state, const FreeRegionTree &prototype)
+    {
+        const SelectionFixture &f = selectionFixture();
+        std::size_t candidates = 0;
+        // Selection marks its choice visited.
+        onFreshCopies(state, prototype,
+                      [&](FreeRegionTree &tree)
+                      {
+                          const GoalSelectionResult r = f.selection.select(tree, f.current, f.goal);
+                          benchmark::DoNotOptimize(r.node);
+                          candidates = r.candidates.size();
+                      });
         state.counters["nodes"] = static_cast<double>(prototype.size());
         state.counters["visited"] = static_cast<double>(prototype.visitedRegions().size());
         state.counters["candidates"] = static_cast<double>(candidates);
@@ -182,19 +193,15 @@ namespace
 static void BM_TreeUpdatePruning(benchmark::State &state)
 {
     const UpdateFixture &f = updateFixture();
-    const FreeRegionTree base = f.freshTree();
-    std::optional<FreeRegionTree> tree;
     std::size_t kept = 0;
-    for (auto _ : state)
-    {
-        state.PauseTiming();
-        tree.emplace(base);
-        state.ResumeTiming();
-        f.update.addChildren(*tree, tree->root(), f.children);
-        const PruneReport report = f.update.prune(*tree, tree->root(), 0.0, f.obstacles);
-        kept = report.kept().size();
-        benchmark::DoNotOptimize(kept);
-    }
+    onFreshCopies(state, f.freshTree(),
+                  [&](FreeRegionTree &tree)
+                  {
+                      f.update.addChildren(tree, tree.root(), f.children);
+                      const PruneReport report = f.update.prune(tree, tree.root(), 0.0, f.obstacles);
+                      kept = report.kept().size();
+                      benchmark::DoNotOptimize(kept);
+                  });
     state.counters["children"] = static_cast<double>(f.children.size());
     state.counters["kept"] = static_cast<double>(kept);
     state.counters["history"] = static_cast<double>(f.history.size());

@@ -10,17 +10,17 @@ namespace ompl_frtree
     namespace
     {
         using Eigen::Vector2d;
-        using generator::positive;
-        using generator::require;
+        // The checks and helpers both generators share.
+        using namespace generator;
 
         // More obstacles than this is surely a mistake (the check below is quadratic in the count).
         constexpr long kMaxObstacles = 10000;
 
         void validate(const ForestParams &p)
         {
-            require(positive(p.length), "length", "must be positive and finite", p.length);
-            require(positive(p.width), "width", "must be positive and finite", p.width);
-            require(std::isfinite(p.density) && p.density >= 0.0, "density", "must be finite and >= 0", p.density);
+            requirePositive(p.length, "length");
+            requirePositive(p.width, "width");
+            requireNonNegative(p.density, "density");
             require(p.density * p.length * p.width <= kMaxObstacles, "density", "asks for too many obstacles",
                     p.density);
             require(p.circleFraction >= 0.0 && p.circleFraction <= 1.0, "circle_fraction", "must be in [0, 1]",
@@ -32,13 +32,11 @@ namespace ompl_frtree
             const double largest = std::max(p.maxRadius, p.maxBoxSide / std::sqrt(2.0));
             require(2.0 * largest < std::min(p.length, p.width), "radius", "obstacles must fit inside the bounds",
                     largest);
-            require(std::isfinite(p.clearance) && p.clearance >= 0.0, "clearance", "must be finite and >= 0",
-                    p.clearance);
-            require(std::isfinite(p.minGap) && p.minGap >= 0.0, "gap", "must be finite and >= 0", p.minGap);
+            requireNonNegative(p.clearance, "clearance");
+            requireNonNegative(p.minGap, "gap");
             require(positive(p.endMargin) && 2.0 * p.endMargin < p.length, "end_margin",
                     "must be positive and below half the length", p.endMargin);
-            require(std::isfinite(p.lateralMargin) && p.lateralMargin >= 0.0, "lateral_margin",
-                    "must be finite and >= 0", p.lateralMargin);
+            requireNonNegative(p.lateralMargin, "lateral_margin");
             require(p.maxAttempts >= 1, "max_attempts", "must be >= 1", p.maxAttempts);
         }
 

@@ -28,6 +28,18 @@ namespace ompl_frtree::generator
         return std::isfinite(v) && v > 0.0;
     }
 
+    /** \brief Throws as require() does unless \e value is finite and > 0. */
+    inline void requirePositive(double value, const char *name)
+    {
+        require(positive(value), name, "must be positive and finite", value);
+    }
+
+    /** \brief Throws as require() does unless \e value is finite and >= 0. */
+    inline void requireNonNegative(double value, const char *name)
+    {
+        require(std::isfinite(value) && value >= 0.0, name, "must be finite and >= 0", value);
+    }
+
     /** \brief A scenario with the given bounds and the robot, sensor and tolerance of \e params. */
     template <typename Params>
     Scenario emptyScenario(const Params &params, const Box2 &bounds)

@@ -11,8 +11,8 @@ namespace ompl_frtree
     namespace
     {
         using Eigen::Vector2d;
-        using generator::positive;
-        using generator::require;
+        // The checks and helpers both generators share.
+        using namespace generator;
 
         // More cells than this is surely a mistake.
         constexpr int kMaxCells = 10000;
@@ -23,7 +23,7 @@ namespace ompl_frtree
             require(p.cols >= 1 && p.cols <= kMaxCells, "cols", "must be between 1 and 10000", p.cols);
             require(p.rows * p.cols >= 2 && p.rows * p.cols <= kMaxCells, "cols",
                     "rows x cols must be between 2 and 10000", p.rows * p.cols);
-            require(positive(p.cell), "cell", "must be positive and finite", p.cell);
+            requirePositive(p.cell, "cell");
             require(positive(p.wallThickness) && 2.0 * p.wallThickness < p.cell, "wall_thickness",
                     "must be positive and below half the cell", p.wallThickness);
             const double minWidth = p.robot.footprint.minimumWidth();
@@ -32,8 +32,7 @@ namespace ompl_frtree
             require(p.extraOpenings >= 0, "extra_openings", "must be >= 0", p.extraOpenings);
             require(p.impassableOpenings >= 0, "impassable_openings", "must be >= 0", p.impassableOpenings);
             require(p.turnOnlyOpenings >= 0, "turn_only_openings", "must be >= 0", p.turnOnlyOpenings);
-            require(std::isfinite(p.passMargin) && p.passMargin >= 0.0, "pass_margin", "must be finite and >= 0",
-                    p.passMargin);
+            requireNonNegative(p.passMargin, "pass_margin");
             require(positive(p.impassableGap) && p.impassableGap < minWidth, "impassable_gap",
                     "must be positive and below the robot's minimum width", p.impassableGap);
             require(p.turnOnlyGap >= minWidth + p.passMargin && p.turnOnlyGap < p.cell - p.wallThickness,

@@ -15,8 +15,11 @@
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
+#include "../support/NavigationFixture.h"
+
 namespace ob = ompl::base;
 using namespace ompl_frtree;
+using namespace ompl_frtree::testing;
 
 namespace
 {
@@ -50,20 +53,8 @@ namespace
                     return !c->inCollision({se2->getX(), se2->getY(), se2->getYaw()});
                 });
             si->setup();
-            pdef = std::make_shared<ob::ProblemDefinition>(si);
-            ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-            start->setXY(scenario.start.x, scenario.start.y);
-            start->setYaw(scenario.start.yaw);
-            goal->setXY(scenario.goal.x(), scenario.goal.y());
-            goal->setYaw(0.0);
-            pdef->setStartAndGoalStates(start, goal, scenario.goalTolerance);
-            planner = std::make_shared<FRTree>(si);
-            planner->setRobot(scenario.robot);
-            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, 1));
-            planner->setSensorRange(scenario.sensor.range);
-            planner->setGoalTolerance(scenario.goalTolerance);
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            pdef = scenarioProblem(si, scenario);
+            planner = scenarioPlanner(si, scenario, world, pdef);
         }
 
         ob::PlannerStatus solve(double seconds) { return planner->ob::Planner::solve(seconds); }

@@ -13,8 +13,11 @@
 #include "ompl_frtree/render/SceneFromRun.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 
+#include "../support/NavigationFixture.h"
+
 namespace ob = ompl::base;
 using namespace ompl_frtree;
+using namespace ompl_frtree::testing;
 using Point = Eigen::Vector2d;
 
 namespace
@@ -45,22 +48,8 @@ namespace
             auto si = std::make_shared<ob::SpaceInformation>(space);
             si->setStateValidityChecker([](const ob::State *) { return true; });  // FRTree only checks the start
             si->setup();
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-            start->setXY(scenario.start.x, scenario.start.y);
-            start->setYaw(scenario.start.yaw);
-            goal->setXY(scenario.goal.x(), scenario.goal.y());
-            goal->setYaw(0.0);
-            pdef->setStartAndGoalStates(start, goal, scenario.goalTolerance);
-
-            planner = std::make_shared<FRTree>(si);
-            planner->setRobot(scenario.robot);
-            auto world = std::make_shared<const World>(scenario.world);
-            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, 1));
-            planner->setSensorRange(scenario.sensor.range);
-            planner->setGoalTolerance(scenario.goalTolerance);
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            planner = scenarioPlanner(si, scenario, std::make_shared<const World>(scenario.world),
+                                      scenarioProblem(si, scenario));
             planner->ob::Planner::solve(60.0);
         }
     };

@@ -8,6 +8,8 @@
 
 #include "ompl_frtree/world/CollisionChecker.h"
 
+#include "../support/GridWorld.h"
+
 using namespace ompl_frtree;
 using Eigen::Vector2d;
 
@@ -196,14 +198,9 @@ TEST(CollisionChecker, RotatedFootprintCorner)
 TEST(CollisionChecker, GridCellsTouchingApartPenetrating)
 {
     // One occupied cell [6.0, 6.1] x [2.5, 2.6] of a 0.1 m grid.
-    OccupancyGrid grid;
-    grid.resolution = 0.1;
-    grid.width = 100;
-    grid.height = 50;
-    grid.occupied.assign(100 * 50, false);
-    grid.occupied[25 * 100 + 60] = true;
-    World w(kBounds);
-    w.setGrid(grid);
+    OccupancyGrid grid = ompl_frtree::testing::freeGrid(0.1, 100, 50);
+    ompl_frtree::testing::occupy(grid, 25, 60);
+    const World w = ompl_frtree::testing::gridWorld(kBounds, grid);
     const CollisionChecker c(w, kRobot);
     EXPECT_TRUE(c.inCollision({5.7, 2.55, 0.0}));
     EXPECT_FALSE(c.inCollision({5.7 - kMm, 2.55, 0.0}));

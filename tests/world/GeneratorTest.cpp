@@ -131,15 +131,6 @@ namespace
         return words;
     }
 
-    std::string option(const std::vector<std::string> &words, const std::string &name)
-    {
-        for (std::size_t i = 0; i + 1 < words.size(); ++i)
-            if (words[i] == name)
-                return words[i + 1];
-        ADD_FAILURE() << "no " << name;
-        return "0";
-    }
-
     // Runs a command, returning its exit status and what it wrote to stderr.
     std::pair<int, std::string> run(const std::string &command, const fs::path &dir)
     {
@@ -377,6 +368,9 @@ TEST(Generator, SaveLoadRoundTrip)
 
 TEST(Generator, ShippedScenariosAreReproducibleFromTheirRecordedCommand)
 {
+    const fs::path bin = fs::path(FRTREE_BINARY_DIR) / "bin" / "frtree_generate";
+    if (!fs::exists(bin))
+        GTEST_SKIP() << "build frtree_generate first";
     const fs::path dir = tempDir(), scenarios = fs::path(FRTREE_SOURCE_DIR) / "scenarios";
     for (const char *name : {"forest_sparse", "forest_moderate", "forest_dense", "maze"})
     {
@@ -385,29 +379,16 @@ TEST(Generator, ShippedScenariosAreReproducibleFromTheirRecordedCommand)
         const auto words = recordedCommand(file);
         ASSERT_GE(words.size(), 5u);
         ASSERT_EQ(words[3], "frtree_generate");
-        Scenario regenerated;
-        if (words[4] == "forest")
-        {
-            ForestParams p;
-            p.name = name;
-            p.density = std::stod(option(words, "--density"));
-            p.seed = std::stoull(option(words, "--seed"));
-            p.length = std::stod(option(words, "--length"));
-            p.width = std::stod(option(words, "--width"));
-            regenerated = generateForest(p);
-        }
-        else
-        {
-            MazeParams p;
-            p.name = name;
-            p.seed = std::stoull(option(words, "--seed"));
-            p.rows = std::stoi(option(words, "--rows"));
-            p.cols = std::stoi(option(words, "--cols"));
-            p.cell = std::stod(option(words, "--cell"));
-            regenerated = generateMaze(p).scenario;
-        }
-        const std::string shipped = readText(file);
-        EXPECT_EQ(shipped.substr(shipped.find('\n') + 1), asText(regenerated, dir / "regenerated.yaml"));
+        // The recorded command names no output: the regenerated file takes the shipped file's name, and with it
+        // the scenario's name.
+        std::string command = bin.string();
+        for (std::size_t i = 4; i < words.size(); ++i)
+            command += " " + words[i];
+        const fs::path regenerated = dir / file.filename();
+        const auto [status, err] = run(command + " --output " + regenerated.string(), dir);
+        ASSERT_EQ(status, 0) << err;
+        // The whole file, the recorded command included.
+        EXPECT_EQ(readText(regenerated), readText(file));
     }
 }
 

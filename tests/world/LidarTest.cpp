@@ -6,6 +6,8 @@
 
 #include "ompl_frtree/world/Lidar.h"
 
+#include "../support/GridWorld.h"
+
 using namespace ompl_frtree;
 using Eigen::Vector2d;
 
@@ -178,16 +180,11 @@ TEST(Lidar, GridCellsMatchAnalytic)
 {
     // A 0.1 m grid over [0, 20] x [0, 10] with the column of cells x in [10.0, 10.1] occupied, and one cell
     // [4.0, 4.1] x [7.0, 7.1].
-    OccupancyGrid grid;
-    grid.resolution = 0.1;
-    grid.width = 200;
-    grid.height = 100;
-    grid.occupied.assign(200 * 100, false);
+    OccupancyGrid grid = ompl_frtree::testing::freeGrid(0.1, 200, 100);
     for (int row = 0; row < 100; ++row)
-        grid.occupied[row * 200 + 100] = true;
-    grid.occupied[70 * 200 + 40] = true;
-    World w(kBounds);
-    w.setGrid(grid);
+        ompl_frtree::testing::occupy(grid, row, 100);
+    ompl_frtree::testing::occupy(grid, 70, 40);
+    const World w = ompl_frtree::testing::gridWorld(kBounds, grid);
     const Lidar lidar(w, params(30.0, 360.0, 4));
     const Vector2d o(5.03, 3.07);
     EXPECT_NEAR(lidar.castRay(o, 0.0, 30.0), 4.97, kTol);
