@@ -329,6 +329,14 @@ namespace ompl_frtree
             candidates.list().push_back(
                 {*goalAngle, std::min(goalDistance, topology.freeRange(*goalAngle, params_.freeLengthHalfAngle)),
                  DirectionRule::Goal});
-        return merge(std::move(candidates.list()), params_.minAngle);
+        std::vector<InterestingDirection> directions = merge(std::move(candidates.list()), params_.minAngle);
+        if (n > 0)
+            for (unsigned int k = 0; k < params_.sampledDirections; ++k)
+            {
+                const double angle = wrapAngle(kTwoPi * k / params_.sampledDirections);
+                directions.push_back(
+                    {angle, topology.freeRange(angle, params_.freeLengthHalfAngle), DirectionRule::Sampled});
+            }
+        return directions;
     }
 }  // namespace ompl_frtree

@@ -81,6 +81,9 @@ namespace ompl_frtree
             sequenceParams.decomposition.margin = 0.02;
             optimizerParams.margin = 0.005;
             sequenceParams.decomposition.maxShortAxis = 0.3;
+            // Dense forests hide passages the feature points do not point at: 36 more directions, 10 degrees
+            // apart (measured on 29 feasible 1.0 / m^2 forests: 13 reached with none, 27 with 36).
+            directionParams.sampledDirections = 36;
         }
 
         // One navigation.
@@ -89,6 +92,9 @@ namespace ompl_frtree
         std::vector<ReplanRecord> history;
         NavigationStats stats;
         std::vector<ConvexPolygon> anchors;  // per node: the region the robot stood in when it expanded the node
+        // Per node: its Q_A and Q_B with the bridging regions their hand-overs needed, from the parent's anchor on
+        // (found with the scan the regions were built from, which saw that place best).
+        std::vector<std::vector<ConvexPolygon>> passages;
 
         Eigen::Vector3d velocity{0.0, 0.0, 0.0};
         Pose2 pose;
@@ -121,6 +127,8 @@ namespace ompl_frtree
         double handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const;
         std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
         bool bridgeHandOvers(std::vector<CorridorRegion> &corridor) const;
+        bool buildPassage(NodeId child);
+        void checkPassages(NodeId node);
         std::vector<CorridorRegion> buildCorridor(const TreePath &path, const ConvexPolygon &start) const;
         bool drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor, const Eigen::Vector2d &target,
                    ReplanRecord &record, ConvexPolygon &robotRegionOut, NodeId &lastNode);
@@ -185,15 +193,15 @@ namespace ompl_frtree
             const TreeNode &b = tree->node(nodes[i + 1]);
             if (b.id == a.parent)
             {
-                push(a.sequence.regions[1], a.id);
-                push(a.sequence.regions[0], a.id);
+                for (auto q = passages[a.id].rbegin(); q != passages[a.id].rend(); ++q)
+                    push(*q, a.id);
                 push(anchors[b.id], b.id);
             }
             else
             {
                 push(anchors[a.id], a.id);
-                push(b.sequence.regions[0], b.id);
-                push(b.sequence.regions[1], b.id);
+                for (const ConvexPolygon &q : passages[b.id])
+                    push(q, b.id);
             }
         }
         // Start from the last region that already holds the robot: no detour through regions behind it.
@@ -402,11 +410,57 @@ namespace ompl_frtree
                     corridor.erase(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1));
             }
             if (!region)
+            {
+                OMPL_DEBUG("FRTree: hand-over %zu of %zu (nodes %d -> %d) holds no footprint (slack %.3f), no bridge", j,
+                           corridor.size(), static_cast<int>(corridor[j].node), static_cast<int>(corridor[j + 1].node),
+                           handOverSlack(corridor[j].region, corridor[j + 1].region));
                 return false;
+            }
             corridor.insert(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1), {*region, corridor[j].node});
             ++j;
         }
         return true;
+    }
+
+    bool FRTree::Impl::buildPassage(NodeId child)
+    {
+        // The anchor of the parent, Q_A and Q_B, with a bridge wherever a hand-over cannot hold the footprint.
+        const TreeNode &c = tree->node(child);
+        std::vector<CorridorRegion> walk{{anchors[c.parent], c.parent},
+                                         {c.sequence.regions[0], child},
+                                         {c.sequence.regions[1], child}};
+        if (!bridgeHandOvers(walk))
+            return false;
+        passages[child].clear();
+        for (std::size_t j = 1; j < walk.size(); ++j)
+            passages[child].push_back(walk[j].region);
+        return true;
+    }
+
+    void FRTree::Impl::checkPassages(NodeId node)
+    {
+        // Right after Algorithm 1, while the scan that built the regions is the current one: a child whose
+        // passage the footprint cannot pass is pruned; then siblings merged into a pruned one get their chance.
+        passages.resize(tree->size());
+        bool lost = false;
+        for (NodeId c : tree->node(node).children)
+            if (tree->node(c).status == NodeStatus::Open && !buildPassage(c))
+            {
+                tree->markPruned(c, PruneReason::HandOver);
+                lost = true;
+            }
+        if (!lost)
+            return;
+        for (NodeId c : tree->node(node).children)
+        {
+            const TreeNode &n = tree->node(c);
+            if (n.status != NodeStatus::Pruned || n.pruneReason != PruneReason::MergedWithSibling ||
+                tree->inHistory(n.replanPoint))
+                continue;
+            tree->reopen(c);
+            if (!buildPassage(c))
+                tree->markPruned(c, PruneReason::HandOver);
+        }
     }
 
     OptimizerParams FRTree::Impl::patientParams() const
@@ -473,6 +527,8 @@ namespace ompl_frtree
                 std::string verdicts;
                 for (const auto &v : report.prune.verdicts)
                     verdicts += std::string(" ") + toString(v.reason);
+                anchors.resize(tree->size());
+                checkPassages(current);
                 OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
                            pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
                            report.prune.kept().size(), verdicts.c_str());
@@ -490,6 +546,18 @@ namespace ompl_frtree
                 t0 = Clock::now();
                 const GoalSelectionResult choice = m.selection.select(*tree, current, goal);
                 stats.goalSelectionMs.back() += msSince(t0);
+                if (!choice.selected())
+                {
+                    std::size_t passable = 0;
+                    for (NodeId c : m.update.reconsiderPruned(*tree))
+                        if (buildPassage(c))
+                            ++passable;
+                        else
+                            tree->markPruned(c, PruneReason::HandOver);
+                    OMPL_DEBUG("FRTree: the tree is exhausted; %zu pruned children reopened", passable);
+                    if (passable > 0)
+                        continue;
+                }
                 if (!choice.selected())
                 {
                     record(rec);
@@ -553,6 +621,8 @@ namespace ompl_frtree
         declareParam<double>("goal_tolerance", this, &FRTree::setGoalTolerance, &FRTree::getGoalTolerance,
                              "0.01:0.01:2.");
         declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin, "0.:0.005:0.2");
+        declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
+                                   &FRTree::getSampledDirections, "0:1:360");
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans, "1:1:5000");
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
@@ -676,6 +746,16 @@ namespace ompl_frtree
     {
         return impl_->optimizerParams.margin;
     }
+    void FRTree::setSampledDirections(unsigned int count)
+    {
+        if (count > 3600)
+            throw ompl::Exception("FRTree", "parameter sampled_directions must be at most 3600");
+        impl_->directionParams.sampledDirections = count;
+    }
+    unsigned int FRTree::getSampledDirections() const
+    {
+        return impl_->directionParams.sampledDirections;
+    }
     void FRTree::setMaxReplans(unsigned int replans)
     {
         impl_->maxReplans = std::max(1u, replans);
@@ -712,6 +792,7 @@ namespace ompl_frtree
         impl_->path.clear();
         impl_->history.clear();
         impl_->anchors.clear();
+        impl_->passages.clear();
         impl_->stats = NavigationStats();
         impl_->velocity.setZero();
         progressReplans_ = 0;

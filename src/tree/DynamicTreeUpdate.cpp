@@ -151,6 +151,24 @@ namespace ompl_frtree
         return checkGeometry(child);
     }
 
+    std::vector<NodeId> DynamicTreeUpdate::reconsiderPruned(FreeRegionTree &tree) const
+    {
+        std::vector<NodeId> reopened;
+        for (const TreeNode &n : tree.nodes())
+        {
+            const bool heuristic =
+                n.pruneReason == PruneReason::BackwardAngle || n.pruneReason == PruneReason::MergedWithSibling;
+            if (n.status != NodeStatus::Pruned || !heuristic || n.isRoot() || !tree.node(n.parent).expanded)
+                continue;
+            if (tree.inHistory(n.replanPoint) || checkGeometry(n) != PruneReason::None)
+                continue;
+            reopened.push_back(n.id);
+        }
+        for (NodeId id : reopened)
+            tree.reopen(id);
+        return reopened;
+    }
+
     void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const
     {
         std::vector<ChildVerdict *> survivors;

@@ -77,6 +77,8 @@ namespace ompl_frtree
                 return "region width";
             case PruneReason::MergedWithSibling:
                 return "merged with sibling";
+            case PruneReason::HandOver:
+                return "hand-over";
         }
         return "unknown";
     }
@@ -175,6 +177,18 @@ namespace ompl_frtree
         TreeNode &n = mutableNode(id);
         n.status = NodeStatus::Pruned;
         n.pruneReason = reason;
+    }
+
+    void FreeRegionTree::reopen(NodeId id)
+    {
+        TreeNode &n = mutableNode(id);
+        if (n.status != NodeStatus::Pruned)
+            throw std::logic_error("FreeRegionTree::reopen: node " + std::to_string(id) + " is " +
+                                   toString(n.status) + ", not pruned");
+        n.status = NodeStatus::Open;
+        n.pruneReason = PruneReason::None;
+        for (NodeId a = n.parent; a != NO_NODE && nodes_[a].status == NodeStatus::Dead; a = nodes_[a].parent)
+            nodes_[a].status = NodeStatus::Visited;
     }
 
     void FreeRegionTree::markExpanded(NodeId id)

@@ -14,7 +14,8 @@ namespace ompl_frtree
         DepthJump,      ///< rule 2: a jump in depth between two feature points
         FreeGapMiddle,  ///< rule 3, gap angle <= theta0: one direction in the middle
         FreeGapSide,    ///< rule 3, gap angle > theta0: one of the two directions near the sides
-        Goal            ///< the goal is in line of sight
+        Goal,           ///< the goal is in line of sight
+        Sampled         ///< one of DirectionParams::sampledDirections evenly spread directions (an addition)
     };
 
     /** \brief Parameters of interesting direction extraction. */
@@ -25,6 +26,10 @@ namespace ompl_frtree
         double minAngle{0.5};               ///< directions closer than this are merged, the longer free one kept (rad)
         double minGapWidth{0.2};            ///< rule 3 needs the two points further apart than this (m): no dropouts
         double freeLengthHalfAngle{0.05};   ///< freeLength is the smallest range within this of the angle (rad)
+        /** \brief This many directions evenly spread over the full circle (world angles 2 pi k / n) are added to
+            the rules' directions, unmerged, so that a passage the feature points do not point at is still
+            explored; 0 (the paper) adds none. The tree prunes them like any other. */
+        unsigned int sampledDirections{0};
         DiscontinuityParams discontinuity;  ///< rule 1/2: what breaks a surface (depth jumps) between beams
     };
 
@@ -52,7 +57,8 @@ namespace ompl_frtree
         - else one smooth surface: rule 1, none.
         With no feature point and nothing hit, ceil(fov / theta0) FreeGapMiddle directions are spread evenly
         (starting at the goal's bearing for a full circle). Candidates closer than minAngle are merged: the goal
-        direction always survives, otherwise the one with the longer freeLength. */
+        direction always survives, otherwise the one with the longer freeLength. Then the sampledDirections, if
+        any, are appended (not merged: they fill what the rules leave out). */
     class InterestingDirectionExtractor
     {
     public:

@@ -131,6 +131,11 @@ namespace ompl_frtree
         void setSafetyMargin(double margin);
         /** \brief The footprint's safety margin (m). */
         double getSafetyMargin() const;
+        /** \brief Directions evenly spread over the circle added at every expansion to those of the paper's rules
+            (0: the paper's rules alone; default 36). Throws ompl::Exception above 3600. */
+        void setSampledDirections(unsigned int count);
+        /** \brief The number of evenly spread directions added at every expansion. */
+        unsigned int getSampledDirections() const;
         /** \brief Upper bound on replanning cycles in one solve (a guard; the tree bounds them anyway). */
         void setMaxReplans(unsigned int replans);
         /** \brief The replanning guard. */

@@ -81,6 +81,14 @@ namespace ompl_frtree
         PruneReport prune(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
                           const std::vector<Eigen::Vector2d> &obstacles = {}) const;
 
+        /** \brief The second chance, for when the tree is exhausted (no open node is left anywhere): reopen every
+            child that pruning removed only to keep the search forward-looking, by backward angle or merging with
+            a sibling, whose parent was expanded and which passes every other check now (history against the V
+            and D of today, then the geometry). Children pruned as untraversable are never reopened. Returns the
+            reopened ids; none means the tree is truly exhausted. An extension of the paper, whose tree can run
+            out in dense forests once the few forward children have all failed. */
+        std::vector<NodeId> reconsiderPruned(FreeRegionTree &tree) const;
+
         /** \brief The first reason, in the order invalid sequence, backward angle, history, area, narrow
             passage, region width, for which \e child is not traversable; None when it is. */
         PruneReason check(const FreeRegionTree &tree, const TreeNode &child,

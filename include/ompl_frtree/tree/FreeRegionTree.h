@@ -34,14 +34,15 @@ namespace ompl_frtree
         Area,              ///< a region or a consecutive intersection smaller than the footprint's area
         NarrowPassage,     ///< the narrowest separating segment Q_A -> Q_B or Q_B -> Q_C is below the minimum width
         RegionWidth,       ///< a region or a consecutive intersection narrower than the footprint's minimum width
-        MergedWithSibling  ///< a preferred sibling points in nearly the same direction
+        MergedWithSibling,  ///< a preferred sibling points in nearly the same direction
+        HandOver            ///< no placement of the footprint in a hand-over of its regions, even bridged (planner)
     };
 
     /** \brief A short name of \e status ("open", "visited", "dead", "pruned"). */
     const char *toString(NodeStatus status);
 
     /** \brief A short name of \e reason ("none", "invalid sequence", "backward angle", "history", "area",
-        "narrow passage", "region width", "merged with sibling"). */
+        "narrow passage", "region width", "merged with sibling", "hand-over"). */
     const char *toString(PruneReason reason);
 
     /** \brief A node of the tree of free regions: a direction explored from its parent's replan point with the
@@ -157,6 +158,11 @@ namespace ompl_frtree
 
         /** \brief Mark \e id pruned for \e reason. */
         void markPruned(NodeId id, PruneReason reason);
+
+        /** \brief Give pruned node \e id a second chance: Open again (pruneReason None), and every dead ancestor
+            visited again, so the tree search reaches it through them. Throws std::out_of_range for a bad id and
+            std::logic_error unless \e id is Pruned. */
+        void reopen(NodeId id);
 
         /** \brief Record that Algorithm 1 ran at \e id. */
         void markExpanded(NodeId id);
