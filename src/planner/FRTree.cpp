@@ -81,8 +81,9 @@ namespace ompl_frtree
             sequenceParams.decomposition.margin = 0.02;
             optimizerParams.margin = 0.005;
             sequenceParams.decomposition.maxShortAxis = 0.3;
-            // Dense forests hide passages the feature points do not point at: 36 more directions, 10 degrees
-            // apart (measured on 29 feasible 1.0 / m^2 forests: 13 reached with none, 27 with 36).
+            // Dense forests hide passages the feature points do not point at: where none of the rules' children
+            // survives, 36 directions 10 degrees apart are tried (frtree_navigate on the 29 lattice-feasible
+            // 1.0 / m^2 forests of seeds 1-30: 13 reached with none, 26 with 36).
             directionParams.sampledDirections = 36;
         }
 
@@ -128,7 +129,6 @@ namespace ompl_frtree
         std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
         bool bridgeHandOvers(std::vector<CorridorRegion> &corridor) const;
         bool buildPassage(NodeId child);
-        void checkPassages(NodeId node);
         std::vector<CorridorRegion> buildCorridor(const TreePath &path, const ConvexPolygon &start) const;
         bool drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor, const Eigen::Vector2d &target,
                    ReplanRecord &record, ConvexPolygon &robotRegionOut, NodeId &lastNode);
@@ -411,8 +411,9 @@ namespace ompl_frtree
             }
             if (!region)
             {
-                OMPL_DEBUG("FRTree: hand-over %zu of %zu (nodes %d -> %d) holds no footprint (slack %.3f), no bridge", j,
-                           corridor.size(), static_cast<int>(corridor[j].node), static_cast<int>(corridor[j + 1].node),
+                OMPL_DEBUG("FRTree: hand-over %zu of %zu (nodes %d -> %d) holds no footprint (slack %.3f), no bridge",
+                           j, corridor.size(), static_cast<int>(corridor[j].node),
+                           static_cast<int>(corridor[j + 1].node),
                            handOverSlack(corridor[j].region, corridor[j + 1].region));
                 return false;
             }
@@ -426,41 +427,15 @@ namespace ompl_frtree
     {
         // The anchor of the parent, Q_A and Q_B, with a bridge wherever a hand-over cannot hold the footprint.
         const TreeNode &c = tree->node(child);
-        std::vector<CorridorRegion> walk{{anchors[c.parent], c.parent},
-                                         {c.sequence.regions[0], child},
-                                         {c.sequence.regions[1], child}};
+        passages.resize(tree->size());
+        std::vector<CorridorRegion> walk{
+            {anchors[c.parent], c.parent}, {c.sequence.regions[0], child}, {c.sequence.regions[1], child}};
         if (!bridgeHandOvers(walk))
             return false;
         passages[child].clear();
         for (std::size_t j = 1; j < walk.size(); ++j)
             passages[child].push_back(walk[j].region);
         return true;
-    }
-
-    void FRTree::Impl::checkPassages(NodeId node)
-    {
-        // Right after Algorithm 1, while the scan that built the regions is the current one: a child whose
-        // passage the footprint cannot pass is pruned; then siblings merged into a pruned one get their chance.
-        passages.resize(tree->size());
-        bool lost = false;
-        for (NodeId c : tree->node(node).children)
-            if (tree->node(c).status == NodeStatus::Open && !buildPassage(c))
-            {
-                tree->markPruned(c, PruneReason::HandOver);
-                lost = true;
-            }
-        if (!lost)
-            return;
-        for (NodeId c : tree->node(node).children)
-        {
-            const TreeNode &n = tree->node(c);
-            if (n.status != NodeStatus::Pruned || n.pruneReason != PruneReason::MergedWithSibling ||
-                tree->inHistory(n.replanPoint))
-                continue;
-            tree->reopen(c);
-            if (!buildPassage(c))
-                tree->markPruned(c, PruneReason::HandOver);
-        }
     }
 
     OptimizerParams FRTree::Impl::patientParams() const
@@ -494,6 +469,7 @@ namespace ompl_frtree
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams()),
                   LineSegmentDecomposition(sequenceParams.decomposition)};
+        m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         tree = std::make_unique<FreeRegionTree>(start.position());
         pose = start;
         path.assign(1, start);
@@ -527,8 +503,6 @@ namespace ompl_frtree
                 std::string verdicts;
                 for (const auto &v : report.prune.verdicts)
                     verdicts += std::string(" ") + toString(v.reason);
-                anchors.resize(tree->size());
-                checkPassages(current);
                 OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
                            pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
                            report.prune.kept().size(), verdicts.c_str());
@@ -548,14 +522,9 @@ namespace ompl_frtree
                 stats.goalSelectionMs.back() += msSince(t0);
                 if (!choice.selected())
                 {
-                    std::size_t passable = 0;
-                    for (NodeId c : m.update.reconsiderPruned(*tree))
-                        if (buildPassage(c))
-                            ++passable;
-                        else
-                            tree->markPruned(c, PruneReason::HandOver);
-                    OMPL_DEBUG("FRTree: the tree is exhausted; %zu pruned children reopened", passable);
-                    if (passable > 0)
+                    const std::size_t reopened = m.update.reconsiderPruned(*tree).size();
+                    OMPL_DEBUG("FRTree: the tree is exhausted; %zu pruned children reopened", reopened);
+                    if (reopened > 0)
                         continue;
                 }
                 if (!choice.selected())

@@ -96,12 +96,23 @@ namespace ompl_frtree
         if (nodeId == tree.root())
             tree.addVisitedRegion(sequenceBuilder_.decomposition().seed(tree.node(nodeId).replanPoint, obstacles,
                                                                         params_.visitedSeedHalfSize));
-        std::vector<DirectedSequence> material;
-        material.reserve(report.directions.size());
+        // The rules' directions first; the sampled ones only if nothing of those survives.
+        std::array<std::vector<DirectedSequence>, 2> material;
         for (const InterestingDirection &d : report.directions)
-            material.emplace_back(d, sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
-        report.children = addChildren(tree, nodeId, material);
-        report.prune = prune(tree, nodeId, travelDirection(tree, nodeId), obstacles);
+            material[d.rule == DirectionRule::Sampled ? 1 : 0].emplace_back(
+                d, sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
+        const std::optional<double> travel = travelDirection(tree, nodeId);
+        for (std::size_t stage = 0; stage < material.size(); ++stage)
+        {
+            if (stage > 0 && (material[stage].empty() || !report.prune.kept().empty()))
+                break;
+            const std::vector<NodeId> ids = addChildren(tree, nodeId, material[stage]);
+            report.children.insert(report.children.end(), ids.begin(), ids.end());
+            const bool final = stage + 1 == material.size() || material[stage + 1].empty();
+            const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final);
+            report.prune.verdicts.insert(report.prune.verdicts.end(), part.verdicts.begin(), part.verdicts.end());
+            report.prune.nodeDead = part.nodeDead;
+        }
         return report;
     }
 
@@ -148,7 +159,10 @@ namespace ompl_frtree
             return PruneReason::BackwardAngle;
         if (tree.inHistory(child.replanPoint))
             return PruneReason::History;
-        return checkGeometry(child);
+        const PruneReason geometry = checkGeometry(child);
+        if (geometry == PruneReason::None && traversable_ && !traversable_(tree, child.id))
+            return PruneReason::HandOver;
+        return geometry;
     }
 
     std::vector<NodeId> DynamicTreeUpdate::reconsiderPruned(FreeRegionTree &tree) const
@@ -160,7 +174,7 @@ namespace ompl_frtree
                 n.pruneReason == PruneReason::BackwardAngle || n.pruneReason == PruneReason::MergedWithSibling;
             if (n.status != NodeStatus::Pruned || !heuristic || n.isRoot() || !tree.node(n.parent).expanded)
                 continue;
-            if (tree.inHistory(n.replanPoint) || checkGeometry(n) != PruneReason::None)
+            if (check(tree, n, std::nullopt) != PruneReason::None)
                 continue;
             reopened.push_back(n.id);
         }
@@ -195,6 +209,12 @@ namespace ompl_frtree
     PruneReport DynamicTreeUpdate::prune(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
                                          const std::vector<Eigen::Vector2d> &obstacles) const
     {
+        return pruneOpen(tree, nodeId, travelDirection, obstacles, true);
+    }
+
+    PruneReport DynamicTreeUpdate::pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
+                                             const std::vector<Eigen::Vector2d> &obstacles, bool final) const
+    {
         PruneReport report;
         for (NodeId c : tree.node(nodeId).children)
             if (tree.node(c).status == NodeStatus::Open)
@@ -212,7 +232,7 @@ namespace ompl_frtree
                                            const NodeStatus s = tree.node(c).status;
                                            return s == NodeStatus::Open || s == NodeStatus::Visited;
                                        });
-        if (!alive)
+        if (!alive && final)
         {
             if (n.status != NodeStatus::Dead)
                 tree.markDead(

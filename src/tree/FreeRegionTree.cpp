@@ -183,8 +183,8 @@ namespace ompl_frtree
     {
         TreeNode &n = mutableNode(id);
         if (n.status != NodeStatus::Pruned)
-            throw std::logic_error("FreeRegionTree::reopen: node " + std::to_string(id) + " is " +
-                                   toString(n.status) + ", not pruned");
+            throw std::logic_error("FreeRegionTree::reopen: node " + std::to_string(id) + " is " + toString(n.status) +
+                                   ", not pruned");
         n.status = NodeStatus::Open;
         n.pruneReason = PruneReason::None;
         for (NodeId a = n.parent; a != NO_NODE && nodes_[a].status == NodeStatus::Dead; a = nodes_[a].parent)

@@ -21,14 +21,15 @@ namespace ompl_frtree
     /** \brief Parameters of interesting direction extraction. */
     struct DirectionParams
     {
-        double theta0{M_PI / 2.0};          ///< rule 3: wider free gaps get two directions, one near each side (rad)
-        double bias{0.15};                  ///< alpha: offset of every side direction toward free space (rad)
-        double minAngle{0.5};               ///< directions closer than this are merged, the longer free one kept (rad)
-        double minGapWidth{0.2};            ///< rule 3 needs the two points further apart than this (m): no dropouts
-        double freeLengthHalfAngle{0.05};   ///< freeLength is the smallest range within this of the angle (rad)
-        /** \brief This many directions evenly spread over the full circle (world angles 2 pi k / n) are added to
-            the rules' directions, unmerged, so that a passage the feature points do not point at is still
-            explored; 0 (the paper) adds none. The tree prunes them like any other. */
+        double theta0{M_PI / 2.0};         ///< rule 3: wider free gaps get two directions, one near each side (rad)
+        double bias{0.15};                 ///< alpha: offset of every side direction toward free space (rad)
+        double minAngle{0.5};              ///< directions closer than this are merged, the longer free one kept (rad)
+        double minGapWidth{0.2};           ///< rule 3 needs the two points further apart than this (m): no dropouts
+        double freeLengthHalfAngle{0.05};  ///< freeLength is the smallest range within this of the angle (rad)
+        /** \brief This many directions evenly spread over the full circle (world angles 2 pi k / n) are appended
+            to the rules' directions, unmerged, so that a passage the feature points do not point at can still be
+            explored; 0 (the paper) adds none. DynamicTreeUpdate uses them only where the rules' children are all
+            pruned. */
         unsigned int sampledDirections{0};
         DiscontinuityParams discontinuity;  ///< rule 1/2: what breaks a surface (depth jumps) between beams
     };

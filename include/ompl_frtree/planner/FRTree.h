@@ -43,7 +43,7 @@ namespace ompl_frtree
         std::vector<double> trajectoryOptimizationMs;  ///< Eq. (1) with Ipopt, including the dense check
         std::vector<double> cycleMs;                   ///< the three above together, per cycle
         std::vector<double> scanMs;                    ///< sensor time (not planning time)
-        bool reached{false};    ///< the goal position was reached within the goal tolerance
+        bool reached{false};                           ///< the goal position was reached within the goal tolerance
         bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
     };
 
@@ -131,8 +131,9 @@ namespace ompl_frtree
         void setSafetyMargin(double margin);
         /** \brief The footprint's safety margin (m). */
         double getSafetyMargin() const;
-        /** \brief Directions evenly spread over the circle added at every expansion to those of the paper's rules
-            (0: the paper's rules alone; default 36). Throws ompl::Exception above 3600. */
+        /** \brief Directions evenly spread over the circle, tried at an expansion where none of the children of
+            the paper's rules survives pruning (0: the paper's rules alone; default 36). Throws ompl::Exception
+            above 3600. */
         void setSampledDirections(unsigned int count);
         /** \brief The number of evenly spread directions added at every expansion. */
         unsigned int getSampledDirections() const;

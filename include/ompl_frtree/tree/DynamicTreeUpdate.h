@@ -1,6 +1,7 @@
 #ifndef OMPL_FRTREE_TREE_DYNAMIC_TREE_UPDATE_
 #define OMPL_FRTREE_TREE_DYNAMIC_TREE_UPDATE_
 
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -62,7 +63,9 @@ namespace ompl_frtree
 
         /** \brief Algorithm 1 at \e nodeId with the scan taken there: feature points, interesting directions
             (with \e goal when in line of sight), a region sequence per direction against the scan's visible
-            boundary points, then prune() with the travel direction of travelDirection(). At the root, the seed
+            boundary points, then prune() with the travel direction of travelDirection(). The sampled directions
+            (DirectionParams::sampledDirections) are a fallback: their children are added and pruned only when
+            none of the rules' children survives. At the root, the seed
             region of the start joins V first (once). Throws std::out_of_range for a bad id,
             std::logic_error when the node was already expanded or is not visited (an open or pruned node has
             not been reached), and std::invalid_argument for a malformed scan (from the perception layer). */
@@ -84,7 +87,8 @@ namespace ompl_frtree
         /** \brief The second chance, for when the tree is exhausted (no open node is left anywhere): reopen every
             child that pruning removed only to keep the search forward-looking, by backward angle or merging with
             a sibling, whose parent was expanded and which passes every other check now (history against the V
-            and D of today, then the geometry). Children pruned as untraversable are never reopened. Returns the
+            and D of today, then the geometry and the traversability check). Children pruned as untraversable are never
+            reopened. Returns the
             reopened ids; none means the tree is truly exhausted. An extension of the paper, whose tree can run
             out in dense forests once the few forward children have all failed. */
         std::vector<NodeId> reconsiderPruned(FreeRegionTree &tree) const;
@@ -97,6 +101,14 @@ namespace ompl_frtree
         /** \brief The robot's travel direction on arrival at \e nodeId: the node's own direction; none at the
             root (the robot has not travelled yet). */
         static std::optional<double> travelDirection(const FreeRegionTree &tree, NodeId nodeId);
+
+        /** \brief A test a child must pass beyond the geometric ones, e.g. the planner's: can the footprint be
+            placed in every hand-over of its regions. */
+        using TraversabilityCheck = std::function<bool(const FreeRegionTree &, NodeId)>;
+
+        /** \brief Prune, as PruneReason::HandOver, every child that passes the other checks but fails \e check
+            (an empty function: no such test). */
+        void setTraversabilityCheck(TraversabilityCheck check) { traversable_ = std::move(check); }
 
         /** \brief The robot's shape. */
         const Footprint &footprint() const { return footprint_; }
@@ -114,8 +126,13 @@ namespace ompl_frtree
         /** \brief Marks as merged every survivor that points within the merge angle of a preferred survivor. */
         void mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const;
 
+        /** \brief prune() without declaring the node dead when \e final is false (more children may follow). */
+        PruneReport pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
+                              const std::vector<Eigen::Vector2d> &obstacles, bool final) const;
+
         Footprint footprint_;
         TreeParams params_;
+        TraversabilityCheck traversable_;
         FeaturePointExtractor featureExtractor_;
         InterestingDirectionExtractor directionExtractor_;
         RegionSequenceBuilder sequenceBuilder_;

@@ -27,13 +27,13 @@ namespace ompl_frtree
     /** \brief Why pruning removed a child (None: it was kept). */
     enum class PruneReason
     {
-        None,              ///< kept
-        InvalidSequence,   ///< an empty region, consecutive regions without common interior, or a non-finite value
-        BackwardAngle,     ///< direction too far from the robot's travel direction
-        History,           ///< replan point inside a visited (V) or dead-end (D) region
-        Area,              ///< a region or a consecutive intersection smaller than the footprint's area
-        NarrowPassage,     ///< the narrowest separating segment Q_A -> Q_B or Q_B -> Q_C is below the minimum width
-        RegionWidth,       ///< a region or a consecutive intersection narrower than the footprint's minimum width
+        None,               ///< kept
+        InvalidSequence,    ///< an empty region, consecutive regions without common interior, or a non-finite value
+        BackwardAngle,      ///< direction too far from the robot's travel direction
+        History,            ///< replan point inside a visited (V) or dead-end (D) region
+        Area,               ///< a region or a consecutive intersection smaller than the footprint's area
+        NarrowPassage,      ///< the narrowest separating segment Q_A -> Q_B or Q_B -> Q_C is below the minimum width
+        RegionWidth,        ///< a region or a consecutive intersection narrower than the footprint's minimum width
         MergedWithSibling,  ///< a preferred sibling points in nearly the same direction
         HandOver            ///< no placement of the footprint in a hand-over of its regions, even bridged (planner)
     };
