@@ -123,8 +123,8 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 }
 
 // A forest density and how many of its first ten traversable seeds FRTree must reach (measured: all at 0.4 and
-// 0.7; at 1.0 obstacles / m^2 between half and two thirds, see docs/benchmarks.md). Every run, reached
-// or not, must be collision-free against the true world.
+// 0.7; 9 of 10 at 1.0 obstacles / m^2, and 5 of 10 with the paper's directions alone, sampled_directions 0; see
+// docs/benchmarks.md). Every run, reached or not, must be collision-free against the true world.
 struct ForestCase
 {
     double density;
@@ -167,7 +167,7 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 }
 
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
-                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 4}),
+                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 8}),
                          [](const ::testing::TestParamInfo<ForestCase> &info) {
                              return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
@@ -280,12 +280,25 @@ TEST(FRTree, RejectsBadParameters)
         return std::string("accepted");
     };
     EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be a positive number");
+    try
+    {
+        nav.planner->params().setParam("sampled_directions", "4000");
+        ADD_FAILURE() << "sampled_directions 4000 accepted";
+    }
+    catch (const std::exception &e)
+    {
+        EXPECT_STREQ(e.what(), "FRTree: parameter sampled_directions must be at most 3600");
+    }
+    EXPECT_EQ(nav.planner->getSampledDirections(), 36u);
+    EXPECT_TRUE(nav.planner->params().setParam("sampled_directions", "0"));
+    EXPECT_EQ(nav.planner->getSampledDirections(), 0u);
     EXPECT_NE(refusal("abc"), "accepted");
     EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.3);
     EXPECT_TRUE(nav.planner->params().setParam("goal_tolerance", "0.25"));
     EXPECT_DOUBLE_EQ(nav.planner->getGoalTolerance(), 0.25);
-    for (const char *name : {"sensor_range", "theta0", "direction_bias", "min_direction_angle", "backward_angle",
-                             "max_speed", "max_yaw_rate", "knots", "goal_tolerance", "safety_margin", "max_replans"})
+    for (const char *name :
+         {"sensor_range", "theta0", "direction_bias", "min_direction_angle", "backward_angle", "max_speed",
+          "max_yaw_rate", "knots", "goal_tolerance", "safety_margin", "sampled_directions", "max_replans"})
         EXPECT_TRUE(nav.planner->params().hasParam(name)) << name;
 }
 
