@@ -619,3 +619,123 @@ TEST(InterestingDirections, InvalidInputIsRejected)
                      "InterestingDirectionExtractor::extract: feature beam 10 out of range (scan has 10 beams)");
     }
 }
+
+// Sampled directions (DirectionParams::sampledDirections): appended after the rules' directions.
+
+namespace
+{
+    DirectionParams sampled(unsigned int n)
+    {
+        DirectionParams p;
+        p.sampledDirections = n;
+        return p;
+    }
+
+    // The directions of \e scan by the rules alone and with \e n sampled directions.
+    struct RulesAndSampled
+    {
+        std::vector<InterestingDirection> rules, all;
+    };
+
+    RulesAndSampled withSampled(const Scan &scan, unsigned int n, const std::optional<Vector2d> &goal = std::nullopt)
+    {
+        const auto features = FeaturePointExtractor().extract(scan);
+        return {InterestingDirectionExtractor().extract(scan, features, goal),
+                InterestingDirectionExtractor(sampled(n)).extract(scan, features, goal)};
+    }
+
+    void expectSameDirection(const InterestingDirection &a, const InterestingDirection &b)
+    {
+        EXPECT_DOUBLE_EQ(a.angle, b.angle);
+        EXPECT_DOUBLE_EQ(a.freeLength, b.freeLength);
+        EXPECT_EQ(a.rule, b.rule);
+    }
+}  // namespace
+
+TEST(InterestingDirections, SampledDirectionsFollowTheRulesAtEvenWorldAngles)
+{
+    // Fig. 3(a) seen with a turned sensor: the sampled angles are world angles, not sensor angles.
+    const Pose2 turned(0.0, 0.0, 0.7);
+    const Scan scan = castScan(figure3Scene(), turned, kMaxRange);
+    const unsigned int n = 12;
+    const auto [rules, all] = withSampled(scan, n, Vector2d(-3.0, 0.0));
+    ASSERT_EQ(rules.size(), 5u);  // the goal and the four of Fig. 3(a)
+    ASSERT_EQ(all.size(), rules.size() + n);
+    // The rules' directions come first, unchanged, and none is merged away by a sampled one.
+    for (std::size_t i = 0; i < rules.size(); ++i)
+        expectSameDirection(all[i], rules[i]);
+    const ScanTopology topology(scan, DirectionParams().discontinuity);
+    for (unsigned int k = 0; k < n; ++k)
+    {
+        const InterestingDirection &d = all[rules.size() + k];
+        EXPECT_EQ(d.rule, DirectionRule::Sampled) << k;
+        EXPECT_DOUBLE_EQ(d.angle, wrapAngle(2.0 * M_PI * k / n)) << k;
+        EXPECT_DOUBLE_EQ(d.freeLength, topology.freeRange(d.angle, DirectionParams().freeLengthHalfAngle)) << k;
+    }
+    // Free lengths against the walls: straight up wall A at 1.5 m, to the right wall B at 2.5 m, straight down
+    // wall C at 2 m; to the left (180 deg) nothing within range.
+    EXPECT_NEAR(all[rules.size() + 3].freeLength, 1.5, 0.01);
+    EXPECT_NEAR(all[rules.size() + 0].freeLength, 2.5, 0.01);
+    EXPECT_NEAR(all[rules.size() + 9].freeLength, 2.0, 0.01);
+    EXPECT_DOUBLE_EQ(all[rules.size() + 6].freeLength, kMaxRange);
+}
+
+TEST(InterestingDirections, SampledDirectionsReachTheRingOrThroughItsGap)
+{
+    // A ring at 4 m with a gap from 60 to 100 deg: of 8 sampled directions only the one at 90 deg leaves it.
+    Scene s;
+    s.walls = ring(4.0, 60.0, 100.0);
+    const Scan scan = castScan(s, kOrigin, kMaxRange);
+    const auto [rules, all] = withSampled(scan, 8);
+    ASSERT_EQ(rules.size(), 1u);
+    ASSERT_EQ(all.size(), 9u);
+    for (unsigned int k = 0; k < 8; ++k)
+    {
+        const InterestingDirection &d = all[1 + k];
+        EXPECT_EQ(d.rule, DirectionRule::Sampled) << k;
+        EXPECT_NEAR(angleDifference(d.angle, k * 0.25 * M_PI), 0.0, 1e-12) << k;
+        if (k == 2)
+            EXPECT_DOUBLE_EQ(d.freeLength, kMaxRange);
+        else
+            EXPECT_NEAR(d.freeLength, 4.0, 0.01) << k;  // the 144-gon's sides are within 1 mm of the circle
+    }
+}
+
+TEST(InterestingDirections, SampledDirectionsWhereTheRulesGiveNone)
+{
+    // A wall all around at 0.3 m: no rule applies, but the sampled directions are still there, each 0.3 m free.
+    const Scan scan = uniformScan(0.3);
+    const auto [rules, all] = withSampled(scan, 5);
+    EXPECT_TRUE(rules.empty());
+    ASSERT_EQ(all.size(), 5u);
+    for (unsigned int k = 0; k < 5; ++k)
+    {
+        EXPECT_EQ(all[k].rule, DirectionRule::Sampled);
+        EXPECT_DOUBLE_EQ(all[k].angle, wrapAngle(2.0 * M_PI * k / 5.0));
+        EXPECT_DOUBLE_EQ(all[k].freeLength, 0.3);
+    }
+    // An empty scan (no beams) gives none, sampled or not.
+    EXPECT_TRUE(InterestingDirectionExtractor(sampled(5)).extract(Scan(), {}, Vector2d(1.0, 0.0)).empty());
+}
+
+TEST(InterestingDirections, ZeroSampledDirectionsIsThePaper)
+{
+    EXPECT_EQ(DirectionParams().sampledDirections, 0u);
+    for (const Scan &scan : {castScan(figure3Scene(), kOrigin, kMaxRange), denseForestScan()})
+    {
+        const auto features = FeaturePointExtractor().extract(scan);
+        const auto paper = InterestingDirectionExtractor().extract(scan, features, Vector2d(-3.0, 0.0));
+        const auto zero = InterestingDirectionExtractor(sampled(0)).extract(scan, features, Vector2d(-3.0, 0.0));
+        ASSERT_EQ(zero.size(), paper.size());
+        for (std::size_t i = 0; i < paper.size(); ++i)
+        {
+            expectSameDirection(zero[i], paper[i]);
+            EXPECT_NE(zero[i].rule, DirectionRule::Sampled);
+        }
+    }
+    // Fig. 3(a) keeps exactly the paper's directions.
+    const Scan figure3 = castScan(figure3Scene(), kOrigin, kMaxRange);
+    expectDirections(
+        InterestingDirectionExtractor(sampled(0)).extract(figure3, FeaturePointExtractor().extract(figure3)),
+        kFigure3Directions, 0.3);
+}

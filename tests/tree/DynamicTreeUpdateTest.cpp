@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "TreeTestUtils.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/NarrowPassage.h"
@@ -436,4 +439,222 @@ TEST(DynamicTreeUpdate, ExpandsAScanOfAWallGap)
                     for (double x : {2.0, 2.1})
                         EXPECT_FALSE(q.containsStrictly(Eigen::Vector2d(x, y))) << label;
     }
+}
+
+TEST(DynamicTreeUpdate, TraversabilityCheckPrunesAsHandOverBeforeMerging)
+{
+    // 0.0 (free 3 m) would absorb 0.3 (free 2 m); 2.0 runs into a 0.2 m strip (area); -2.0 is fine.
+    const std::vector<DirectedSequence> children{along(kOrigin, 0.0, 3.0), along(kOrigin, 0.3, 2.0),
+                                                 along(kOrigin, 2.0, 3.0, 0.2), along(kOrigin, -2.0, 3.0)};
+    {
+        const DynamicTreeUpdate update(paperBox());
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(), children);
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
+                  (std::vector<PruneReason>{PruneReason::None, PruneReason::MergedWithSibling, PruneReason::Area,
+                                            PruneReason::None}));
+    }
+    // The check refuses child 1 (the 0.0 direction): it is pruned as a hand-over and no longer absorbs 0.3. It is
+    // asked only about children that pass every other check.
+    std::vector<NodeId> asked;
+    DynamicTreeUpdate update(paperBox());
+    update.setTraversabilityCheck(
+        [&asked](const FreeRegionTree &tree, NodeId id)
+        {
+            EXPECT_EQ(tree.node(id).status, NodeStatus::Open);
+            asked.push_back(id);
+            return id != 1;
+        });
+    FreeRegionTree tree(kOrigin);
+    update.addChildren(tree, tree.root(), children);
+    const PruneReport report = update.prune(tree, tree.root(), std::nullopt);
+    EXPECT_EQ(reasons(report), (std::vector<PruneReason>{PruneReason::HandOver, PruneReason::None, PruneReason::Area,
+                                                         PruneReason::None}));
+    EXPECT_EQ(asked, (std::vector<NodeId>{1, 2, 4}));
+    EXPECT_EQ(tree.node(1).status, NodeStatus::Pruned);
+    EXPECT_EQ(tree.node(1).pruneReason, PruneReason::HandOver);
+    // A check that refuses everything leaves the node dead.
+    update.setTraversabilityCheck([](const FreeRegionTree &, NodeId) { return false; });
+    FreeRegionTree refused(kOrigin);
+    update.addChildren(refused, refused.root(), children);
+    const PruneReport none = update.prune(refused, refused.root(), std::nullopt);
+    EXPECT_EQ(reasons(none), (std::vector<PruneReason>{PruneReason::HandOver, PruneReason::HandOver, PruneReason::Area,
+                                                       PruneReason::HandOver}));
+    EXPECT_TRUE(none.nodeDead);
+    // An empty function: no such test.
+    update.setTraversabilityCheck({});
+    FreeRegionTree unchecked(kOrigin);
+    update.addChildren(unchecked, unchecked.root(), children);
+    EXPECT_EQ(update.prune(unchecked, unchecked.root(), std::nullopt).kept(), (std::vector<NodeId>{1, 4}));
+}
+
+namespace
+{
+    constexpr unsigned int kSampled = 8;
+
+    DirectionParams withSampledDirections()
+    {
+        DirectionParams p;
+        p.sampledDirections = kSampled;
+        return p;
+    }
+
+    std::vector<NodeId> childrenByRule(const FreeRegionTree &tree, const std::vector<NodeId> &ids, bool sampled)
+    {
+        std::vector<NodeId> out;
+        for (NodeId id : ids)
+            if ((tree.node(id).direction.rule == DirectionRule::Sampled) == sampled)
+                out.push_back(id);
+        return out;
+    }
+}  // namespace
+
+// Where a rule direction's child survives, the sampled directions are extracted but get no child.
+TEST(DynamicTreeUpdate, SampledDirectionsAreNotUsedWhileARuleChildSurvives)
+{
+    const Scan scan = Lidar(wallWithGap(0.6), LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+    const DynamicTreeUpdate update(paperBox(), TreeParams(), FeaturePointParams(), withSampledDirections());
+    FreeRegionTree tree(Eigen::Vector2d::Zero());
+    const ExpansionReport report = update.expand(tree, tree.root(), scan, Eigen::Vector2d(5.0, 0.0));
+    const auto sampled = std::count_if(report.directions.begin(), report.directions.end(),
+                                       [](const InterestingDirection &d) { return d.rule == DirectionRule::Sampled; });
+    EXPECT_EQ(sampled, static_cast<long>(kSampled));
+    EXPECT_EQ(report.children.size(), report.directions.size() - kSampled);
+    EXPECT_TRUE(childrenByRule(tree, report.children, true).empty());
+    EXPECT_EQ(report.prune.verdicts.size(), report.children.size());
+    EXPECT_FALSE(report.prune.kept().empty());
+    EXPECT_FALSE(report.prune.nodeDead);
+    EXPECT_EQ(tree.size(), 1 + report.children.size());
+}
+
+// Where every rule child is pruned (here refused by the traversability check), the sampled directions' children
+// are added and pruned, and the node lives on through them.
+TEST(DynamicTreeUpdate, SampledDirectionsAreTheFallbackWhenEveryRuleChildIsPruned)
+{
+    const Scan scan = Lidar(wallWithGap(0.6), LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+    DynamicTreeUpdate update(paperBox(), TreeParams(), FeaturePointParams(), withSampledDirections());
+    update.setTraversabilityCheck([](const FreeRegionTree &tree, NodeId id)
+                                  { return tree.node(id).direction.rule == DirectionRule::Sampled; });
+    FreeRegionTree tree(Eigen::Vector2d::Zero());
+    const ExpansionReport report = update.expand(tree, tree.root(), scan, Eigen::Vector2d(5.0, 0.0));
+    const std::vector<NodeId> rules = childrenByRule(tree, report.children, false);
+    const std::vector<NodeId> sampled = childrenByRule(tree, report.children, true);
+    ASSERT_FALSE(rules.empty());
+    ASSERT_EQ(sampled.size(), kSampled);
+    EXPECT_EQ(report.children.size(), report.directions.size());
+    // The rules' children first, all refused; then one child per sampled direction, in order.
+    for (std::size_t i = 0; i < rules.size(); ++i)
+    {
+        EXPECT_EQ(report.children[i], rules[i]);
+        EXPECT_EQ(tree.node(rules[i]).pruneReason, PruneReason::HandOver);
+    }
+    for (unsigned int k = 0; k < kSampled; ++k)
+        EXPECT_DOUBLE_EQ(tree.node(sampled[k]).direction.angle, wrapAngle(2.0 * M_PI * k / kSampled));
+    // Every child has one verdict; some sampled child survives (the open half-plane x < 2 has room), so the node
+    // is not dead and no dead region was added.
+    ASSERT_EQ(report.prune.verdicts.size(), report.children.size());
+    const std::vector<NodeId> kept = report.prune.kept();
+    ASSERT_FALSE(kept.empty());
+    for (NodeId id : kept)
+        EXPECT_EQ(tree.node(id).direction.rule, DirectionRule::Sampled);
+    EXPECT_FALSE(report.prune.nodeDead);
+    EXPECT_EQ(tree.node(tree.root()).status, NodeStatus::Visited);
+    EXPECT_TRUE(tree.deadRegions().empty());
+
+    // Without sampled directions the same refusal leaves the node dead.
+    DynamicTreeUpdate paper(paperBox());
+    paper.setTraversabilityCheck([](const FreeRegionTree &tree, NodeId id)
+                                 { return tree.node(id).direction.rule == DirectionRule::Sampled; });
+    FreeRegionTree paperTree(Eigen::Vector2d::Zero());
+    const ExpansionReport dead = paper.expand(paperTree, paperTree.root(), scan, Eigen::Vector2d(5.0, 0.0));
+    EXPECT_TRUE(dead.prune.nodeDead);
+    EXPECT_EQ(paperTree.node(paperTree.root()).status, NodeStatus::Dead);
+    EXPECT_EQ(paperTree.deadRegions().size(), 1u);
+}
+
+// With the travel direction pointing away from every rule direction, the sampled one along it is used.
+TEST(DynamicTreeUpdate, SampledDirectionsAreTheFallbackWhenTheRulesPointBackwards)
+{
+    // A node at the origin reached travelling in -x (pi), facing the wall with the gap 2 m ahead in +x: with a
+    // backward angle of 0.5 rad, only directions within 0.5 rad of pi survive, and the rules give none there.
+    const Scan scan = Lidar(wallWithGap(0.6), LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+    TreeParams params;
+    params.backwardAngle = 0.5;
+    const DynamicTreeUpdate update(paperBox(), params, FeaturePointParams(), withSampledDirections());
+    FreeRegionTree tree(Eigen::Vector2d(1.1, 0.0));
+    const NodeId node =
+        tree.addChild(tree.root(), direction(M_PI, 2.0), rayRectangles(Eigen::Vector2d(1.1, 0.0), M_PI, 2.0));
+    ASSERT_LT(tree.node(node).replanPoint.norm(), 1e-9);
+    tree.markVisited(node, ConvexPolygon());
+    const ExpansionReport report = update.expand(tree, node, scan);
+    const std::vector<NodeId> rules = childrenByRule(tree, report.children, false);
+    ASSERT_FALSE(rules.empty());
+    for (NodeId id : rules)
+        EXPECT_EQ(tree.node(id).pruneReason, PruneReason::BackwardAngle) << tree.node(id).direction.angle;
+    // Of the sampled directions only the one at pi (k = 4 of 8) is within 0.5 rad of the travel direction.
+    const std::vector<NodeId> sampled = childrenByRule(tree, report.children, true);
+    ASSERT_EQ(sampled.size(), kSampled);
+    EXPECT_EQ(report.prune.kept(), std::vector<NodeId>{sampled[4]});
+    for (unsigned int k = 0; k < kSampled; ++k)
+        EXPECT_EQ(tree.node(sampled[k]).pruneReason, k == 4 ? PruneReason::None : PruneReason::BackwardAngle) << k;
+    EXPECT_FALSE(report.prune.nodeDead);
+    EXPECT_EQ(tree.node(node).status, NodeStatus::Visited);
+}
+
+TEST(DynamicTreeUpdate, ReconsiderPrunedReopensOnlyHeuristicallyPrunedTraversableChildren)
+{
+    std::set<NodeId> refused;
+    DynamicTreeUpdate update(paperBox());
+    update.setTraversabilityCheck([&refused](const FreeRegionTree &, NodeId id) { return refused.count(id) == 0; });
+    FreeRegionTree tree(kOrigin);
+    // Travelling along +x: 1 kept, 2 merged into 1, 3 backward, 4 backward (refused later), 5 in a 0.2 m strip
+    // (area), 6 a hand-over (refused now, allowed later).
+    refused = {6};
+    update.addChildren(tree, tree.root(),
+                       {along(kOrigin, 0.0, 3.0), along(kOrigin, 0.3, 2.0), along(kOrigin, 2.6, 3.0),
+                        along(kOrigin, -2.6, 3.0), along(kOrigin, 1.5, 3.0, 0.2), along(kOrigin, -1.5, 3.0)});
+    EXPECT_EQ(reasons(update.prune(tree, tree.root(), 0.0)),
+              (std::vector<PruneReason>{PruneReason::None, PruneReason::MergedWithSibling, PruneReason::BackwardAngle,
+                                        PruneReason::BackwardAngle, PruneReason::Area, PruneReason::HandOver}));
+    // A backward-pruned grandchild under the unexpanded node 1 is not considered.
+    const NodeId grandchild = update.addChildren(tree, 1, {along(tree.node(1).replanPoint, 0.5, 3.0)}).front();
+    tree.markPruned(grandchild, PruneReason::BackwardAngle);
+
+    refused = {4};
+    EXPECT_EQ(update.reconsiderPruned(tree), (std::vector<NodeId>{2, 3}));
+    for (NodeId id : {2, 3})
+    {
+        EXPECT_EQ(tree.node(id).status, NodeStatus::Open) << id;
+        EXPECT_EQ(tree.node(id).pruneReason, PruneReason::None) << id;
+    }
+    EXPECT_EQ(tree.node(4).pruneReason, PruneReason::BackwardAngle);
+    EXPECT_EQ(tree.node(5).pruneReason, PruneReason::Area);
+    EXPECT_EQ(tree.node(6).pruneReason, PruneReason::HandOver);
+    EXPECT_EQ(tree.node(grandchild).pruneReason, PruneReason::BackwardAngle);
+    // Nothing left to reopen.
+    refused.clear();
+    EXPECT_EQ(update.reconsiderPruned(tree), std::vector<NodeId>{4});
+    EXPECT_TRUE(update.reconsiderPruned(tree).empty());
+}
+
+TEST(DynamicTreeUpdate, ReconsiderPrunedRevivesADeadParentButNotIntoHistory)
+{
+    const DynamicTreeUpdate update(paperBox());
+    FreeRegionTree tree(kOrigin);
+    const NodeId id = update.addChildren(tree, tree.root(), {along(kOrigin, 0.0, 3.0)}).front();
+    const Eigen::Vector2d p = tree.node(id).replanPoint;
+    tree.markVisited(id, ConvexPolygon());
+    // Arrived along +x: both children are backward; the 4 m one along -x has its replan point beyond the node's
+    // dead-end region, the 1.6 m one inside it once the node is dead.
+    update.addChildren(tree, id, {along(p, M_PI, 4.0), along(p, 0.5 * M_PI + 1.0, 1.6)});
+    const PruneReport report = update.prune(tree, id, 0.0);
+    EXPECT_EQ(reasons(report), (std::vector<PruneReason>{PruneReason::BackwardAngle, PruneReason::BackwardAngle}));
+    ASSERT_TRUE(report.nodeDead);
+    ASSERT_TRUE(tree.inDeadRegion(tree.node(3).replanPoint));
+    ASSERT_FALSE(tree.inDeadRegion(tree.node(2).replanPoint));
+    EXPECT_EQ(update.check(tree, tree.node(3), std::nullopt), PruneReason::History);
+    EXPECT_EQ(update.reconsiderPruned(tree), std::vector<NodeId>{2});
+    EXPECT_EQ(tree.node(2).status, NodeStatus::Open);
+    EXPECT_EQ(tree.node(3).status, NodeStatus::Pruned);
+    EXPECT_EQ(tree.node(id).status, NodeStatus::Visited);
 }

@@ -2,6 +2,7 @@
 
 #include <random>
 #include <set>
+#include <string>
 
 #include "TreeTestUtils.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
@@ -262,4 +263,73 @@ TEST(FreeRegionTree, TenThousandNodesAgreeWithABruteForceWalk)
         EXPECT_NEAR(polylineLength(path.polyline), length, 1e-6);
         EXPECT_EQ(path.corridor.size(), 2 * (path.nodes.size() - 1));
     }
+}
+
+TEST(FreeRegionTree, ReopenMakesAPrunedNodeOpenAndItsDeadAncestorsVisited)
+{
+    // root -> a (dead) -> b (dead) -> c (pruned), with d a dead child of the root beside a.
+    FreeRegionTree tree(Eigen::Vector2d::Zero());
+    const NodeId a = addAlong(tree, tree.root(), 0.0, 2.0);
+    const NodeId d = addAlong(tree, tree.root(), M_PI, 2.0);
+    const NodeId b = addAlong(tree, a, 0.5, 2.0);
+    const NodeId c = addAlong(tree, b, -0.5, 2.0);
+    const ConvexPolygon deadRegion =
+        ConvexPolygon::fromBox(Box2(Eigen::Vector2d(0.5, -0.5), Eigen::Vector2d(1.5, 0.5)));
+    tree.markPruned(c, PruneReason::BackwardAngle);
+    tree.markDead(b, deadRegion);
+    tree.markDead(a, deadRegion);
+    tree.markDead(d, deadRegion);
+    tree.reopen(c);
+    EXPECT_EQ(tree.node(c).status, NodeStatus::Open);
+    EXPECT_EQ(tree.node(c).pruneReason, PruneReason::None);
+    EXPECT_EQ(tree.node(b).status, NodeStatus::Visited);
+    EXPECT_EQ(tree.node(a).status, NodeStatus::Visited);
+    EXPECT_EQ(tree.node(tree.root()).status, NodeStatus::Visited);
+    // Not an ancestor: stays dead.
+    EXPECT_EQ(tree.node(d).status, NodeStatus::Dead);
+    // The other fields are untouched.
+    EXPECT_EQ(tree.node(c).parent, b);
+    EXPECT_EQ(tree.node(c).depth, 3u);
+
+    // With live ancestors only the node changes.
+    const NodeId e = addAlong(tree, a, -0.5, 2.0);
+    tree.markPruned(e, PruneReason::MergedWithSibling);
+    tree.reopen(e);
+    EXPECT_EQ(tree.node(e).status, NodeStatus::Open);
+    EXPECT_EQ(tree.node(a).status, NodeStatus::Visited);
+}
+
+TEST(FreeRegionTree, ReopenRejectsNodesThatAreNotPruned)
+{
+    FreeRegionTree tree(Eigen::Vector2d::Zero());
+    const NodeId open = addAlong(tree, tree.root(), 0.0, 2.0);
+    const NodeId dead = addAlong(tree, tree.root(), M_PI, 2.0);
+    tree.markDead(dead, ConvexPolygon());
+    for (const auto &[id, message] :
+         {std::pair<NodeId, std::string>{open, "FreeRegionTree::reopen: node 1 is open, not pruned"},
+          {dead, "FreeRegionTree::reopen: node 2 is dead, not pruned"},
+          {tree.root(), "FreeRegionTree::reopen: node 0 is visited, not pruned"}})
+    {
+        try
+        {
+            tree.reopen(id);
+            FAIL() << "expected std::logic_error for node " << id;
+        }
+        catch (const std::logic_error &e)
+        {
+            EXPECT_STREQ(e.what(), message.c_str());
+        }
+    }
+    EXPECT_EQ(tree.node(open).status, NodeStatus::Open);
+    EXPECT_EQ(tree.node(dead).status, NodeStatus::Dead);
+    try
+    {
+        tree.reopen(9);
+        FAIL() << "expected std::out_of_range";
+    }
+    catch (const std::out_of_range &e)
+    {
+        EXPECT_STREQ(e.what(), "FreeRegionTree: node id 9 out of range (size 3)");
+    }
+    EXPECT_STREQ(toString(PruneReason::HandOver), "hand-over");
 }

@@ -132,10 +132,14 @@ namespace
     }
 
     // Runs a command, returning its exit status and what it wrote to stderr.
-    std::pair<int, std::string> run(const std::string &command, const fs::path &dir)
+    // Runs \e command in a shell: its exit status and its stderr; its stdout goes to \e out when given.
+    std::pair<int, std::string> run(const std::string &command, const fs::path &dir, std::string *out = nullptr)
     {
-        const fs::path err = dir / "stderr.txt";
-        const int status = std::system((command + " > /dev/null 2> " + err.string()).c_str());
+        const fs::path err = dir / "stderr.txt", stdoutFile = dir / "stdout.txt";
+        const std::string sink = out ? stdoutFile.string() : "/dev/null";
+        const int status = std::system((command + " > " + sink + " 2> " + err.string()).c_str());
+        if (out)
+            *out = readText(stdoutFile);
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(err)};
     }
 }  // namespace
@@ -469,4 +473,85 @@ TEST(Generator, ScenarioInfoCommandLine)
     std::tie(status, err) = run(bin.string(), dir);
     EXPECT_EQ(status, 2);
     EXPECT_NE(err.find("--scenario"), std::string::npos) << err;
+}
+
+namespace
+{
+    const char *const kReferenceFound = "  reference: ";
+    const char *const kReferenceSuffix = " m (length scale ";
+    const char *const kNoReference = "  reference: no path for the exact footprint (SE(2) lattice search)\n";
+
+    // The output of frtree_scenario_info --scenario \e file --reference (empty when the program is not built).
+    std::string referenceInfo(const std::string &file, const fs::path &dir)
+    {
+        const fs::path bin = fs::path(FRTREE_BINARY_DIR) / "bin" / "frtree_scenario_info";
+        if (!fs::exists(bin))
+            return {};
+        std::string out;
+        const auto [status, err] = run(bin.string() + " --scenario " + file + " --reference", dir, &out);
+        EXPECT_EQ(status, 0) << err;
+        return out;
+    }
+
+    // A box of 0.1 m thick walls around (3, 1.5) with a 0.8 m square inside, in a 4 x 3 m field with the start at
+    // (0.6, 1.5) and the goal at the box's centre; the right wall left out when \e closed is false.
+    std::string boxedGoalScenario(bool closed)
+    {
+        std::string yaml =
+            "bounds: {min: [0, 0], max: [4, 3]}\nstart: [0.6, 1.5, 0.0]\ngoal: [3.0, 1.5]\n"
+            "obstacles:\n"
+            "  - {box: {center: [3.0, 1.95], size: [1.0, 0.1]}}\n"
+            "  - {box: {center: [3.0, 1.05], size: [1.0, 0.1]}}\n"
+            "  - {box: {center: [2.55, 1.5], size: [0.1, 0.8]}}\n";
+        if (closed)
+            yaml += "  - {box: {center: [3.45, 1.5], size: [0.1, 0.8]}}\n";
+        return yaml;
+    }
+}  // namespace
+
+TEST(Generator, ScenarioInfoReferencePathThroughTheWideGap)
+{
+    const fs::path dir = tempDir();
+    const std::string file = FRTREE_SOURCE_DIR "/scenarios/narrow_gap.yaml";
+    const std::string out = referenceInfo(file, dir);
+    if (out.empty())
+        GTEST_SKIP() << "build frtree_scenario_info first";
+    const std::size_t at = out.find(kReferenceFound);
+    ASSERT_NE(at, std::string::npos) << out;
+    EXPECT_EQ(out.find(kNoReference), std::string::npos) << out;
+    const std::string line = out.substr(at, out.find('\n', at) - at);
+    EXPECT_NE(line.find("), SE(2) lattice search for the exact footprint"), std::string::npos) << line;
+    double length = 0.0, scale = 0.0;
+    std::istringstream in(line.substr(std::string(kReferenceFound).size()));
+    in >> length;
+    std::string words;
+    std::getline(in, words, '(');
+    in >> words >> words >> scale;  // "length scale <s>"
+    ASSERT_TRUE(in) << line;
+    const Scenario s = loadScenario(file);
+    const double straight = (s.goal - s.start.position()).norm();
+    EXPECT_GE(length, straight) << line;
+    EXPECT_NEAR(scale, length / straight, 1e-4) << line;
+    // The 0.36 m opening on the straight line is too narrow: the centre crosses the wall (x = 7.5) at y >= 4.15,
+    // in the 0.55 m opening 0.2 m (the robot's half width) above its lower edge, then comes within the tolerance of
+    // the goal.
+    const Vector2d crossing(7.5, 4.15);
+    EXPECT_GE(length, (crossing - s.start.position()).norm() + (s.goal - crossing).norm() - s.goalTolerance) << line;
+    EXPECT_LT(length, 1.5 * straight) << line;
+}
+
+TEST(Generator, ScenarioInfoReferenceForAnEnclosedGoal)
+{
+    const fs::path dir = tempDir();
+    const std::string closed = (dir / "closed.yaml").string(), open = (dir / "open.yaml").string();
+    std::ofstream(closed) << boxedGoalScenario(true);
+    std::ofstream(open) << boxedGoalScenario(false);
+    const std::string enclosed = referenceInfo(closed, dir);
+    if (enclosed.empty())
+        GTEST_SKIP() << "build frtree_scenario_info first";
+    EXPECT_NE(enclosed.find(kNoReference), std::string::npos) << enclosed;
+    // The same box open on the far side: a path around it and in.
+    const std::string reachable = referenceInfo(open, dir);
+    EXPECT_EQ(reachable.find(kNoReference), std::string::npos) << reachable;
+    EXPECT_NE(reachable.find(kReferenceSuffix), std::string::npos) << reachable;
 }
