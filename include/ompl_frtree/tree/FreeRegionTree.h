@@ -159,8 +159,9 @@ namespace ompl_frtree
         /** \brief Mark \e id pruned for \e reason. */
         void markPruned(NodeId id, PruneReason reason);
 
-        /** \brief Give pruned node \e id a second chance: Open again (pruneReason None), and every dead ancestor
-            visited again, so the tree search reaches it through them. Throws std::out_of_range for a bad id and
+        /** \brief Give pruned node \e id a second chance: Open again (pruneReason None), and its dead ancestors
+            (up to the first one that is not dead) visited again, so the tree search reaches it through them; their
+            dead-end regions stay in D. Throws std::out_of_range for a bad id and
             std::logic_error unless \e id is Pruned. */
         void reopen(NodeId id);
 
