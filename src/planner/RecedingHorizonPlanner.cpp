@@ -90,11 +90,25 @@ namespace ompl_frtree
                                  bounds.max().y() - v.y()});
             return best;
         }
+
+        // The inner planner's own copy of an SE(2) space: setting up a SpaceInformation sets up its state space,
+        // which re-registers the space's projections and frees the old ones while the outer SpaceInformation's
+        // parameters still point at them (a use after free when a benchmark prints the outer settings).
+        ob::StateSpacePtr innerSpace(const ob::StateSpacePtr &space)
+        {
+            const auto *se2 = dynamic_cast<const ob::SE2StateSpace *>(space.get());
+            if (se2 == nullptr)
+                return space;
+            auto copy = std::make_shared<ob::SE2StateSpace>();
+            copy->setBounds(se2->getBounds());
+            copy->setLongestValidSegmentFraction(se2->getLongestValidSegmentFraction());
+            return copy;
+        }
     }  // namespace
 
     RecedingHorizonPlanner::RecedingHorizonPlanner(const ob::SpaceInformationPtr &si, const ob::PlannerAllocator &inner)
         : ob::Planner(si, "RecedingHorizon"),
-          innerSi_(std::make_shared<ob::SpaceInformation>(si->getStateSpace())),
+          innerSi_(std::make_shared<ob::SpaceInformation>(innerSpace(si->getStateSpace()))),
           seen_(std::make_shared<SeenObstacleMap>(params_.pointCellSize))
     {
         inner_ = makeInner(inner, innerSi_);
@@ -181,6 +195,8 @@ namespace ompl_frtree
         seen_->enableDistanceField(bounds_, kFieldCell, kFieldCap);
         innerChecker_ =
             std::make_shared<SeenObstacleValidityChecker>(innerSi_, seen_, footprint_, bounds_, params_.margin);
+        if (innerSi_->getStateSpace() != si_->getStateSpace())
+            innerSi_->getStateSpace()->as<ob::SE2StateSpace>()->setBounds(b);
         innerSi_->setStateValidityChecker(innerChecker_);
         innerSi_->setMotionValidator(
             std::make_shared<FootprintMotionValidator>(innerSi_, footprint_, params_.motionResolution));

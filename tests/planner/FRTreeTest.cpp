@@ -122,9 +122,8 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
     EXPECT_GT(backtracks, 0);
 }
 
-// A forest density and how many of its first ten traversable seeds FRTree must reach (measured: all at 0.4 and
-// 0.7; 9 of 10 at 1.0 obstacles / m^2, and 5 of 10 with the paper's directions alone, sampled_directions 0; see
-// docs/benchmarks.md). Every run, reached or not, must be collision-free against the true world.
+// A forest density and how many of its first ten traversable seeds FRTree must reach: all of them. Every run,
+// reached or not, must be collision-free against the true world.
 struct ForestCase
 {
     double density;
@@ -137,8 +136,15 @@ class FRTreeForest : public ::testing::TestWithParam<ForestCase>
 
 TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
-    // The first ten seeds whose forest has a path for the exact footprint at all (an SE(2) lattice search on the
-    // known map decides; a random forest at 1.0 / m^2 is not always traversable for a 0.6 x 0.4 m robot).
+    // The first ten seeds whose forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on
+    // the known map, for the footprint grown by 1 cm, decides). A random forest at 1.0 / m^2 is not always
+    // traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has a path for
+    // the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm from the
+    // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
+    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 5 of the ten
+    // at 1.0.
+    constexpr double clearance = 0.01;
+    const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
     int feasible = 0, reached = 0;
     for (std::uint64_t seed = 1; feasible < 10 && seed <= 40; ++seed)
     {
@@ -146,7 +152,8 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         params.density = GetParam().density;
         params.seed = seed;
         const Scenario scenario = generateForest(params);
-        const CollisionChecker checker(scenario.world, scenario.robot.footprint);
+        ASSERT_NEAR(scenario.robot.footprint.area(), 0.24, 1e-12) << "the generator's robot is the 0.6 x 0.4 m box";
+        const CollisionChecker checker(scenario.world, grown);
         if (!LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance).found)
             continue;
         ++feasible;
@@ -167,7 +174,7 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 }
 
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
-                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 8}),
+                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 10}),
                          [](const ::testing::TestParamInfo<ForestCase> &info) {
                              return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
