@@ -1,0 +1,136 @@
+// FRTree::Impl: what FRTree tunes and what one navigation accumulates, and the replanning loop (private to the
+// planner layer; FRTree.cpp holds the OMPL interface, FRTreeImpl.cpp the loop).
+#ifndef OMPL_FRTREE_SRC_PLANNER_FRTREE_IMPL_
+#define OMPL_FRTREE_SRC_PLANNER_FRTREE_IMPL_
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
+#include "ompl_frtree/optimization/CorridorOptimizer.h"
+#include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/tree/DynamicTreeUpdate.h"
+#include "ompl_frtree/tree/FreeRegionTree.h"
+#include "ompl_frtree/tree/IntermediateGoalSelection.h"
+
+namespace ompl_frtree
+{
+    namespace frtree_detail
+    {
+        using Clock = std::chrono::steady_clock;
+
+        inline double msSince(Clock::time_point t0)
+        {
+            return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        }
+
+        // A corridor region and the tree node it belongs to (NO_NODE: built around the robot this cycle).
+        struct CorridorRegion
+        {
+            ConvexPolygon region;
+            NodeId node;
+        };
+    }  // namespace frtree_detail
+
+    /** \brief Everything FRTree tunes and everything one navigation accumulates. */
+    struct FRTree::Impl
+    {
+        RobotDescription robot;
+        FeaturePointParams featureParams;
+        DirectionParams directionParams;
+        RegionSequenceParams sequenceParams;
+        TreeParams treeParams;
+        OptimizerParams optimizerParams;
+        double sensorRange{5.0};
+        double goalTolerance{0.3};
+        unsigned int maxReplans{400};
+        /** \brief At most this many regions go into one optimization; longer corridors are driven in windows. */
+        std::size_t maxWindowRegions{5};
+        /** \brief While driving, rescan every this many metres and stop if the rest of the motion meets a point. */
+        double recheckDistance{0.5};
+        /** \brief Orientations tried for a region bridging two regions whose overlap cannot hold the footprint. */
+        int bridgeOrientations{12};
+        /** \brief Bridging regions grow from a thin ellipse: strips as wide as the gap they pass (m). */
+        double bridgeShortAxis{0.1};
+
+        Impl()
+        {
+            // Boundary points 3 cm apart and regions 2 cm from every point (more than half the spacing, so no
+            // region crosses the seen boundary), and 5 mm more for the footprint: 2.5 cm in all from what was
+            // seen, which leaves a 0.4 m wide robot through a 0.45 m gap.
+            treeParams.boundarySpacing = 0.03;
+            sequenceParams.decomposition.margin = 0.02;
+            optimizerParams.margin = 0.005;
+            sequenceParams.decomposition.maxShortAxis = 0.3;
+            // Dense forests hide passages the feature points do not point at: where none of the rules' children
+            // survives, 36 directions 10 degrees apart are tried (frtree_navigate on the 29 lattice-feasible
+            // 1.0 / m^2 forests of seeds 1-30: 13 reached with none, 26 with 36).
+            directionParams.sampledDirections = 36;
+        }
+
+        // One navigation.
+        std::unique_ptr<FreeRegionTree> tree;
+        std::vector<Pose2> path;
+        std::vector<ReplanRecord> history;
+        NavigationStats stats;
+        std::vector<ConvexPolygon> anchors;  // per node: the region the robot stood in when it expanded the node
+        // Per node: its Q_A and Q_B with the bridging regions their hand-overs needed, from the parent's anchor on
+        // (found with the scan the regions were built from, which saw that place best).
+        std::vector<std::vector<ConvexPolygon>> passages;
+
+        Eigen::Vector3d velocity{0.0, 0.0, 0.0};
+        Pose2 pose;
+        mutable std::vector<ompl::base::State *> dataStates;  // states handed out by getPlannerData()
+
+        /** \brief Why a navigation ended. */
+        enum class Outcome
+        {
+            Reached,
+            Exhausted,
+            Stopped,  // ptc fired or the replanning guard ran out
+        };
+
+        Outcome navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal,
+                         const ompl::base::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
+                         std::atomic<int> &nodes);
+
+    private:
+        struct Modules
+        {
+            DynamicTreeUpdate update;
+            IntermediateGoalSelection selection;
+            CorridorOptimizer optimizer;
+            CorridorOptimizer patientOptimizer;  // more knots and time: the second try after a failed solve
+            LineSegmentDecomposition decomposition;
+        };
+
+        Scan limitRange(Scan scan) const;
+        ConvexPolygon robotRegion(const std::vector<Eigen::Vector2d> &points, const ConvexPolygon &fallback) const;
+        double handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const;
+        std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
+        bool bridgeHandOvers(std::vector<frtree_detail::CorridorRegion> &corridor) const;
+        bool buildPassage(NodeId child);
+        std::vector<frtree_detail::CorridorRegion> buildCorridor(const TreePath &path,
+                                                                 const ConvexPolygon &start) const;
+        bool drive(Modules &m, Sensor &sensor, std::vector<frtree_detail::CorridorRegion> corridor,
+                   const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,
+                   NodeId &lastNode);
+        std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
+        Scan scan;                              // this cycle's scan
+        bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
+        bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
+        void record(ReplanRecord &r) const;
+        OptimizerParams patientParams() const;
+        Eigen::Vector2d handOverPlacement(const frtree_detail::CorridorRegion &a,
+                                          const frtree_detail::CorridorRegion &b) const;
+        CorridorProblem windowProblem(const std::vector<frtree_detail::CorridorRegion> &corridor, std::size_t first,
+                                      std::size_t last, const Eigen::Vector2d &target) const;
+    };
+}  // namespace ompl_frtree
+
+#endif
