@@ -141,7 +141,7 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     // traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has a path for
     // the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm from the
     // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
-    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 5 of the ten
+    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 7 of the ten
     // at 1.0.
     constexpr double clearance = 0.01;
     const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
