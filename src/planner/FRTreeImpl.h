@@ -69,7 +69,7 @@ namespace ompl_frtree
             sequenceParams.decomposition.maxShortAxis = 0.3;
             // Dense forests hide passages the feature points do not point at: where none of the rules' children
             // survives, 36 directions 10 degrees apart are tried (frtree_navigate on the 29 lattice-feasible
-            // 1.0 / m^2 forests of seeds 1-30: 13 reached with none, 26 with 36).
+            // 1.0 / m^2 forests of seeds 1-30: 18 reached with none, 26 with 36).
             directionParams.sampledDirections = 36;
         }
 
