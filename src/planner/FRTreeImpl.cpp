@@ -337,8 +337,7 @@ namespace ompl_frtree
         Modules m{DynamicTreeUpdate(robot.footprint, treeParams, featureParams, directionParams, sequenceParams),
                   IntermediateGoalSelection(treeParams),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
-                  CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams()),
-                  LineSegmentDecomposition(sequenceParams.decomposition)};
+                  CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         tree = std::make_unique<FreeRegionTree>(start.position());
         pose = start;

@@ -106,7 +106,6 @@ namespace ompl_frtree
             IntermediateGoalSelection selection;
             CorridorOptimizer optimizer;
             CorridorOptimizer patientOptimizer;  // more knots and time: the second try after a failed solve
-            LineSegmentDecomposition decomposition;
         };
 
         Scan limitRange(Scan scan) const;

@@ -96,19 +96,24 @@ namespace ompl_frtree
         if (nodeId == tree.root())
             tree.addVisitedRegion(sequenceBuilder_.decomposition().seed(tree.node(nodeId).replanPoint, obstacles,
                                                                         params_.visitedSeedHalfSize));
-        // The rules' directions first; the sampled ones only if nothing of those survives.
-        std::array<std::vector<DirectedSequence>, 2> material;
+        // The rules' directions first; the sampled ones (their regions built only then) if nothing of those
+        // survives.
+        std::array<std::vector<InterestingDirection>, 2> stages;
         for (const InterestingDirection &d : report.directions)
-            material[d.rule == DirectionRule::Sampled ? 1 : 0].emplace_back(
-                d, sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
+            stages[d.rule == DirectionRule::Sampled ? 1 : 0].push_back(d);
         const std::optional<double> travel = travelDirection(tree, nodeId);
-        for (std::size_t stage = 0; stage < material.size(); ++stage)
+        for (std::size_t stage = 0; stage < stages.size(); ++stage)
         {
-            if (stage > 0 && (material[stage].empty() || !report.prune.kept().empty()))
+            if (stage > 0 && (stages[stage].empty() || !report.prune.kept().empty()))
                 break;
-            const std::vector<NodeId> ids = addChildren(tree, nodeId, material[stage]);
+            std::vector<DirectedSequence> material;
+            material.reserve(stages[stage].size());
+            for (const InterestingDirection &d : stages[stage])
+                material.emplace_back(d,
+                                      sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
+            const std::vector<NodeId> ids = addChildren(tree, nodeId, material);
             report.children.insert(report.children.end(), ids.begin(), ids.end());
-            const bool final = stage + 1 == material.size() || material[stage + 1].empty();
+            const bool final = stage + 1 == stages.size() || stages[stage + 1].empty();
             const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final);
             report.prune.verdicts.insert(report.prune.verdicts.end(), part.verdicts.begin(), part.verdicts.end());
             report.prune.nodeDead = part.nodeDead;
