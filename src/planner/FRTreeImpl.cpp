@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "ompl_frtree/planner/StatePose.h"
 
@@ -105,11 +106,16 @@ namespace ompl_frtree
                 const double reach = robot.footprint.circumscribedRadius() + optimizerParams.margin;
                 for (std::size_t k = i; k < dense.size(); ++k)
                 {
-                    const ConvexPolygon body = robot.footprint.polygonAt(dense[k]);
+                    std::optional<ConvexPolygon> body;  // built only when a hit is near this pose
                     for (const auto &h : hits)
-                        if ((h - dense[k].position()).squaredNorm() <= reach * reach &&
-                            body.slack(h) > -optimizerParams.margin)
+                    {
+                        if ((h - dense[k].position()).squaredNorm() > reach * reach)
+                            continue;
+                        if (!body)
+                            body = robot.footprint.polygonAt(dense[k]);
+                        if (body->slack(h) > -optimizerParams.margin)
                             return false;
+                    }
                 }
             }
             path.push_back(dense[i]);
@@ -202,6 +208,8 @@ namespace ompl_frtree
     bool FRTree::Impl::seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
     {
         // Every point of the segment, every 5 cm, is nearer the sensor than the beams on either side of it.
+        if (scan.size() == 0)
+            return false;
         const int samples = 1 + static_cast<int>(std::ceil((b - a).norm() / 0.05));
         for (int k = 0; k <= samples; ++k)
         {
@@ -209,8 +217,6 @@ namespace ompl_frtree
             const Eigen::Vector2d d = p - scan.pose.position();
             const double angle = wrapAngle(std::atan2(d.y(), d.x()) - scan.pose.yaw);
             const auto it = std::lower_bound(scan.angles.begin(), scan.angles.end(), angle);
-            if (scan.size() == 0)
-                return false;
             const std::size_t hi = it == scan.angles.end() ? 0 : static_cast<std::size_t>(it - scan.angles.begin());
             const std::size_t lo = hi == 0 ? scan.size() - 1 : hi - 1;
             const double reach = std::min(scan.hit(lo) ? scan.ranges[lo] : scan.maxRange,
@@ -365,8 +371,7 @@ namespace ompl_frtree
             robotArea = robotRegion(boundary, robotArea);
             if (!tree->node(current).expanded)
             {
-                if (anchors.size() < tree->size())
-                    anchors.resize(tree->size());
+                anchors.resize(tree->size());  // the tree only grows; nodes not expanded have no anchor yet
                 anchors[current] = robotArea;
                 const ExpansionReport report = m.update.expand(*tree, current, scan, goal);
                 std::string verdicts;
@@ -376,7 +381,6 @@ namespace ompl_frtree
                            pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
                            report.prune.kept().size(), verdicts.c_str());
             }
-            anchors.resize(tree->size());
             stats.treeConstructionMs.push_back(msSince(t0));
 
             // Algorithm 2, then Eq. (1) in the corridor to the chosen node; a node whose corridor the robot cannot
