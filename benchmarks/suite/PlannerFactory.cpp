@@ -104,19 +104,5 @@ namespace ompl_frtree
                 return rh->getExecutedPath();
             return {};
         }
-
-        double scanSeconds(const ob::PlannerPtr &planner)
-        {
-            if (const auto *f = dynamic_cast<const FRTree *>(planner.get()))
-            {
-                double ms = 0.0;
-                for (double t : f->getStats().scanMs)
-                    ms += t;
-                return ms / 1000.0;
-            }
-            if (const auto *rh = dynamic_cast<const RecedingHorizonPlanner *>(planner.get()))
-                return rh->getStats().scanSeconds;
-            return 0.0;
-        }
     }  // namespace bench
 }  // namespace ompl_frtree

@@ -32,9 +32,6 @@ namespace ompl_frtree
 
         /** \brief The trajectory a sensor-based planner drove in its last solve (empty for the others). */
         std::vector<Pose2> drivenPath(const ompl::base::PlannerPtr &planner);
-
-        /** \brief Wall time the planner spent in sensor scans during its last solve (s); 0 for known-map planners. */
-        double scanSeconds(const ompl::base::PlannerPtr &planner);
     }  // namespace bench
 }  // namespace ompl_frtree
 

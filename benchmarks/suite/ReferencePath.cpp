@@ -25,7 +25,7 @@ namespace ompl_frtree
         namespace
         {
             // Bump when the way references are computed changes: old cache entries are then ignored.
-            constexpr const char *kVersion = "reference-v1";
+            constexpr const char *kVersion = "reference-v2";
             constexpr int kShortcutRounds = 6;
             // checkPath's motion resolution (CollisionChecker::motionValid's default), m.
             constexpr double kVerifyResolution = 0.005;
@@ -67,26 +67,18 @@ namespace ompl_frtree
                 return poses;
             }
 
-            /** \brief The reference from the lattice: the lattice path (edges checked at \e params' resolution),
-                shortened if asked; if the result fails the dense ground-truth check (an edge clipped an obstacle
-                between its samples), the search is repeated at the check's resolution. */
-            std::optional<std::vector<Pose2>> latticeReference(const KnownMap &map, const Scenario &scenario,
-                                                               LatticeParams params, bool shortcut)
+            /** \brief The lattice path, or none. LatticeSearch re-checks the path it returns at verifyResolution and
+                drops failing edges before searching again, so it passes the ground-truth check as it is. */
+            std::optional<std::vector<Pose2>> latticePath(const KnownMap &map, const Scenario &scenario,
+                                                          const LatticeParams &params)
             {
-                for (double resolution : {params.motionResolution, 2.0 * kVerifyResolution, kVerifyResolution})
-                {
-                    if (resolution > params.motionResolution)
-                        continue;
-                    params.motionResolution = resolution;
-                    const LatticePath lattice = LatticeSearch(map.truth->checker(), params)
-                                                    .search(scenario.start, scenario.goal, scenario.goalTolerance);
-                    if (!lattice.found)
-                        return std::nullopt;
-                    std::vector<Pose2> path = shortcut ? shorten(map, lattice.poses) : lattice.poses;
-                    if (checkPath(map.truth->checker(), path).collisionFree)
-                        return path;
-                }
-                return std::nullopt;
+                LatticeParams checked = params;
+                checked.verifyResolution = std::min(params.verifyResolution, kVerifyResolution);
+                const LatticePath lattice = LatticeSearch(map.truth->checker(), checked)
+                                                .search(scenario.start, scenario.goal, scenario.goalTolerance);
+                if (!lattice.found)
+                    return std::nullopt;
+                return lattice.poses;
             }
 
             void hashInto(std::uint64_t &h, const std::string &text)
@@ -136,17 +128,17 @@ namespace ompl_frtree
             const KnownMap map(scenario, std::min(motionResolution, kVerifyResolution));
             Reference ref;
             ref.method = "none";
-            if (auto path = latticeReference(map, scenario, settings.lattice, settings.shortcut))
-            {
-                ref.feasible = true;
-                ref.path = std::move(*path);
-                ref.method = settings.shortcut ? "lattice+shortcut" : "lattice";
-            }
-            else if (auto found = rrtstarPath(map, settings.fallbackTime))
+            std::optional<std::vector<Pose2>> found = latticePath(map, scenario, settings.lattice);
+            if (found)
+                ref.method = "lattice";
+            else if ((found = rrtstarPath(map, settings.fallbackTime)))
+                ref.method = "rrtstar";
+            if (found)
             {
                 ref.feasible = true;
                 ref.path = settings.shortcut ? shorten(map, *found) : *found;
-                ref.method = "rrtstar";
+                if (pathLength(ref.path) < pathLength(*found))
+                    ref.method += "+shortcut";
             }
             ref.length = ref.feasible ? pathLength(ref.path) : 0.0;
             ref.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -162,7 +154,7 @@ namespace ompl_frtree
             text << std::setprecision(17) << kVersion << ' ' << settings.lattice.resolution << ' '
                  << settings.lattice.headings << ' ' << settings.lattice.motionResolution << ' '
                  << settings.lattice.rotationCost << ' ' << settings.fallbackTime << ' ' << settings.shortcut << ' '
-                 << motionResolution << '\n'
+                 << std::min(motionResolution, kVerifyResolution) << '\n'
                  << describeWorld(scenario);
             std::uint64_t h = 1469598103934665603ULL;
             hashInto(h, text.str());

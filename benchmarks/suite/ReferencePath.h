@@ -16,7 +16,7 @@ namespace ompl_frtree
         {
             bool feasible{false};  ///< a collision-free path to the goal exists (was found)
             double length{0.0};    ///< its length (m)
-            std::string method;    ///< "lattice", "lattice+shortcut", "rrtstar", or "none"
+            std::string method;    ///< "lattice" or "rrtstar", with "+shortcut" when shortening helped; or "none"
             double seconds{0.0};   ///< time spent computing it (s)
             std::vector<Pose2> path;
         };

@@ -34,7 +34,8 @@ namespace ompl_frtree
         struct ReferenceSettings
         {
             /** \brief reference_resolution, reference_headings, reference_rotation_cost; edges are searched at 2 cm
-                of footprint travel and the result is verified at 5 mm (searched again at 5 mm if that fails). */
+                of footprint travel; LatticeSearch re-checks the path found at 5 mm and searches again without any edge
+                that fails. */
             LatticeParams lattice{0.05, 32, 0.02};
             double fallbackTime{10.0};  ///< reference_time: RRTstar time when the lattice finds nothing (s)
             bool shortcut{true};        ///< reference_shortcut: shorten the lattice path (PathSimplifier)

@@ -84,7 +84,9 @@ namespace ompl_frtree
                     if (reference.feasible)
                         run["length over optimal REAL"] = real(check.length / reference.length);
                 }
-                const double scan = scanSeconds(planner);
+                // The sensor-based planners report their scan time as a planner data property (already in run).
+                const auto scanTime = run.find("scan time REAL");
+                const double scan = scanTime != run.end() ? std::stod(scanTime->second) : 0.0;
                 run["scan time REAL"] = real(scan);
                 const auto time = run.find("time REAL");
                 if (time != run.end())

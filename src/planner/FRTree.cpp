@@ -332,6 +332,10 @@ namespace ompl_frtree
         data.properties["goal selection time REAL"] = std::to_string(median(stats.goalSelectionMs));
         data.properties["trajectory optimization time REAL"] = std::to_string(median(stats.trajectoryOptimizationMs));
         data.properties["replanning cycle time REAL"] = std::to_string(median(stats.cycleMs));
+        double scanMs = 0.0;
+        for (double t : stats.scanMs)
+            scanMs += t;
+        data.properties["scan time REAL"] = std::to_string(scanMs / 1000.0);  // s, all scans of the navigation
         if (!impl_->tree)
             return;
         // Vertices: the replan points of the nodes that were kept (tag = NodeStatus); edges: tree edges.

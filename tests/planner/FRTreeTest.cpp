@@ -318,8 +318,9 @@ TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
     ob::PlannerData data(nav.si);
     nav.planner->getPlannerData(data);
     for (const char *p : {"replans INTEGER", "tree nodes INTEGER", "dead nodes INTEGER", "tree construction time REAL",
-                          "goal selection time REAL", "trajectory optimization time REAL"})
+                          "goal selection time REAL", "trajectory optimization time REAL", "scan time REAL"})
         EXPECT_EQ(data.properties.count(p), 1u) << p;
+    EXPECT_GT(std::stod(data.properties["scan time REAL"]), 0.0);  // at least the first scan
     EXPECT_EQ(std::stoi(data.properties["tree nodes INTEGER"]), static_cast<int>(nav.planner->getTree().size()));
     EXPECT_GE(data.numVertices(), 1u);
     EXPECT_EQ(data.numEdges() + 1, data.numVertices());  // a tree
