@@ -347,7 +347,7 @@ namespace ompl_frtree
         si->freeState(state);
         if (problem.empty() && checker)
         {
-            const PathCheck check = checkPath(*checker, dense);
+            const PathCheck check = checkPath(*checker, dense, params.collisionResolution);
             if (!check.collisionFree)
                 problem = "the optimized path collides with the world at state " + std::to_string(check.firstCollision);
         }

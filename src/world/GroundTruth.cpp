@@ -13,7 +13,7 @@ namespace ompl_frtree
         return length;
     }
 
-    PathCheck checkPath(const CollisionChecker &checker, const std::vector<Pose2> &path)
+    PathCheck checkPath(const CollisionChecker &checker, const std::vector<Pose2> &path, double resolution)
     {
         PathCheck result;
         result.length = pathLength(path);
@@ -22,9 +22,11 @@ namespace ompl_frtree
             if (i > 0)
             {
                 result.maxStep = std::max(result.maxStep, (path[i].position() - path[i - 1].position()).norm());
-                result.maxYawStep = std::max(result.maxYawStep, std::abs(angleDifference(path[i].yaw, path[i - 1].yaw)));
+                result.maxYawStep =
+                    std::max(result.maxYawStep, std::abs(angleDifference(path[i].yaw, path[i - 1].yaw)));
             }
-            const bool ok = i == 0 ? !checker.inCollision(path[i]) : checker.motionValid(path[i - 1], path[i]);
+            const bool ok =
+                i == 0 ? !checker.inCollision(path[i]) : checker.motionValid(path[i - 1], path[i], resolution);
             if (!ok && result.collisionFree)
             {
                 result.collisionFree = false;

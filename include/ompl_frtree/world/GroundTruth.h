@@ -11,16 +11,17 @@ namespace ompl_frtree
     /** \brief The verdict of checking a driven path against the true world with the exact footprint. */
     struct PathCheck
     {
-        bool collisionFree{true};   ///< no pose and no motion between consecutive poses touches an obstacle or wall
+        bool collisionFree{true};       ///< no pose and no motion between consecutive poses touches an obstacle or wall
         std::size_t firstCollision{0};  ///< index of the first pose whose motion (from the previous pose) collides
-        double length{0.0};         ///< length of the path's positions (m)
-        double maxStep{0.0};        ///< largest position step between consecutive poses (m)
-        double maxYawStep{0.0};     ///< largest heading step between consecutive poses (rad)
+        double length{0.0};             ///< length of the path's positions (m)
+        double maxStep{0.0};            ///< largest position step between consecutive poses (m)
+        double maxYawStep{0.0};         ///< largest heading step between consecutive poses (rad)
     };
 
     /** \brief Checks \e path densely against the world behind \e checker: every pose, and every motion between
-        consecutive poses (CollisionChecker::motionValid), so the verdict does not depend on how dense the path is. */
-    PathCheck checkPath(const CollisionChecker &checker, const std::vector<Pose2> &path);
+        consecutive poses (CollisionChecker::motionValid at \e resolution of footprint travel), so the verdict does not
+        depend on how dense the path is. */
+    PathCheck checkPath(const CollisionChecker &checker, const std::vector<Pose2> &path, double resolution = 0.005);
 
     /** \brief Length of the positions of \e path (m). */
     double pathLength(const std::vector<Pose2> &path);
