@@ -14,7 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/render/NavigationPictures.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"

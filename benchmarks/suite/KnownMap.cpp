@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 namespace ob = ompl::base;
 

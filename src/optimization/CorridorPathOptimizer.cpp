@@ -11,6 +11,7 @@
 #include "ompl_frtree/optimization/ObstacleSampling.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 namespace ompl_frtree
 {
@@ -20,20 +21,6 @@ namespace ompl_frtree
 
         /** \brief Positions closer than this are one point (m). */
         constexpr double kSamePoint = 1e-9;
-
-        Pose2 toPose(const ob::State *state)
-        {
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            return {s->getX(), s->getY(), s->getYaw()};
-        }
-
-        std::vector<Pose2> posesOf(const ompl::geometric::PathGeometric &path)
-        {
-            std::vector<Pose2> poses;
-            for (std::size_t i = 0; i < path.getStateCount(); ++i)
-                poses.push_back(toPose(path.getState(i)));
-            return poses;
-        }
 
         double segmentDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
         {
@@ -218,7 +205,7 @@ namespace ompl_frtree
 
         PathQuality measure(const ompl::geometric::PathGeometric &path) const
         {
-            PathQuality quality = PathQuality::measure(posesOf(path), params.qualityResolution);
+            PathQuality quality = PathQuality::measure(pathPoses(path), params.qualityResolution);
             quality.omplSmoothness = path.smoothness();
             return quality;
         }
@@ -335,12 +322,10 @@ namespace ompl_frtree
     std::string CorridorPathOptimizer::Impl::verify(const std::vector<Pose2> &dense) const
     {
         ob::State *state = si->allocState();
-        auto *se2 = state->as<ob::SE2StateSpace::StateType>();
         std::string problem;
         for (std::size_t i = 0; i < dense.size() && problem.empty(); ++i)
         {
-            se2->setXY(dense[i].x, dense[i].y);
-            se2->setYaw(dense[i].yaw);
+            poseToState(dense[i], state);
             if (!si->isValid(state))
                 problem = "state " + std::to_string(i) + " of the optimized path is invalid";
         }
@@ -359,7 +344,7 @@ namespace ompl_frtree
                                           const std::vector<Pose2> &handOvers,
                                           const ob::PlannerTerminationCondition &ptc)
     {
-        const std::vector<Pose2> poses = posesOf(path);
+        const std::vector<Pose2> poses = pathPoses(path);
         if (poses.size() < 2)
             return fail("the path has fewer than two states");
         stats.before = measure(path);
@@ -372,16 +357,9 @@ namespace ompl_frtree
         const std::string problem = verify(*dense);
         if (!problem.empty())
             return fail(problem);
+        // The input's own end states, the optimized poses between them.
         ompl::geometric::PathGeometric result(si, path.getState(0));
-        ob::State *state = si->allocState();
-        auto *se2 = state->as<ob::SE2StateSpace::StateType>();
-        for (std::size_t i = 1; i + 1 < dense->size(); ++i)
-        {
-            se2->setXY((*dense)[i].x, (*dense)[i].y);
-            se2->setYaw(wrapAngle((*dense)[i].yaw));
-            result.append(state);
-        }
-        si->freeState(state);
+        appendPoses(std::vector<Pose2>(dense->begin() + 1, dense->end() - 1), result);
         result.append(path.getState(path.getStateCount() - 1));
         stats.after = measure(result);
         if (params.requireNoLonger && stats.after.length > stats.before.length)
@@ -441,7 +419,7 @@ namespace ompl_frtree
             {
                 if (!impl_->world)
                     return impl_->fail("no world is set (setWorld) to build the corridor from");
-                const std::vector<Pose2> poses = posesOf(path);
+                const std::vector<Pose2> poses = pathPoses(path);
                 std::vector<Pose2> handOvers;
                 const std::vector<ConvexPolygon> corridor =
                     poses.empty() ? std::vector<ConvexPolygon>() : impl_->corridorFor(poses, handOvers);

@@ -7,6 +7,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "ompl_frtree/optimization/StatePose.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -55,8 +57,7 @@ namespace ompl_frtree
 
     double RegionContainmentValidityChecker::clearance(const ompl::base::State *state) const
     {
-        const auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
-        return clearance(Pose2(se2->getX(), se2->getY(), se2->getYaw()));
+        return clearance(stateToPose(state));
     }
 
     bool RegionContainmentValidityChecker::isValid(const ompl::base::State *state) const

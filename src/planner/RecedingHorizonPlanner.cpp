@@ -13,7 +13,7 @@
 
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
 #include "ompl_frtree/planner/PositionGoal.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

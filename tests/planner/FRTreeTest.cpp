@@ -9,7 +9,7 @@
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LatticeSearch.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"

@@ -11,7 +11,7 @@
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
 #include "ompl_frtree/planner/PositionGoal.h"
 #include "ompl_frtree/planner/RecedingHorizonPlanner.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
 

@@ -9,7 +9,7 @@
 #include "ompl_frtree/planner/SeenFreeSpace.h"
 #include "ompl_frtree/planner/SeenObstacleMap.h"
 #include "ompl_frtree/planner/SeenObstacleValidityChecker.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 using namespace ompl_frtree;
 

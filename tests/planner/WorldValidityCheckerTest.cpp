@@ -10,7 +10,7 @@
 
 #include "ompl_frtree/planner/FootprintMotionValidator.h"
 #include "ompl_frtree/planner/ObstacleClearance.h"
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 
 namespace ob = ompl::base;

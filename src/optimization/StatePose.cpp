@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/StatePose.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 #include <algorithm>
 #include <cmath>
