@@ -41,12 +41,15 @@ namespace ompl_frtree
         const std::vector<ConvexPolygon> &corridor = problem.corridor;
         const bool given = problem.handOverPoses.size() + 1 == corridor.size();
         points_.push_back(problem.start.position());
-        std::vector<ConvexPolygon> intersections;
+        std::vector<ConvexPolygon> intersections;  // only needed to place the hand-overs the problem does not give
         for (std::size_t i = 0; i + 1 < corridor.size(); ++i)
-        {
-            intersections.push_back(corridor[i].intersection(corridor[i + 1]));
-            points_.push_back(given ? problem.handOverPoses[i].position() : intersections.back().centroid());
-        }
+            if (given)
+                points_.push_back(problem.handOverPoses[i].position());
+            else
+            {
+                intersections.push_back(corridor[i].intersection(corridor[i + 1]));
+                points_.push_back(intersections.back().centroid());
+            }
         const Eigen::Vector2d last = points_.back();
         if (problem.goal)
             points_.push_back(problem.goal->position());

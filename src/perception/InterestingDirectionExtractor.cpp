@@ -330,13 +330,10 @@ namespace ompl_frtree
                 {*goalAngle, std::min(goalDistance, topology.freeRange(*goalAngle, params_.freeLengthHalfAngle)),
                  DirectionRule::Goal});
         std::vector<InterestingDirection> directions = merge(std::move(candidates.list()), params_.minAngle);
-        if (n > 0)
-            for (unsigned int k = 0; k < params_.sampledDirections; ++k)
-            {
-                const double angle = wrapAngle(kTwoPi * k / params_.sampledDirections);
-                directions.push_back(
-                    {angle, topology.freeRange(angle, params_.freeLengthHalfAngle), DirectionRule::Sampled});
-            }
+        Candidates sampled(topology, params_.freeLengthHalfAngle);
+        for (unsigned int k = 0; n > 0 && k < params_.sampledDirections; ++k)
+            sampled.add(kTwoPi * k / params_.sampledDirections, DirectionRule::Sampled);
+        directions.insert(directions.end(), sampled.list().begin(), sampled.list().end());
         return directions;
     }
 }  // namespace ompl_frtree
