@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "ompl_frtree/geometry/Footprint.h"
+#include "ompl_frtree/geometry/Segment.h"
 
 namespace ompl_frtree
 {
@@ -320,6 +322,22 @@ namespace ompl_frtree
             const ChebyshevBall ball = feasible.chebyshevBall();
             if (ball.radius > best.slack)
                 best = {Pose2(ball.center, yaw), ball.radius};
+        }
+        return best;
+    }
+
+    Eigen::Vector2d ConvexPolygon::nearestPoint(const Eigen::Vector2d &p) const
+    {
+        if (isEmpty())
+            throw std::invalid_argument("ConvexPolygon::nearestPoint: the polygon is empty");
+        if (contains(p, 0.0))
+            return p;
+        Eigen::Vector2d best = vertices_.front();
+        for (std::size_t i = 0; i < vertices_.size(); ++i)
+        {
+            const Eigen::Vector2d q = nearestPointOnSegment(p, vertices_[i], vertices_[(i + 1) % vertices_.size()]);
+            if ((q - p).squaredNorm() < (best - p).squaredNorm())
+                best = q;
         }
         return best;
     }

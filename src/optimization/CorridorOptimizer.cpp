@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "ompl_frtree/optimization/CorridorReference.h"
+#include "ompl_frtree/geometry/Segment.h"
 
 namespace ompl_frtree
 {
@@ -253,9 +254,9 @@ namespace ompl_frtree
             const std::vector<Pose2> &knots = trajectory.knots;
             for (std::size_t k = 0; k + 1 < knots.size(); ++k)
             {
-                const Eigen::Vector2d a = knots[k].position(), d = knots[k + 1].position() - a;
-                const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-                const double distance = (a + t * d - p).norm();
+                const Eigen::Vector2d a = knots[k].position(), b = knots[k + 1].position();
+                const double t = nearestSegmentParameter(p, a, b);
+                const double distance = (a + t * (b - a) - p).norm();
                 if (distance < bestDistance)
                 {
                     bestDistance = distance;

@@ -8,6 +8,7 @@
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "ompl_frtree/geometry/Segment.h"
 #include "ompl_frtree/optimization/ObstacleSampling.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
@@ -22,13 +23,6 @@ namespace ompl_frtree
         /** \brief Positions closer than this are one point (m). */
         constexpr double kSamePoint = 1e-9;
 
-        double segmentDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        {
-            const Eigen::Vector2d d = b - a;
-            const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-            return (a + t * d - p).norm();
-        }
-
         /** \brief Douglas-Peucker: marks the points of [first, last] to keep. */
         void simplify(const std::vector<Eigen::Vector2d> &points, std::size_t first, std::size_t last, double tolerance,
                       std::vector<bool> &keep)
@@ -37,7 +31,7 @@ namespace ompl_frtree
             std::size_t index = first;
             for (std::size_t i = first + 1; i < last; ++i)
             {
-                const double d = segmentDistance(points[i], points[first], points[last]);
+                const double d = pointSegmentDistance(points[i], points[first], points[last]);
                 if (d > worst)
                 {
                     worst = d;
@@ -75,23 +69,6 @@ namespace ompl_frtree
             return polyline;
         }
 
-        /** \brief The point of convex \e polygon nearest \e p (\e p itself when inside). */
-        Eigen::Vector2d nearestPoint(const ConvexPolygon &polygon, const Eigen::Vector2d &p)
-        {
-            if (polygon.contains(p, 0.0))
-                return p;
-            const std::vector<Eigen::Vector2d> &v = polygon.vertices();
-            Eigen::Vector2d best = v.front();
-            for (std::size_t i = 0; i < v.size(); ++i)
-            {
-                const Eigen::Vector2d a = v[i], d = v[(i + 1) % v.size()] - a;
-                const Eigen::Vector2d q = a + std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) * d;
-                if ((q - p).squaredNorm() < (best - p).squaredNorm())
-                    best = q;
-            }
-            return best;
-        }
-
         /** \brief A convex region around a free convex \e seed inside \e bounds that keeps every obstacle point at
             least \e margin outside: nearest point first, the half-plane through it (pulled in by margin) normal to
             the direction from the seed, which keeps the seed inside; points beyond it are then excluded and
@@ -104,11 +81,11 @@ namespace ompl_frtree
             std::vector<HalfPlane> planes;
             while (!points.empty())
             {
-                auto distance = [&](const Eigen::Vector2d &p) { return (p - nearestPoint(seed, p)).norm(); };
+                auto distance = [&](const Eigen::Vector2d &p) { return (p - seed.nearestPoint(p)).norm(); };
                 const auto nearest =
                     std::min_element(points.begin(), points.end(),
                                      [&](const auto &a, const auto &b) { return distance(a) < distance(b); });
-                const Eigen::Vector2d o = *nearest, q = nearestPoint(seed, o);
+                const Eigen::Vector2d o = *nearest, q = seed.nearestPoint(o);
                 if ((o - q).norm() < margin)
                     return ConvexPolygon();
                 const Eigen::Vector2d normal = (o - q).normalized();

@@ -11,17 +11,7 @@ namespace ompl_frtree
     {
         double polygonDistance(const ConvexPolygon &poly, const Eigen::Vector2d &p)
         {
-            if (poly.contains(p, 0.0))
-                return 0.0;
-            double best = std::numeric_limits<double>::infinity();
-            const auto &v = poly.vertices();
-            for (std::size_t i = 0; i < v.size(); ++i)
-            {
-                const Eigen::Vector2d a = v[i], e = v[(i + 1) % v.size()] - a;
-                const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-                best = std::min(best, (p - (a + t * e)).norm());
-            }
-            return best;
+            return (poly.nearestPoint(p) - p).norm();
         }
     }  // namespace
 

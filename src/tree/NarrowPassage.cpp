@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "ompl_frtree/geometry/Segment.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -10,14 +12,6 @@ namespace ompl_frtree
         double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
         {
             return a.x() * b.y() - a.y() * b.x();
-        }
-
-        double pointSegmentDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        {
-            const Eigen::Vector2d ab = b - a;
-            const double lengthSquared = ab.squaredNorm();
-            const double t = lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
-            return (p - (a + t * ab)).norm();
         }
 
         // True iff each segment's end points lie strictly on opposite sides of the other's line.

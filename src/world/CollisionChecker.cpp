@@ -8,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "ompl_frtree/geometry/Segment.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -117,13 +119,6 @@ namespace ompl_frtree
             box.extend(box.min() - Eigen::Vector2d::Constant(2.0 * margin + 1.0));
             box.extend(box.max() + Eigen::Vector2d::Constant(2.0 * margin + 1.0));
             return ConvexPolygon::fromHalfPlanes(rows, box).vertices();
-        }
-
-        double pointSegmentDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        {
-            const Eigen::Vector2d ab = b - a;
-            const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-            return (a + t * ab - p).norm();
         }
 
         // Largest gap between the projections of a and b onto the edge normals of a (CCW).

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
+#include "ompl_frtree/geometry/Segment.h"
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Scan.h"
 
@@ -328,4 +329,31 @@ TEST(Geometry, BestFootprintPlacementFindsTheFittingHeading)
     const auto narrow = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(0.35, 2.0)));
     EXPECT_LT(narrow.bestFootprintPlacement(fp, 72).slack, 0.0);
     EXPECT_LT(ConvexPolygon().bestFootprintPlacement(fp).slack, 0.0);
+}
+
+TEST(Geometry, NearestPointsOnSegmentsAndPolygons)
+{
+    // Segment: interior projection, clamped ends, a degenerate segment.
+    const Vector2d a(0, 0), b(2, 0);
+    EXPECT_DOUBLE_EQ(nearestSegmentParameter(Vector2d(0.5, 1), a, b), 0.25);
+    EXPECT_DOUBLE_EQ(nearestSegmentParameter(Vector2d(-1, 1), a, b), 0.0);
+    EXPECT_DOUBLE_EQ(nearestSegmentParameter(Vector2d(5, -1), a, b), 1.0);
+    EXPECT_DOUBLE_EQ(nearestSegmentParameter(Vector2d(5, -1), a, a), 0.0);
+    EXPECT_TRUE(nearestPointOnSegment(Vector2d(0.5, 1), a, b).isApprox(Vector2d(0.5, 0)));
+    EXPECT_DOUBLE_EQ(pointSegmentDistance(Vector2d(5, 4), a, b), 5.0);
+    // Polygon: a point inside is its own nearest point; outside, the nearest boundary point (edge or vertex).
+    const auto square = ConvexPolygon::fromBox(Box2(Vector2d(0, 0), Vector2d(1, 1)));
+    EXPECT_TRUE(square.nearestPoint(Vector2d(0.3, 0.6)).isApprox(Vector2d(0.3, 0.6)));
+    EXPECT_TRUE(square.nearestPoint(Vector2d(2, 0.5)).isApprox(Vector2d(1, 0.5)));
+    EXPECT_TRUE(square.nearestPoint(Vector2d(2, 3)).isApprox(Vector2d(1, 1)));
+    EXPECT_TRUE(square.nearestPoint(Vector2d(0.4, -2)).isApprox(Vector2d(0.4, 0)));
+    try
+    {
+        ConvexPolygon().nearestPoint(Vector2d(0, 0));
+        ADD_FAILURE() << "no exception for an empty polygon";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "ConvexPolygon::nearestPoint: the polygon is empty");
+    }
 }

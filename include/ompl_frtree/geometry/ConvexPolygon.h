@@ -101,6 +101,10 @@ namespace ompl_frtree
         /** \brief True iff \e p satisfies every row up to \e tolerance (slack >= -tolerance). */
         bool contains(const Eigen::Vector2d &p, double tolerance = 1e-9) const { return slack(p) >= -tolerance; }
 
+        /** \brief The point of this polygon nearest \e p (\e p itself when inside). Throws std::invalid_argument
+            when the polygon is empty. */
+        Eigen::Vector2d nearestPoint(const Eigen::Vector2d &p) const;
+
         /** \brief True iff \e p lies strictly inside (slack > tolerance). */
         bool containsStrictly(const Eigen::Vector2d &p, double tolerance = 1e-9) const { return slack(p) > tolerance; }
 
