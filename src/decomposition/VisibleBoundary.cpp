@@ -1,6 +1,8 @@
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -13,15 +15,6 @@ namespace ompl_frtree
         constexpr double kWrapSteps = 1.5;
         // Refuse to fill more points than this (a spacing far too small for the scan).
         constexpr std::size_t kMaxPoints = 10000000;
-
-        bool isFullCircle(const Scan &scan)
-        {
-            const std::size_t n = scan.size();
-            if (n < 3)
-                return false;
-            const double span = scan.angles.back() - scan.angles.front();
-            return kTwoPi - span <= kWrapSteps * span / static_cast<double>(n - 1);
-        }
 
         // Appends the points strictly between a and b on the segment (or, if arc, on the circle of radius r around
         // o from angle a0 turning by da), no more than spacing apart.
@@ -59,9 +52,98 @@ namespace ompl_frtree
             double spacing_;
             std::vector<Eigen::Vector2d> &out_;
         };
+
+        // Distance from o (strictly inside the polygon) along the world angle a to the polygon's boundary.
+        double exitDistance(const ConvexPolygon &polygon, const Eigen::Vector2d &o, double a)
+        {
+            const Eigen::Vector2d d = unitVector(a);
+            double t = std::numeric_limits<double>::infinity();
+            for (const HalfPlane &h : polygon.halfPlanes())
+            {
+                const double rate = h.normal.dot(d);
+                if (rate > 0.0)
+                    t = std::min(t, h.slack(o) / rate);
+            }
+            return t;
+        }
+
+        // The boundary of the polygon around o (strictly inside) from world angle a0 counter-clockwise to a1: its
+        // points at both angles, the vertices between, and filling no more than the spacing apart.
+        void closeAlong(const ConvexPolygon &polygon, const Eigen::Vector2d &o, double a0, double a1, Filler &fill,
+                        std::vector<Eigen::Vector2d> &out)
+        {
+            std::vector<std::pair<double, Eigen::Vector2d>> corners;  // (turn from a0, point)
+            for (const Eigen::Vector2d &v : polygon.vertices())
+            {
+                const Eigen::Vector2d d = v - o;
+                double turn = std::fmod(std::atan2(d.y(), d.x()) - a0, kTwoPi);
+                if (turn < 0.0)
+                    turn += kTwoPi;
+                if (turn > 0.0 && turn < a1 - a0)
+                    corners.emplace_back(turn, v);
+            }
+            std::sort(corners.begin(), corners.end(),
+                      [](const auto &a, const auto &b) { return a.first < b.first; });
+            Eigen::Vector2d previous = o + exitDistance(polygon, o, a0) * unitVector(a0);
+            out.push_back(previous);
+            corners.emplace_back(a1 - a0, o + exitDistance(polygon, o, a1) * unitVector(a1));
+            for (const auto &corner : corners)
+            {
+                fill.segment(previous, corner.second);
+                out.push_back(corner.second);
+                previous = corner.second;
+            }
+        }
     }  // namespace
 
-    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing)
+    bool coversFullCircle(const Scan &scan)
+    {
+        const std::size_t n = scan.size();
+        if (n < 3)
+            return false;
+        const double span = scan.angles.back() - scan.angles.front();
+        return kTwoPi - span <= kWrapSteps * span / static_cast<double>(n - 1);
+    }
+
+    bool seesFreeDisc(const Scan &scan, const Eigen::Vector2d &centre, double radius)
+    {
+        const std::size_t n = scan.size();
+        const Eigen::Vector2d d = centre - scan.pose.position();
+        const double r = d.norm();
+        if (n == 0 || !(r > radius))
+            return false;
+        const double half = std::asin(radius / r);
+        const double a = wrapAngle(std::atan2(d.y(), d.x()) - scan.pose.yaw);
+        const bool full = coversFullCircle(scan);
+        if (!full && (a - half < scan.angles.front() || a + half > scan.angles.back()))
+            return false;
+        // The beams inside [a - half, a + half] (unwrapped around the circle when full) and one more each side.
+        auto reaches = [&](std::size_t i) { return (scan.hit(i) ? scan.ranges[i] : scan.maxRange) >= r + radius; };
+        const long count = static_cast<long>(n);
+        long lo = std::lower_bound(scan.angles.begin(), scan.angles.end(), a - half) - scan.angles.begin() - 1;
+        long hi = std::upper_bound(scan.angles.begin(), scan.angles.end(), a + half) - scan.angles.begin();
+        if (full)
+        {
+            // Angles below the first beam or above the last wrap around.
+            if (a - half < scan.angles.front())
+                lo = std::lower_bound(scan.angles.begin(), scan.angles.end(), a - half + kTwoPi) -
+                     scan.angles.begin() - 1 - count;
+            if (a + half > scan.angles.back())
+                hi = std::upper_bound(scan.angles.begin(), scan.angles.end(), a + half - kTwoPi) -
+                     scan.angles.begin() + count;
+        }
+        else
+        {
+            lo = std::max(lo, 0L);
+            hi = std::min(hi, count - 1);
+        }
+        for (long i = lo; i <= hi; ++i)
+            if (!reaches(static_cast<std::size_t>(((i % count) + count) % count)))
+                return false;
+        return true;
+    }
+
+    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing, const ConvexPolygon &knownFree)
     {
         if (!(spacing > 0.0) || !std::isfinite(spacing))
             throw std::invalid_argument("visibleBoundaryPoints: spacing must be positive and finite (got " +
@@ -78,7 +160,7 @@ namespace ompl_frtree
             ends[i] = scan.endpoint(i);
         out.reserve(2 * n);
         Filler fill(spacing, out);
-        const bool full = isFullCircle(scan);
+        const bool full = coversFullCircle(scan);
         const Eigen::Vector2d o = scan.pose.position();
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -97,14 +179,20 @@ namespace ompl_frtree
         if (!full)
         {
             // Nothing outside the fov was seen: close the boundary along its edge rays and, around the unseen side,
-            // along the circle of radius spacing about the sensor, which leaves the sensor's own position free.
+            // along the known free polygon (the robot's own place), or else the circle of radius spacing about the
+            // sensor, which leaves the sensor's own position free.
             const double first = scan.worldAngle(0), last = scan.worldAngle(n - 1);
-            fill.arc(o, spacing, last, first + kTwoPi - last);
+            const bool closeAlongFree = knownFree.containsStrictly(o);
+            if (closeAlongFree)
+                closeAlong(knownFree, o, last, first + kTwoPi, fill, out);
+            else
+                fill.arc(o, spacing, last, first + kTwoPi - last);
             for (std::size_t i : {std::size_t(0), n - 1})
             {
-                const Eigen::Vector2d start = o + spacing * unitVector(scan.worldAngle(i));
+                const double inner = closeAlongFree ? exitDistance(knownFree, o, scan.worldAngle(i)) : spacing;
+                const Eigen::Vector2d start = o + inner * unitVector(scan.worldAngle(i));
                 out.push_back(start);
-                if ((ends[i] - o).norm() > spacing)
+                if ((ends[i] - o).norm() > inner)
                     fill.segment(start, ends[i]);
             }
         }

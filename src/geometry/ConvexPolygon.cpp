@@ -342,6 +342,30 @@ namespace ompl_frtree
         return best;
     }
 
+    ConvexPolygon ConvexPolygon::inflated(double distance) const
+    {
+        if (isEmpty())
+            return {};
+        std::vector<HalfPlane> rows = halfPlanes_;
+        for (HalfPlane &h : rows)
+            h.offset += distance;
+        // A corner of interior angle a moves distance / sin(a / 2) out: the clipping box must hold that.
+        double smallestSine = 1.0;
+        const std::size_t n = vertices_.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d in = (vertices_[i] - vertices_[(i + n - 1) % n]).normalized();
+            const Eigen::Vector2d out = (vertices_[(i + 1) % n] - vertices_[i]).normalized();
+            const double interior = M_PI - std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+            smallestSine = std::min(smallestSine, std::sin(0.5 * interior));
+        }
+        const double reach = 2.0 * distance / std::max(smallestSine, 1e-12) + 1.0;
+        Box2 box = boundingBox();
+        box.extend(box.min() - Eigen::Vector2d::Constant(reach));
+        box.extend(box.max() + Eigen::Vector2d::Constant(reach));
+        return fromHalfPlanes(rows, box);
+    }
+
     ConvexPolygon ConvexPolygon::transformed(const Pose2 &pose) const
     {
         Points moved;

@@ -220,6 +220,8 @@ namespace ompl_frtree
         impl_->history.clear();
         impl_->anchors.clear();
         impl_->passages.clear();
+        impl_->looks.clear();
+        impl_->recentScans.clear();
         impl_->stats = NavigationStats();
         impl_->velocity.setZero();
         progressReplans_ = 0;

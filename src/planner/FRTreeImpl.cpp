@@ -14,6 +14,12 @@ namespace ompl_frtree
     using frtree_detail::CorridorRegion;
     using frtree_detail::msSince;
 
+    namespace
+    {
+        // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
+        constexpr int kMaxFacings = 2;
+    }  // namespace
+
     // ------------------------------------------------------------------------------------- the replanning loop
 
     Scan FRTree::Impl::limitRange(Scan scan) const
@@ -43,6 +49,13 @@ namespace ompl_frtree
         region = decomposition.seed(pose.position(), points, 2.0 * fp.circumscribedRadius());
         if (region.containsFootprint(fp, pose, -optimizerParams.margin))
             return region;
+        if (!fullView)
+        {
+            // A limited field of view: bounded by the robot's own place where the sensor does not see it.
+            region = ownPlaceRegion(decomposition, points);
+            if (region.containsFootprint(fp, pose, -optimizerParams.margin))
+                return region;
+        }
         return fallback;
     }
 
@@ -100,7 +113,7 @@ namespace ompl_frtree
             {
                 sinceScan = 0.0;
                 const auto t0 = Clock::now();
-                const Scan scan = limitRange(sensor.scan(dense[i - 1]));
+                const Scan scan = scanAt(sensor, dense[i - 1]);
                 scanMs += msSince(t0);
                 const auto hits = scan.hitPoints();
                 const double reach = robot.footprint.circumscribedRadius() + optimizerParams.margin;
@@ -216,6 +229,8 @@ namespace ompl_frtree
             const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / samples);
             const Eigen::Vector2d d = p - scan.pose.position();
             const double angle = wrapAngle(std::atan2(d.y(), d.x()) - scan.pose.yaw);
+            if (!fullView && (angle < scan.angles.front() || angle > scan.angles.back()))
+                return false;  // outside the field of view: not seen
             const auto it = std::lower_bound(scan.angles.begin(), scan.angles.end(), angle);
             const std::size_t hi = it == scan.angles.end() ? 0 : static_cast<std::size_t>(it - scan.angles.begin());
             const std::size_t lo = hi == 0 ? scan.size() - 1 : hi - 1;
@@ -304,8 +319,12 @@ namespace ompl_frtree
         // The anchor of the parent, Q_A and Q_B, with a bridge wherever a hand-over cannot hold the footprint.
         const TreeNode &c = tree->node(child);
         passages.resize(tree->size());
-        std::vector<CorridorRegion> walk{
-            {anchors[c.parent], c.parent}, {c.sequence.regions[0], child}, {c.sequence.regions[1], child}};
+        // A child of a later view (limited field of view) starts where the robot turned to look.
+        std::vector<CorridorRegion> walk{{anchors[c.parent], c.parent}};
+        for (const ConvexPolygon &q : viewApproach)
+            walk.push_back({q, child});
+        walk.push_back({c.sequence.regions[0], child});
+        walk.push_back({c.sequence.regions[1], child});
         if (!bridgeHandOvers(walk))
             return false;
         passages[child].clear();
@@ -360,20 +379,25 @@ namespace ompl_frtree
             ReplanRecord rec;
             rec.pose = pose;
             auto t0 = Clock::now();
-            scan = limitRange(sensor.scan(pose));
+            scan = scanAt(sensor, pose);
             stats.scanMs.push_back(msSince(t0));
+            rec.sensorPose = scan.pose;
             for (std::size_t i = 0; i < scan.size(); ++i)
                 rec.scanPoints.push_back(scan.endpoint(i));
 
             // Algorithm 1 at the node the robot reached (a node reached again by backtracking is expanded already).
             t0 = Clock::now();
-            boundary = visibleBoundaryPoints(scan, treeParams.boundarySpacing);
+            boundary = visibleBoundary();
             robotArea = robotRegion(boundary, robotArea);
             if (!tree->node(current).expanded)
             {
                 anchors.resize(tree->size());  // the tree only grows; nodes not expanded have no anchor yet
                 anchors[current] = robotArea;
-                const ExpansionReport report = m.update.expand(*tree, current, scan, goal);
+                // With a limited field of view the node is settled only after looking around (lookAround).
+                const ExpansionReport report =
+                    m.update.expand(*tree, current, scan, goal, ExpansionView{&boundary, fullView});
+                markSeen(current);
+                looks[current].pending = !fullView;
                 std::string verdicts;
                 for (const auto &v : report.prune.verdicts)
                     verdicts += std::string(" ") + toString(v.reason);
@@ -387,7 +411,9 @@ namespace ompl_frtree
             // traverse is dead, and the choice is made again.
             stats.goalSelectionMs.push_back(0.0);
             stats.trajectoryOptimizationMs.push_back(0.0);
+            lookAround(m, sensor, current, goal, rec, robotArea);
             bool moved = false;
+            int facings = 0;
             while (!moved && !ptc)
             {
                 t0 = Clock::now();
@@ -410,6 +436,11 @@ namespace ompl_frtree
                 const bool goalInReach = std::any_of(chosen.sequence.regions.begin(), chosen.sequence.regions.end(),
                                                      [&goal](const ConvexPolygon &q) { return q.contains(goal); });
                 const Eigen::Vector2d target = goalInReach ? goal : chosen.replanPoint;
+                if (facings < kMaxFacings && faceTarget(m, sensor, current, target, goal, rec, robotArea))
+                {
+                    ++facings;
+                    continue;  // turned to see the way there: select again with what that view showed
+                }
                 std::vector<CorridorRegion> corridor = buildCorridor(choice.path, robotArea);
                 if (goalInReach && !chosen.sequence.regions[2].isEmpty())
                     corridor.push_back({chosen.sequence.regions[2], chosen.id});

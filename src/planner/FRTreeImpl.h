@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -57,6 +58,18 @@ namespace ompl_frtree
         int bridgeOrientations{12};
         /** \brief Bridging regions grow from a thin ellipse: strips as wide as the gap they pass (m). */
         double bridgeShortAxis{0.1};
+        /** \brief The robot's own place counts as free up to this far beyond its footprint, so that a region around
+            it can hold it with the margins though the sensor does not see all of it (m). */
+        double ownPlaceClearance{0.03};
+        /** \brief A place to turn in must hold the disc the footprint sweeps, with this clearance beyond the
+            optimizer's margin (m). */
+        double turnClearance{0.01};
+        /** \brief Places to turn in are searched this far (m) from the robot, in steps of lookStep (m). */
+        double lookReach{1.0};
+        double lookStep{0.1};
+        /** \brief With a limited field of view, regions are bounded by what this many scans saw together: the
+            latest and the ones before it (while driving the robot rescans every recheckDistance). */
+        std::size_t unitedScans{4};
 
         Impl()
         {
@@ -82,6 +95,28 @@ namespace ompl_frtree
         // Per node: its Q_A and Q_B with the bridging regions their hand-overs needed, from the parent's anchor on
         // (found with the scan the regions were built from, which saw that place best).
         std::vector<std::vector<ConvexPolygon>> passages;
+
+        // Per node, looking around with a limited field of view: the bearings (one-degree sectors) seen from the
+        // node's place, and where the robot turns there (a spot whose region holds its whole turning disc).
+        struct NodeLook
+        {
+            std::vector<bool> seen;
+            std::optional<Eigen::Vector2d> spot;
+            std::vector<ConvexPolygon> spotPath;  // from the anchor (excluded) to the region holding the turning disc
+            bool noSpot{false};   // searched, none found: the robot cannot look around here
+            bool pending{false};  // expanded with views still to come: not yet settled (dead or alive)
+        };
+        std::vector<NodeLook> looks;
+        // The latest scans taken anywhere (cycle, look, or recheck while driving), newest first, each with the
+        // robot's own place then: a limited field of view is helped out by what the scans before saw.
+        struct SeenPlace
+        {
+            Scan scan;
+            ConvexPolygon place;
+        };
+        std::deque<SeenPlace> recentScans;
+        // The regions from the expanding node's anchor to where this view is taken (empty for the first view).
+        std::vector<ConvexPolygon> viewApproach;
 
         Eigen::Vector3d velocity{0.0, 0.0, 0.0};
         Pose2 pose;
@@ -121,6 +156,27 @@ namespace ompl_frtree
                    NodeId &lastNode);
         std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
         Scan scan;                              // this cycle's scan
+        bool fullView{true};                    // the scan covers the full circle
+
+        // Scanning, and looking around with a limited field of view (FRTreeLookAround.cpp).
+        Scan scanAt(Sensor &sensor, const Pose2 &at);
+        std::vector<Eigen::Vector2d> visibleBoundary();
+        ConvexPolygon ownPlace() const;
+        ConvexPolygon ownPlaceRegion(const LineSegmentDecomposition &decomposition,
+                                     const std::vector<Eigen::Vector2d> &points) const;
+        double sensorCentre() const;
+        bool inView(double bearing, double inset) const;
+        void markSeen(NodeId node);
+        bool atNodePlace(NodeId node) const;
+        std::optional<double> nextLookHeading(NodeId node, std::optional<double> bearing) const;
+        bool findSpot(NodeId node);
+        bool turnAndLook(Modules &m, Sensor &sensor, NodeId node, double sensorHeading, const Eigen::Vector2d &goal,
+                         ReplanRecord &record, ConvexPolygon &robotArea);
+        void lookAround(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &goal, ReplanRecord &record,
+                        ConvexPolygon &robotArea);
+        bool faceTarget(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &target,
+                        const Eigen::Vector2d &goal, ReplanRecord &record, ConvexPolygon &robotArea);
+        double bearingFromSensor(const Eigen::Vector2d &p) const;
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
         void record(ReplanRecord &r) const;

@@ -9,6 +9,6 @@ namespace ompl_frtree
 
     Scan LidarSensor::scan(const Pose2 &pose)
     {
-        return lidar_.scan(pose, &rng_);
+        return lidar_.scan(pose.compose(mounting()), &rng_);
     }
 }  // namespace ompl_frtree

@@ -77,7 +77,8 @@ namespace ompl_frtree
     }
 
     ExpansionReport DynamicTreeUpdate::expand(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
-                                              const std::optional<Eigen::Vector2d> &goal) const
+                                              const std::optional<Eigen::Vector2d> &goal,
+                                              const ExpansionView &view) const
     {
         {
             // A reference into the tree would dangle once children are added: check, then let it go.
@@ -89,22 +90,45 @@ namespace ompl_frtree
                 throw std::logic_error("DynamicTreeUpdate::expand: node " + std::to_string(nodeId) + " is " +
                                        toString(n.status) + ", not visited");
         }
+        return expandView(tree, nodeId, scan, goal, view);
+    }
+
+    ExpansionReport DynamicTreeUpdate::addView(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                               const std::optional<Eigen::Vector2d> &goal,
+                                               const ExpansionView &view) const
+    {
+        {
+            const TreeNode &n = tree.node(nodeId);
+            if (!n.expanded || n.status != NodeStatus::Visited)
+                throw std::logic_error("DynamicTreeUpdate::addView: node " + std::to_string(nodeId) + " is " +
+                                       (n.expanded ? toString(n.status) : "not expanded") +
+                                       ", not an expanded visited node");
+        }
+        return expandView(tree, nodeId, scan, goal, view);
+    }
+
+    ExpansionReport DynamicTreeUpdate::expandView(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                                  const std::optional<Eigen::Vector2d> &goal,
+                                                  const ExpansionView &view) const
+    {
         ExpansionReport report;
         report.featurePoints = featureExtractor_.extract(scan);
         report.directions = directionExtractor_.extract(scan, report.featurePoints, goal);
-        const std::vector<Eigen::Vector2d> obstacles = visibleBoundaryPoints(scan, params_.boundarySpacing);
-        if (nodeId == tree.root())
+        const std::vector<Eigen::Vector2d> computed =
+            view.boundary ? std::vector<Eigen::Vector2d>() : visibleBoundaryPoints(scan, params_.boundarySpacing);
+        const std::vector<Eigen::Vector2d> &obstacles = view.boundary ? *view.boundary : computed;
+        if (nodeId == tree.root() && !tree.node(nodeId).expanded)
             tree.addVisitedRegion(sequenceBuilder_.decomposition().seed(tree.node(nodeId).replanPoint, obstacles,
                                                                         params_.visitedSeedHalfSize));
         // The rules' directions first; the sampled ones (their regions built only then) if nothing of those
-        // survives.
+        // survives, nor any child of an earlier view.
         std::array<std::vector<InterestingDirection>, 2> stages;
         for (const InterestingDirection &d : report.directions)
             stages[d.rule == DirectionRule::Sampled ? 1 : 0].push_back(d);
         const std::optional<double> travel = travelDirection(tree, nodeId);
         for (std::size_t stage = 0; stage < stages.size(); ++stage)
         {
-            if (stage > 0 && (stages[stage].empty() || !report.prune.kept().empty()))
+            if (stage > 0 && (stages[stage].empty() || isAlive(tree, nodeId)))
                 break;
             std::vector<DirectedSequence> material;
             material.reserve(stages[stage].size());
@@ -113,12 +137,34 @@ namespace ompl_frtree
                                       sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
             const std::vector<NodeId> ids = addChildren(tree, nodeId, material);
             report.children.insert(report.children.end(), ids.begin(), ids.end());
-            const bool final = stage + 1 == stages.size() || stages[stage + 1].empty();
-            const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final);
+            const bool final = view.final && (stage + 1 == stages.size() || stages[stage + 1].empty());
+            const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final, ids);
             report.prune.verdicts.insert(report.prune.verdicts.end(), part.verdicts.begin(), part.verdicts.end());
             report.prune.nodeDead = part.nodeDead;
         }
         return report;
+    }
+
+    bool DynamicTreeUpdate::isAlive(const FreeRegionTree &tree, NodeId nodeId)
+    {
+        const TreeNode &n = tree.node(nodeId);
+        return std::any_of(n.children.begin(), n.children.end(),
+                           [&tree](NodeId c)
+                           {
+                               const NodeStatus s = tree.node(c).status;
+                               return s == NodeStatus::Open || s == NodeStatus::Visited;
+                           });
+    }
+
+    bool DynamicTreeUpdate::settle(FreeRegionTree &tree, NodeId nodeId, const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        if (isAlive(tree, nodeId))
+            return false;
+        const TreeNode &n = tree.node(nodeId);
+        if (n.status != NodeStatus::Dead)
+            tree.markDead(nodeId,
+                          sequenceBuilder_.decomposition().seed(n.replanPoint, obstacles, params_.deadSeedHalfSize));
+        return true;
     }
 
     std::vector<NodeId> DynamicTreeUpdate::addChildren(FreeRegionTree &tree, NodeId nodeId,
@@ -188,7 +234,8 @@ namespace ompl_frtree
         return reopened;
     }
 
-    void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const
+    void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts,
+                                          std::vector<double> keptAngles) const
     {
         std::vector<ChildVerdict *> survivors;
         for (ChildVerdict &v : verdicts)
@@ -197,7 +244,6 @@ namespace ompl_frtree
         std::sort(survivors.begin(), survivors.end(),
                   [&tree](const ChildVerdict *a, const ChildVerdict *b)
                   { return preferred(tree.node(a->node), tree.node(b->node)); });
-        std::vector<double> keptAngles;
         for (ChildVerdict *v : survivors)
         {
             const double angle = tree.node(v->node).direction.angle;
@@ -214,36 +260,36 @@ namespace ompl_frtree
     PruneReport DynamicTreeUpdate::prune(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
                                          const std::vector<Eigen::Vector2d> &obstacles) const
     {
-        return pruneOpen(tree, nodeId, travelDirection, obstacles, true);
+        std::vector<NodeId> open;
+        for (NodeId c : tree.node(nodeId).children)
+            if (tree.node(c).status == NodeStatus::Open)
+                open.push_back(c);
+        return pruneOpen(tree, nodeId, travelDirection, obstacles, true, open);
     }
 
     PruneReport DynamicTreeUpdate::pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
-                                             const std::vector<Eigen::Vector2d> &obstacles, bool final) const
+                                             const std::vector<Eigen::Vector2d> &obstacles, bool final,
+                                             const std::vector<NodeId> &candidates) const
     {
+        // The candidates are judged; the node's other open children (an earlier view's) stay as they are, and a
+        // candidate pointing where one of them points merges into it.
         PruneReport report;
+        std::vector<double> keptAngles;
         for (NodeId c : tree.node(nodeId).children)
-            if (tree.node(c).status == NodeStatus::Open)
+        {
+            if (tree.node(c).status != NodeStatus::Open)
+                continue;
+            if (std::find(candidates.begin(), candidates.end(), c) != candidates.end())
                 report.verdicts.push_back({c, check(tree, tree.node(c), travelDirection)});
-        mergeSiblings(tree, report.verdicts);
+            else
+                keptAngles.push_back(tree.node(c).direction.angle);
+        }
+        mergeSiblings(tree, report.verdicts, std::move(keptAngles));
         for (const ChildVerdict &v : report.verdicts)
             if (v.reason != PruneReason::None)
                 tree.markPruned(v.node, v.reason);
         tree.markExpanded(nodeId);
-
-        const TreeNode &n = tree.node(nodeId);
-        const bool alive = std::any_of(n.children.begin(), n.children.end(),
-                                       [&tree](NodeId c)
-                                       {
-                                           const NodeStatus s = tree.node(c).status;
-                                           return s == NodeStatus::Open || s == NodeStatus::Visited;
-                                       });
-        if (!alive && final)
-        {
-            if (n.status != NodeStatus::Dead)
-                tree.markDead(
-                    nodeId, sequenceBuilder_.decomposition().seed(n.replanPoint, obstacles, params_.deadSeedHalfSize));
-            report.nodeDead = true;
-        }
+        report.nodeDead = final && settle(tree, nodeId, obstacles);
         return report;
     }
 }  // namespace ompl_frtree

@@ -30,6 +30,8 @@ namespace ompl_frtree
                 throw std::invalid_argument("LidarParams::beams must be >= 1");
             if (!(p.noiseStddev >= 0.0) || !std::isfinite(p.noiseStddev))
                 throw std::invalid_argument("LidarParams::noiseStddev must be finite and >= 0");
+            if (!p.offset.isFinite())
+                throw std::invalid_argument("LidarParams::offset must be finite");
         }
 
         // Ray parameter of the exit from the closed box around o (o inside), 0 if o is outside.

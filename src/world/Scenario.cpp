@@ -101,7 +101,7 @@ namespace ompl_frtree
 
         LidarParams readSensor(const YamlReader &r, const YAML::Node &node)
         {
-            r.expectMap(node, "sensor", {"range", "fov_deg", "beams"});
+            r.expectMap(node, "sensor", {"range", "fov_deg", "beams", "offset"});
             LidarParams sensor;
             if (node["range"])
                 sensor.range = r.positive(node["range"], "sensor.range");
@@ -117,6 +117,11 @@ namespace ompl_frtree
                 if (beams < 1 || beams > kMaxBeams)
                     r.fail(node["beams"], "sensor.beams", "must be between 1 and " + std::to_string(kMaxBeams));
                 sensor.beams = static_cast<int>(beams);
+            }
+            if (node["offset"])
+            {
+                const auto offset = r.numbers(node["offset"], "sensor.offset", 3, "[x, y, yaw]");
+                sensor.offset = Pose2(offset[0], offset[1], offset[2]);
             }
             return sensor;
         }
@@ -189,7 +194,13 @@ namespace ompl_frtree
             if (root["robot"])
                 s.robot = readRobot(r, root["robot"]);
             if (root["sensor"])
+            {
                 s.sensor = readSensor(r, root["sensor"]);
+                // The planner takes the robot's own place as seen free around the sensor: it must be on the robot.
+                const YAML::Node offset = root["sensor"]["offset"];
+                if (offset && !s.robot.footprint.polygon().containsStrictly(s.sensor.offset.position()))
+                    r.fail(offset, "sensor.offset", "the sensor must lie inside the robot's footprint");
+            }
             const YAML::Node start = r.required(root, "", "start");
             const auto pose = r.numbers(start, "start", 3, "[x, y, yaw]");
             s.start = Pose2(pose[0], pose[1], pose[2]);
@@ -233,6 +244,12 @@ namespace ompl_frtree
             char buffer[64];
             const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
             return std::string(buffer, result.ptr);
+        }
+
+        // True iff the lidar is not at the robot's reference point looking along its heading.
+        bool offCentre(const LidarParams &sensor)
+        {
+            return sensor.offset.x != 0.0 || sensor.offset.y != 0.0 || sensor.offset.yaw != 0.0;
         }
 
         // Millimetre rounding for the human summary.
@@ -337,7 +354,11 @@ namespace ompl_frtree
         out << "  max_speed: " << num(s.robot.maxSpeed) << "\n";
         out << "  max_yaw_rate: " << num(s.robot.maxYawRate) << "\n";
         out << "sensor: {range: " << num(s.sensor.range) << ", fov_deg: " << num(s.sensor.fovDeg)
-            << ", beams: " << s.sensor.beams << "}\n";
+            << ", beams: " << s.sensor.beams;
+        if (offCentre(s.sensor))
+            out << ", offset: [" << num(s.sensor.offset.x) << ", " << num(s.sensor.offset.y) << ", "
+                << num(s.sensor.offset.yaw) << "]";
+        out << "}\n";
         out << "start: [" << num(s.start.x) << ", " << num(s.start.y) << ", " << num(s.start.yaw) << "]\n";
         out << "goal: " << point(s.goal) << "\n";
         out << "goal_tolerance: " << num(s.goalTolerance) << "\n";
@@ -389,7 +410,11 @@ namespace ompl_frtree
         out << " (minimum width " << num(f.minimumWidth()) << " m), " << modelName(s.robot.model) << ", max speed "
             << num(s.robot.maxSpeed) << " m/s, max yaw rate " << num(s.robot.maxYawRate) << " rad/s\n";
         out << "  sensor:    range " << num(s.sensor.range) << " m, fov " << num(s.sensor.fovDeg) << " deg, "
-            << s.sensor.beams << " beams\n";
+            << s.sensor.beams << " beams";
+        if (offCentre(s.sensor))
+            out << ", mounted at " << point(rounded(s.sensor.offset.position())) << " yaw "
+                << num(rounded(s.sensor.offset.yaw)) << " rad on the robot";
+        out << "\n";
         out << "  start:     " << point(rounded(s.start.position())) << ", yaw " << num(rounded(s.start.yaw))
             << " rad (" << num(std::round(s.start.yaw / kDegToRad * 10.0) / 10.0) << " deg)\n";
         out << "  goal:      " << point(rounded(s.goal)) << ", tolerance " << num(s.goalTolerance) << " m, "

@@ -127,6 +127,10 @@ namespace ompl_frtree
             footprint fits at no sampled heading. */
         FootprintPlacement bestFootprintPlacement(const Footprint &footprint, int yawSamples = 36) const;
 
+        /** \brief This polygon grown by \e distance (m, >= 0) on every side: every row moved outward, so the
+            corners stay sharp (a superset of every point within \e distance). Empty stays empty. */
+        ConvexPolygon inflated(double distance) const;
+
         /** \brief This polygon mapped by the rigid motion \e pose (body frame to world frame). */
         ConvexPolygon transformed(const Pose2 &pose) const;
 

@@ -61,6 +61,10 @@ namespace ompl_frtree
             return {x + t * (to.x - x), y + t * (to.y - y), wrapAngle(yaw + t * angleDifference(to.yaw, yaw))};
         }
 
+        /** \brief The pose \e local (given in this pose's frame) in the world frame, e.g. a sensor's mounting pose
+            on the robot: position transform(local.position()), heading yaw + local.yaw (not wrapped). */
+        Pose2 compose(const Pose2 &local) const { return {transform(local.position()), yaw + local.yaw}; }
+
         /** \brief True iff all three components are finite. */
         bool isFinite() const { return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw); }
     };

@@ -17,11 +17,23 @@ namespace ompl_frtree
 {
     class FreeRegionTree;
 
+    /** \brief A scan taken after turning to look around: for logs, pictures and tests. */
+    struct LookRecord
+    {
+        Pose2 pose;                               ///< robot pose when the scan was taken
+        Pose2 sensorPose;                         ///< the sensor's pose then (Scan::pose)
+        std::vector<Eigen::Vector2d> scanPoints;  ///< end points of the scan's beams (world frame)
+    };
+
     /** \brief What happened at one replanning: for logs, pictures and tests. */
     struct ReplanRecord
     {
         Pose2 pose;                               ///< robot pose when the scan was taken
+        Pose2 sensorPose;                         ///< the sensor's pose then (Scan::pose)
         std::vector<Eigen::Vector2d> scanPoints;  ///< end points of the scan's beams (world frame)
+        /** \brief The further scans of this cycle, each after turning to look (a limited field of view), in
+            order. */
+        std::vector<LookRecord> looks;
         std::vector<ConvexPolygon> corridor;      ///< the corridor the trajectory was optimized in
         Eigen::Vector2d intermediateGoal{0, 0};   ///< replan point of the chosen node
         int chosenNode{-1};                       ///< id of the chosen node (-1: none)
@@ -38,6 +50,7 @@ namespace ompl_frtree
         int treeNodes{0};             ///< nodes in the tree at the end (pruned ones included)
         int deadNodes{0};             ///< nodes marked dead (dead ends, or corridors the robot cannot traverse)
         int optimizationFailures{0};  ///< chosen nodes whose corridor could not be driven
+        int looks{0};                 ///< turns made to look around (a limited field of view) and scans after them
         std::vector<double> treeConstructionMs;        ///< Algorithm 1 (features, directions, regions, pruning)
         std::vector<double> goalSelectionMs;           ///< Algorithm 2
         std::vector<double> trajectoryOptimizationMs;  ///< Eq. (1) with Ipopt, including the dense check

@@ -17,8 +17,13 @@ namespace ompl_frtree
     public:
         virtual ~Sensor() = default;
 
-        /** \brief A scan taken with the sensor at \e pose (world frame). */
+        /** \brief A scan taken with the robot at \e pose (world frame). Its Scan::pose is the sensor's own pose
+            there: \e pose composed with mounting(). */
         virtual Scan scan(const Pose2 &pose) = 0;
+
+        /** \brief The sensor's pose on the robot, in the robot's body frame (identity: at the robot's reference
+            point, looking along its heading). */
+        virtual Pose2 mounting() const { return Pose2(); }
 
         /** \brief The maximum range of the sensor (m). */
         virtual double range() const = 0;
@@ -30,7 +35,8 @@ namespace ompl_frtree
     /** \brief Shared handle to a sensor. */
     using SensorPtr = std::shared_ptr<Sensor>;
 
-    /** \brief The simulated lidar over a known World: the sensor used in the demos, tests and benchmarks. */
+    /** \brief The simulated lidar over a known World: the sensor used in the demos, tests and benchmarks, mounted
+        at LidarParams::offset. */
     class LidarSensor : public Sensor
     {
     public:
@@ -40,6 +46,8 @@ namespace ompl_frtree
         Scan scan(const Pose2 &pose) override;
 
         double range() const override { return lidar_.params().range; }
+
+        Pose2 mounting() const override { return lidar_.params().offset; }
 
         void reset() override { rng_.seed(seed_); }
 

@@ -45,6 +45,19 @@ namespace ompl_frtree
         PruneReport prune;                             ///< lines 5-8
     };
 
+    /** \brief How one scan (one view from the node's place) enters Algorithm 1. */
+    struct ExpansionView
+    {
+        /** \brief The scan's visible boundary points to build the regions from (e.g. closed around the robot's own
+            place, see visibleBoundaryPoints); null: visibleBoundaryPoints(scan, TreeParams::boundarySpacing). Not
+            owned; must outlive the call. */
+        const std::vector<Eigen::Vector2d> *boundary{nullptr};
+        /** \brief Whether the node is declared dead when none of its children survives. False when more views
+            may follow (a sensor with a limited field of view that can still turn to look): settle() decides
+            later. */
+        bool final{true};
+    };
+
     /** \brief An interesting direction with the region sequence built along it: the material of one child. */
     using DirectedSequence = std::pair<InterestingDirection, RegionSequence>;
 
@@ -70,7 +83,24 @@ namespace ompl_frtree
             std::logic_error when the node was already expanded or is not visited (an open or pruned node has
             not been reached), and std::invalid_argument for a malformed scan (from the perception layer). */
         ExpansionReport expand(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
-                               const std::optional<Eigen::Vector2d> &goal = std::nullopt) const;
+                               const std::optional<Eigen::Vector2d> &goal = std::nullopt,
+                               const ExpansionView &view = ExpansionView()) const;
+
+        /** \brief A further view at \e nodeId, already expanded (a sensor with a limited field of view turned to
+            look elsewhere from the node's place): Algorithm 1 as in expand() on \e scan, adding children; only the
+            new ones are judged, and one pointing within the merge angle of an open child of an earlier view is
+            merged into it. The sampled directions are tried only if no child of the node is alive. Throws
+            std::logic_error unless the node is expanded and visited. */
+        ExpansionReport addView(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                const std::optional<Eigen::Vector2d> &goal = std::nullopt,
+                                const ExpansionView &view = ExpansionView()) const;
+
+        /** \brief Once no further view will come: if no child of \e nodeId is open or visited, mark it dead with
+            its seed region (grown against \e obstacles) in D, as pruning does. Returns true iff it is dead. */
+        bool settle(FreeRegionTree &tree, NodeId nodeId, const std::vector<Eigen::Vector2d> &obstacles) const;
+
+        /** \brief True iff some child of \e nodeId is open or visited. */
+        static bool isAlive(const FreeRegionTree &tree, NodeId nodeId);
 
         /** \brief Algorithm 1 lines 3-4 with given material: add one open child of \e nodeId per element.
             Returns the new ids in order. */
@@ -123,12 +153,20 @@ namespace ompl_frtree
         /** \brief The geometric checks (area, narrow passage, region width) on the regions of \e child. */
         PruneReason checkGeometry(const TreeNode &child) const;
 
-        /** \brief Marks as merged every survivor that points within the merge angle of a preferred survivor. */
-        void mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts) const;
+        /** \brief Marks as merged every survivor that points within the merge angle of a preferred survivor or
+            of \e keptAngles. */
+        void mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts,
+                           std::vector<double> keptAngles) const;
 
-        /** \brief prune() without declaring the node dead when \e final is false (more children may follow). */
+        /** \brief prune() of the open \e candidates only, without declaring the node dead when \e final is false
+            (more children may follow). */
         PruneReport pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
-                              const std::vector<Eigen::Vector2d> &obstacles, bool final) const;
+                              const std::vector<Eigen::Vector2d> &obstacles, bool final,
+                              const std::vector<NodeId> &candidates) const;
+
+        /** \brief expand() and addView() once their preconditions hold. */
+        ExpansionReport expandView(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                   const std::optional<Eigen::Vector2d> &goal, const ExpansionView &view) const;
 
         Footprint footprint_;
         TreeParams params_;

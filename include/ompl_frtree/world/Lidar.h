@@ -17,6 +17,10 @@ namespace ompl_frtree
         double fovDeg{360.0};     ///< field of view (degrees), centred on the heading
         int beams{720};           ///< number of beams
         double noiseStddev{0.0};  ///< Gaussian range noise (m); 0 = none
+        /** \brief Where the lidar sits on the robot: its pose in the robot's body frame (x forward, y left, yaw
+            of its centre line). Lidar::scan takes the lidar's own pose; LidarSensor, which takes the robot's,
+            applies this. */
+        Pose2 offset;
     };
 
     /** \brief A simulated 2D lidar over a World: exact ray casting against circles, boxes, polygons, the bounds
@@ -33,7 +37,7 @@ namespace ompl_frtree
     {
     public:
         /** \brief Throws std::invalid_argument if \e params are out of range (range and fov positive, fov at most
-            360, beams >= 1, noise >= 0, all finite) or the world is invalid (World::validate). */
+            360, beams >= 1, noise >= 0, all finite, offset included) or the world is invalid (World::validate). */
         Lidar(const World &world, const LidarParams &params);
 
         /** \brief A scan from \e pose: ranges of beams with no return within the range are +infinity; with noise,
