@@ -168,6 +168,13 @@ namespace ompl_frtree
                     {"blocked_max", [&](const IniEntry &e) { n.blockedMax = r.positive(e); }},
                     {"trees", [&](const IniEntry &e) { n.trees = static_cast<int>(r.integer(e, 0, 100)); }},
                     {"sensor_range", [&](const IniEntry &e) { p.sensorRange = r.positive(e); }},
+                    {"fov",
+                     [&](const IniEntry &e)
+                     {
+                         p.fovDeg = r.positive(e);
+                         if (p.fovDeg > 360.0)
+                             throw r.ini().error(e, "must be at most 360 (degrees), got '" + e.value + "'");
+                     }},
                 };
                 r.dispatch(s, handlers);
                 if (p.scenarioFiles.empty() == p.generator.empty())
@@ -334,6 +341,8 @@ namespace ompl_frtree
             {
                 if (p.sensorRange > 0.0)
                     scenario.sensor.range = p.sensorRange;
+                if (p.fovDeg > 0.0)
+                    scenario.sensor.fovDeg = p.fovDeg;
                 WorldCase w;
                 w.config = &config;
                 w.name = safe(p.name + "_" + name);

@@ -28,6 +28,7 @@ namespace ompl_frtree
             MazeParams maze;
             NarrowGapParams narrowGap;
             double sensorRange{0.0};  ///< sensor_range: overrides every world's lidar range if > 0
+            double fovDeg{0.0};       ///< fov: overrides every world's lidar field of view (degrees, (0, 360]) if > 0
         };
 
         /** \brief How reference (shortest known-map) paths are computed. */

@@ -298,16 +298,25 @@ namespace ompl_frtree
 
     FootprintPlacement ConvexPolygon::bestFootprintPlacement(const Footprint &footprint, int yawSamples) const
     {
+        return bestFootprintPlacement(footprint, yawSamples, {});
+    }
+
+    FootprintPlacement ConvexPolygon::bestFootprintPlacement(const Footprint &footprint, int yawSamples,
+                                                             const std::vector<double> &moreYaws) const
+    {
         // At a fixed heading the footprint fits at p iff a_j . p <= b_j - max_i a_j . R v_i for every row: the
         // polygon shrunk by the rotated footprint's support. Its Chebyshev centre is the best position.
         FootprintPlacement best;
-        if (isEmpty() || yawSamples < 1)
+        if (isEmpty() || (yawSamples < 1 && moreYaws.empty()))
             return best;
         const Box2 box = boundingBox();
         std::vector<HalfPlane> shrunk(halfPlanes_.size());
-        for (int k = 0; k < yawSamples; ++k)
+        const int samples = std::max(yawSamples, 0);
+        for (std::size_t k = 0; k < static_cast<std::size_t>(samples) + moreYaws.size(); ++k)
         {
-            const double yaw = -M_PI + 2.0 * M_PI * k / yawSamples;
+            const double yaw = k < static_cast<std::size_t>(samples)
+                                   ? -M_PI + 2.0 * M_PI * static_cast<double>(k) / samples
+                                   : moreYaws[k - static_cast<std::size_t>(samples)];
             const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
             for (std::size_t j = 0; j < halfPlanes_.size(); ++j)
             {

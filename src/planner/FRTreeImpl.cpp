@@ -18,6 +18,8 @@ namespace ompl_frtree
     {
         // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
         constexpr int kMaxFacings = 2;
+        // Evenly spread headings at which a footprint placement is searched in a hand-over.
+        constexpr int kPlacementYaws = 36;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -202,7 +204,7 @@ namespace ompl_frtree
     Eigen::Vector2d FRTree::Impl::handOverPlacement(const CorridorRegion &a, const CorridorRegion &b) const
     {
         const ConvexPolygon meet = a.region.intersection(b.region);
-        const FootprintPlacement placement = meet.bestFootprintPlacement(robot.footprint);
+        const FootprintPlacement placement = bestPlacement(meet);
         return std::isfinite(placement.slack) ? placement.pose.position() : meet.centroid();
     }
 
@@ -218,33 +220,68 @@ namespace ompl_frtree
         return problem;
     }
 
-    bool FRTree::Impl::seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+    namespace
     {
-        // Every point of the segment, every 5 cm, is nearer the sensor than the beams on either side of it.
-        if (scan.size() == 0)
-            return false;
-        const int samples = 1 + static_cast<int>(std::ceil((b - a).norm() / 0.05));
-        for (int k = 0; k <= samples; ++k)
+        // p is nearer the sensor than the beams on either side of its bearing, by margin, within the fov.
+        bool seenByBeams(const Scan &scan, bool full, const Eigen::Vector2d &p, double margin)
         {
-            const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / samples);
             const Eigen::Vector2d d = p - scan.pose.position();
             const double angle = wrapAngle(std::atan2(d.y(), d.x()) - scan.pose.yaw);
-            if (!fullView && (angle < scan.angles.front() || angle > scan.angles.back()))
+            if (!full && (angle < scan.angles.front() || angle > scan.angles.back()))
                 return false;  // outside the field of view: not seen
             const auto it = std::lower_bound(scan.angles.begin(), scan.angles.end(), angle);
             const std::size_t hi = it == scan.angles.end() ? 0 : static_cast<std::size_t>(it - scan.angles.begin());
             const std::size_t lo = hi == 0 ? scan.size() - 1 : hi - 1;
             const double reach = std::min(scan.hit(lo) ? scan.ranges[lo] : scan.maxRange,
                                           scan.hit(hi) ? scan.ranges[hi] : scan.maxRange);
-            if (d.norm() >= reach - sequenceParams.decomposition.margin)
-                return false;
+            return d.norm() < reach - margin;
         }
+    }  // namespace
+
+    bool FRTree::Impl::seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+    {
+        // Every point of the segment, every 5 cm, is nearer the sensor than the beams on either side of it (with a
+        // limited field of view, of one of the recent scans, or inside the robot's own place then).
+        if (scan.size() == 0)
+            return false;
+        const double margin = sequenceParams.decomposition.margin;
+        auto seen = [&](const Eigen::Vector2d &p)
+        {
+            if (fullView)
+                return seenByBeams(scan, true, p, margin);
+            return std::any_of(recentScans.begin(), recentScans.end(), [&](const SeenPlace &s)
+                               {
+                                   return s.place.slack(p) > margin ||
+                                          (s.scan.size() > 0 && seenByBeams(s.scan, false, p, margin));
+                               });
+        };
+        const int samples = 1 + static_cast<int>(std::ceil((b - a).norm() / 0.05));
+        for (int k = 0; k <= samples; ++k)
+            if (!seen(a + (b - a) * (static_cast<double>(k) / samples)))
+                return false;
         return true;
     }
 
     double FRTree::Impl::handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const
     {
-        return a.intersection(b).bestFootprintPlacement(robot.footprint).slack;
+        return bestPlacement(a.intersection(b)).slack;
+    }
+
+    FootprintPlacement FRTree::Impl::bestPlacement(const ConvexPolygon &meet) const
+    {
+        if (fullView)
+            return meet.bestFootprintPlacement(robot.footprint);
+        // A limited field of view leaves the robot strips as wide as itself (its own place, where unseen): try its
+        // heading, and along the edges.
+        std::vector<double> yaws{pose.yaw};
+        const std::vector<Eigen::Vector2d> &v = meet.vertices();
+        for (std::size_t i = 0; i < v.size(); ++i)
+        {
+            const Eigen::Vector2d e = v[(i + 1) % v.size()] - v[i];
+            yaws.push_back(std::atan2(e.y(), e.x()));
+            yaws.push_back(yaws.back() + M_PI);
+        }
+        return meet.bestFootprintPlacement(robot.footprint, kPlacementYaws, yaws);
     }
 
     std::optional<ConvexPolygon> FRTree::Impl::bridge(const ConvexPolygon &a, const ConvexPolygon &b) const

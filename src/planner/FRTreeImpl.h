@@ -146,6 +146,7 @@ namespace ompl_frtree
         Scan limitRange(Scan scan) const;
         ConvexPolygon robotRegion(const std::vector<Eigen::Vector2d> &points, const ConvexPolygon &fallback) const;
         double handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const;
+        FootprintPlacement bestPlacement(const ConvexPolygon &meet) const;
         std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
         bool bridgeHandOvers(std::vector<frtree_detail::CorridorRegion> &corridor) const;
         bool buildPassage(NodeId child);

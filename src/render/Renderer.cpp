@@ -38,6 +38,8 @@ namespace ompl_frtree
         constexpr double rayLegendAlpha = 0.35;
         /** \brief Marker size of pruned nodes relative to the others. */
         constexpr double prunedScale = 0.6;
+        /** \brief Straight pieces of the arc of a limited field of view. */
+        constexpr int fovArcSteps = 64;
         /** \brief Inner to outer radius of the star marker. */
         constexpr double starInnerRatio = 0.45;
 
@@ -529,14 +531,37 @@ namespace ompl_frtree
             drawMarker(p, Marker::Star, s.goal, 1.3 * r, c.goal);
         }
 
+        bool limitedView(const Scenario &s)
+        {
+            return s.sensor.fovDeg < 360.0;
+        }
+
+        /** \brief Outline what the sensor of the robot at \e pose covers: the range circle about the sensor, or with
+            a limited field of view the sector it spans. */
+        void drawFieldOfView(const Painter &p, const Scenario &s, const Pose2 &pose)
+        {
+            const Pose2 sensor = pose.compose(s.sensor.offset);
+            clipToWorld(p);
+            cairo_new_path(p.cr);
+            if (!limitedView(s))
+                traceCircle(p, sensor.position(), p.frame.toPixels(s.sensor.range));
+            else
+            {
+                const double half = 0.5 * s.sensor.fovDeg * M_PI / 180.0;
+                std::vector<Point> outline{sensor.position()};
+                for (int k = 0; k <= fovArcSteps; ++k)
+                    outline.push_back(sensor.position() +
+                                      s.sensor.range * unitVector(sensor.yaw - half + 2.0 * half * k / fovArcSteps));
+                tracePoints(p, outline, true);
+            }
+            stroke(p, p.options.palette.sensorRange, p.options.outlineWidth, true);
+            cairo_restore(p.cr);
+        }
+
         void drawRobot(const Painter &p, const Scenario &s, const Pose2 &pose)
         {
             const RenderPalette &c = p.options.palette;
-            clipToWorld(p);
-            cairo_new_path(p.cr);
-            traceCircle(p, pose.position(), p.frame.toPixels(s.sensor.range));
-            stroke(p, c.sensorRange, p.options.outlineWidth, true);
-            cairo_restore(p.cr);
+            drawFieldOfView(p, s, pose);
             cairo_new_path(p.cr);
             traceFootprint(p, s.robot.footprint, pose);
             fillStroke(p.cr, c.robot, c.footprint, 2.0 * p.options.outlineWidth);
@@ -691,10 +716,10 @@ namespace ompl_frtree
             if (!scene.corridor.empty())
                 rows.insert(rows.begin() + 2, {"corridor", areaSwatch(c.corridor, c.regionOutline)});
             if (scene.robot)
-            {
                 rows.push_back({"robot", areaSwatch(c.robot, c.footprint)});
-                rows.push_back({"sensor range", lineSwatch(c.sensorRange, 2.0 * o.outlineWidth, true)});
-            }
+            if (scene.robot || limitedView(*scene.scenario))
+                rows.push_back({limitedView(*scene.scenario) ? "field of view" : "sensor range",
+                                lineSwatch(c.sensorRange, 2.0 * o.outlineWidth, true)});
             return rows;
         }
 
@@ -814,6 +839,8 @@ namespace ompl_frtree
             drawStartGoal(p, s);
             if (scene.robot)
                 drawRobot(p, s, *scene.robot);
+            else if (limitedView(s))
+                drawFieldOfView(p, s, s.start);  // the whole run: how the robot looked out at the start
             drawTitle(p, titleOf(scene));
             drawScaleBar(p);
             drawLegend(p, scene);

@@ -53,17 +53,25 @@ namespace ompl_frtree
             }
         }
 
-        /** \brief A replanning's scan: end points nearer than \e range are hits, the others no-returns. */
-        RenderScan renderScan(const ReplanRecord &record, double range)
+        /** \brief A scan seen from \e sensor: end points nearer than \e range are hits, the others no-returns. */
+        RenderScan renderScan(const Pose2 &sensor, const std::vector<Eigen::Vector2d> &points, double range)
         {
             RenderScan scan;
-            scan.origin = record.pose.position();
-            for (const Eigen::Vector2d &q : record.scanPoints)
+            scan.origin = sensor.position();
+            for (const Eigen::Vector2d &q : points)
             {
                 const bool miss = (q - scan.origin).norm() >= range * (1.0 - missTolerance);
                 (miss ? scan.misses : scan.points).push_back(q);
             }
             return scan;
+        }
+
+        /** \brief A replanning's scans: the first one and those taken after turning to look around. */
+        void addScans(RenderScene &scene, const ReplanRecord &record, double range)
+        {
+            scene.scans.push_back(renderScan(record.sensorPose, record.scanPoints, range));
+            for (const LookRecord &look : record.looks)
+                scene.scans.push_back(renderScan(look.sensorPose, look.scanPoints, range));
         }
 
         double pathLength(const std::vector<Pose2> &path)
@@ -129,7 +137,7 @@ namespace ompl_frtree
         for (std::size_t k = 0; k < last; ++k)
         {
             if (whole || k == uptoReplan)
-                scene.scans.push_back(renderScan(history[k], range));
+                addScans(scene, history[k], range);
             if (history[k].chosenNode >= 0)
                 scene.intermediateGoals.push_back(history[k].intermediateGoal);
         }

@@ -127,6 +127,11 @@ namespace ompl_frtree
             footprint fits at no sampled heading. */
         FootprintPlacement bestFootprintPlacement(const Footprint &footprint, int yawSamples = 36) const;
 
+        /** \brief As above, and also at each of \e moreYaws (e.g. headings along this polygon's edges: a long robot
+            fits a strip only along it); a sampled heading wins a tie. */
+        FootprintPlacement bestFootprintPlacement(const Footprint &footprint, int yawSamples,
+                                                  const std::vector<double> &moreYaws) const;
+
         /** \brief This polygon grown by \e distance (m, >= 0) on every side: every row moved outward, so the
             corners stay sharp (a superset of every point within \e distance). Empty stays empty. */
         ConvexPolygon inflated(double distance) const;

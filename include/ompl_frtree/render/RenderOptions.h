@@ -35,7 +35,7 @@ namespace ompl_frtree
         RenderColour robot{0.50, 0.25, 0.70, 0.45};          ///< the current robot footprint fill
         RenderColour start{0.0, 0.70, 0.75, 1.0};            ///< start pose
         RenderColour goal{0.90, 0.70, 0.0, 1.0};             ///< goal marker and tolerance circle
-        RenderColour sensorRange{0.85, 0.10, 0.60, 0.35};    ///< the sensor range circle around the robot
+        RenderColour sensorRange{0.85, 0.10, 0.60, 0.35};    ///< the sensor range circle, or the field of view
         RenderColour text{0.05, 0.05, 0.05, 1.0};            ///< title, legend, scale bar
         RenderColour outline{0.0, 0.0, 0.0, 1.0};            ///< marker outlines
     };
