@@ -2,6 +2,8 @@
 // surroundings before anything there is declared dead, or to face where the robot is about to go).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "FRTreeImpl.h"
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
@@ -210,6 +212,8 @@ namespace ompl_frtree
                 if (k == 0 && side != 0.0)
                     break;
                 const Eigen::Vector2d c = pose.position() + k * lookStep * unitVector(forward + side);
+                if (k > 0 && !seenFree(pose.position(), c))
+                    continue;  // a region grown from a place not seen could lie anywhere in the unseen
                 ConvexPolygon region = decomposition.seed(c, boundary, disc + lookStep);
                 if (region.slack(c) < disc)
                     continue;
@@ -218,6 +222,15 @@ namespace ompl_frtree
                                                                       -optimizerParams.margin);
                 if (straight || handOverSlack(anchors[node], region) >= optimizerParams.margin)
                 {
+                    if (std::getenv("FRTREE_DUMP")) {
+                        FILE *f = std::fopen(("/tmp/h13/dump_" + std::to_string(node) + ".txt").c_str(), "w");
+                        std::fprintf(f, "spot %f %f\n", c.x(), c.y());
+                        for (const auto &q : boundary) std::fprintf(f, "b %f %f\n", q.x(), q.y());
+                        for (const auto &r : recentScans) { std::fprintf(f, "s %f %f %f\n", r.scan.pose.x, r.scan.pose.y, r.scan.pose.yaw);
+                           for (const auto &q : visibleBoundaryPoints(r.scan, treeParams.boundarySpacing, r.place)) std::fprintf(f, "p %f %f\n", q.x(), q.y()); }
+                        for (const auto &q : region.vertices()) std::fprintf(f, "r %f %f\n", q.x(), q.y());
+                        std::fclose(f);
+                    }
                     look.spot = c;
                     look.spotPath = {std::move(region)};
                     return true;
@@ -340,6 +353,7 @@ namespace ompl_frtree
                                   const Eigen::Vector2d &goal, ReplanRecord &rec, ConvexPolygon &robotArea)
     {
         // Before driving toward a target outside the field of view, turn to see the way (and add that view).
+        OMPL_DEBUG("FRTree: face target (%.2f, %.2f) from node %zu? full view %d, at its place %d, in view %d", target.x(), target.y(), node, fullView, atNodePlace(node), inView(bearingFromSensor(target), 0.0));
         if (fullView || !atNodePlace(node))
             return false;
         const double bearing = bearingFromSensor(target);
