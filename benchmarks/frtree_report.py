@@ -74,6 +74,14 @@ def median(values):
     return statistics.median(values) if values else None
 
 
+def percentile(values, q):
+    """The q-quantile, nearest rank (None when empty)."""
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return None
+    return values[min(len(values) - 1, max(0, math.ceil(q * len(values)) - 1))]
+
+
 def aggregate(runs):
     """Per (group, planner): rates over the feasible worlds' runs."""
     table = {}
@@ -94,6 +102,10 @@ def aggregate(runs):
             "safe_complete_rate": mean([r["reached_safely"] or 0 for r in feasible]),
             "length_scale_mean": mean([r["length_scale"] for r in reached]),
             "length_over_optimal_mean": mean([r["length_over_optimal"] for r in reached]),
+            "length_over_optimal_median": median([r["length_over_optimal"] for r in reached]),
+            "length_over_optimal_p90": percentile([r["length_over_optimal"] for r in reached], 0.9),
+            "length_over_optimal_max": max([r["length_over_optimal"] for r in reached
+                                            if r["length_over_optimal"] is not None], default=None),
             "path_length_mean": mean([r["path_length"] for r in reached]),
             "optimal_length_mean": mean([r["optimal_length"] for r in reached]),
             "planning_time_median": median([r["planning_time"] for r in feasible]),
@@ -122,8 +134,8 @@ def collision_cell(row):
 
 def write_csv(rows, path):
     fields = ["group", "planner", "worlds", "feasible_worlds", "runs", "complete_rate", "collision_free_rate",
-              "collisions", "safe_complete_rate", "length_scale_mean", "length_over_optimal_mean", "path_length_mean",
-              "optimal_length_mean", "planning_time_median", "scan_time_median", "ground_truth_time_median",
+              "collisions", "safe_complete_rate", "length_scale_mean", "length_over_optimal_mean", "length_over_optimal_median",
+              "length_over_optimal_p90", "length_over_optimal_max", "path_length_mean", "optimal_length_mean", "planning_time_median", "scan_time_median", "ground_truth_time_median",
               "replans_median"] + [m[0] + "_ms_median" for m in MODULES]
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
@@ -157,7 +169,10 @@ def markdown(rows, runs, info, args):
                  ("Length scale", lambda r: fmt(r["length_scale_mean"])),
                  ("Collision free", collision_cell),
                  ("Complete and collision free", lambda r: fmt(r["safe_complete_rate"])),
-                 ("Length / optimal", lambda r: fmt(r["length_over_optimal_mean"], 3)),
+                 ("Length / optimal, mean", lambda r: fmt(r["length_over_optimal_mean"], 3)),
+                 ("Length / optimal, median / p90 / max", lambda r: "%s / %s / %s" % (
+                     fmt(r["length_over_optimal_median"]), fmt(r["length_over_optimal_p90"]),
+                     fmt(r["length_over_optimal_max"]))),
                  ("Planning time, median (s)", lambda r: fmt(r["planning_time_median"])),
                  ("Runs", lambda r: str(r["runs"]))]
         for label, cell in lines:

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/render/NavigationPictures.h"
 #include "ompl_frtree/world/GroundTruth.h"
@@ -28,6 +29,7 @@ namespace
     struct Options
     {
         std::string scenario, json, png, svg, frames;
+        std::vector<std::string> params;  // NAME=VALUE, planner parameters
         std::uint64_t seed{1};
         double timeLimit{60.0};
         bool verbose{false};
@@ -45,6 +47,8 @@ namespace
             "png", po::value(&o.png), "write a picture of the run (PNG)")("svg", po::value(&o.svg),
                                                                           "write a picture of the run (SVG)")(
             "frames", po::value(&o.frames), "write one PNG per replanning into this folder")(
+            "param", po::value(&o.params)->composing(),
+            "set a planner parameter, NAME=VALUE (repeatable; e.g. goal_selection=paper, see docs/parameters.md)")(
             "verbose", po::bool_switch(&o.verbose), "OMPL's informational messages");
         try
         {
@@ -66,6 +70,42 @@ namespace
         {
             std::cerr << "frtree_navigate: --time-limit must be positive\n";
             return false;
+        }
+        return true;
+    }
+
+    // Applies each NAME=VALUE to the planner; returns false (after printing why) on a bad one.
+    bool applyParams(const std::vector<std::string> &params, ompl::base::Planner &planner)
+    {
+        for (const std::string &p : params)
+        {
+            const std::size_t eq = p.find('=');
+            const std::string name = p.substr(0, eq);
+            if (eq == std::string::npos || name.empty())
+            {
+                std::cerr << "frtree_navigate: --param '" << p << "': expected NAME=VALUE\n";
+                return false;
+            }
+            if (!planner.params().hasParam(name))
+            {
+                std::cerr << "frtree_navigate: --param '" << p << "': FRTree has no parameter '" << name << "'\n";
+                return false;
+            }
+            bool ok = false;
+            try
+            {
+                ok = planner.params().setParam(name, p.substr(eq + 1));
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "frtree_navigate: --param '" << p << "': " << e.what() << "\n";
+                return false;
+            }
+            if (!ok)
+            {
+                std::cerr << "frtree_navigate: --param '" << p << "': not a valid value for " << name << "\n";
+                return false;
+            }
         }
         return true;
     }
@@ -99,11 +139,19 @@ namespace
         j["trajectory_optimization_ms"] = median(stats.trajectoryOptimizationMs);
         j["replanning_cycle_ms"] = median(stats.cycleMs);
         j["scan_ms"] = median(stats.scanMs);
-        // OMPL 1.5.2 has no text for ABORT ("Unknown status"): say what happened in FRTree's terms.
+        // Say what happened in FRTree's terms (OMPL's text cannot tell an exhausted tree from a time limit).
         j["status"] = stats.reached ? "reached" : stats.exhausted ? "unreachable" : "stopped";
         j["ompl_status"] = status.asString();
+        const auto &driven = planner.getExecutedPath();
+        j["distance_left"] = driven.empty() ? straight : (driven.back().position() - scenario.goal).norm();
+        j["goal_selection"] = planner.getGoalSelection();
         j["max_step_m"] = check.maxStep;
         j["max_yaw_step_rad"] = check.maxYawStep;
+        // Every node of the tree: replan point, status and why it was pruned (to study what closes openings).
+        nlohmann::json nodes = nlohmann::json::array();
+        for (const TreeNode &n : planner.getTree().nodes())
+            nodes.push_back({n.replanPoint.x(), n.replanPoint.y(), toString(n.status), toString(n.pruneReason)});
+        j["tree"] = std::move(nodes);
         nlohmann::json path = nlohmann::json::array();
         for (const auto &p : planner.getExecutedPath())
             path.push_back({p.x, p.y, p.yaw});
@@ -151,6 +199,8 @@ int main(int argc, char **argv)
     planner->setSensorRange(scenario.sensor.range);
     planner->setGoalTolerance(scenario.goalTolerance);
     planner->setProblemDefinition(pdef);
+    if (!applyParams(options.params, *planner))
+        return 2;
     planner->setup();
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -169,7 +219,10 @@ int main(int argc, char **argv)
               << (check.collisionFree ? "collision-free" : "COLLISION") << " (checked against the true world)\n"
               << "  path " << check.length << " m, length scale " << j["length_scale"].get<double>() << ", "
               << stats.replans << " replans, " << stats.treeNodes << " tree nodes (" << stats.deadNodes
-              << " dead), status " << j["status"].get<std::string>() << "\n"
+              << " dead), status " << j["status"].get<std::string>();
+    if (!stats.reached)
+        std::cout << ", " << j["distance_left"].get<double>() << " m left";
+    std::cout << "\n"
               << std::setprecision(3) << "  median per cycle: tree construction "
               << j["tree_construction_ms"].get<double>() << " ms, goal selection "
               << j["goal_selection_ms"].get<double>() << " ms, trajectory optimization "

@@ -4,7 +4,9 @@
 // field).
 #include <boost/program_options.hpp>
 
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include "ompl_frtree/planner/LatticeSearch.h"
 #include "ompl_frtree/world/Scenario.h"
@@ -13,17 +15,28 @@ namespace po = boost::program_options;
 
 namespace
 {
-    void printReference(const ompl_frtree::Scenario &scenario)
+    // The shortest path for the footprint grown by clearance (0: the exact footprint).
+    void printReference(const ompl_frtree::Scenario &scenario, double clearance, const std::string &pathFile)
     {
-        const ompl_frtree::CollisionChecker checker(scenario.world, scenario.robot.footprint);
+        const ompl_frtree::CollisionChecker checker(scenario.world, scenario.robot.footprint.grown(clearance));
         const ompl_frtree::LatticePath path =
             ompl_frtree::LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance);
         const double straight = (scenario.goal - scenario.start.position()).norm();
+        const std::string what =
+            clearance > 0.0 ? "the footprint grown by " + std::to_string(clearance) + " m" : "the exact footprint";
+        if (!pathFile.empty())
+        {
+            std::ofstream out(pathFile);
+            for (const ompl_frtree::Pose2 &p : path.poses)
+                out << p.x << " " << p.y << " " << p.yaw << "\n";
+            if (!out)
+                throw std::runtime_error("cannot write " + pathFile);
+        }
         if (path.found)
             std::cout << "  reference: " << path.length << " m (length scale " << path.length / straight
-                      << "), SE(2) lattice search for the exact footprint\n";
+                      << "), SE(2) lattice search for " << what << "\n";
         else
-            std::cout << "  reference: no path for the exact footprint (SE(2) lattice search)\n";
+            std::cout << "  reference: no path for " << what << " (SE(2) lattice search)\n";
     }
 }  // namespace
 
@@ -32,7 +45,11 @@ int main(int argc, char **argv)
     po::options_description options("frtree_scenario_info: load a scenario file and print its summary");
     options.add_options()("help,h", "show this help")("scenario", po::value<std::string>()->required(),
                                                       "scenario YAML file (see docs/scenario-format.md)")(
-        "reference", "also search the known map for the shortest path of the exact footprint (SE(2) lattice)");
+        "reference", "also search the known map for the shortest path of the exact footprint (SE(2) lattice)")(
+        "clearance", po::value<double>()->default_value(0.0),
+        "with --reference: grow the footprint by this much per side (m), e.g. 0.01 for paths keeping 1 cm")(
+        "reference-path", po::value<std::string>()->default_value(""),
+        "with --reference: write the reference's poses to this file, one 'x y yaw' a line");
     po::variables_map vm;
     try
     {
@@ -53,12 +70,23 @@ int main(int argc, char **argv)
     {
         const ompl_frtree::Scenario scenario = ompl_frtree::loadScenario(vm["scenario"].as<std::string>());
         std::cout << ompl_frtree::describeScenario(scenario);
+        const double clearance = vm["clearance"].as<double>();
+        if (!(clearance >= 0.0) || clearance > 1.0)
+        {
+            std::cerr << "frtree_scenario_info: --clearance must be in [0, 1] m\n";
+            return 2;
+        }
         if (vm.count("reference"))
-            printReference(scenario);
+            printReference(scenario, clearance, vm["reference-path"].as<std::string>());
     }
     catch (const ompl_frtree::ScenarioError &e)
     {
         std::cerr << e.what() << "\n";
+        return 2;
+    }
+    catch (const std::runtime_error &e)
+    {
+        std::cerr << "frtree_scenario_info: " << e.what() << "\n";
         return 2;
     }
     return 0;

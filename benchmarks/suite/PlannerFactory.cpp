@@ -61,6 +61,14 @@ namespace ompl_frtree
             ob::PlannerPtr planner;
             if (spec.type == "frtree")
                 planner = makeFRTree(si, context);
+            else if (spec.type == "frtree_paper")
+            {
+                // Algorithm 2 as published, side by side with the default global choice.
+                auto frtree = std::static_pointer_cast<FRTree>(makeFRTree(si, context));
+                frtree->setGoalSelection("paper");
+                frtree->setName("FRTree (paper selection)");
+                planner = frtree;
+            }
             else if (spec.type.rfind("rh_", 0) == 0)
                 planner = makeRecedingHorizon(spec.type.substr(3), si, context);
             else

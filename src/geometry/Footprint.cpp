@@ -71,6 +71,18 @@ namespace ompl_frtree
         return Footprint({{-l, -w}, {l, -w}, {l, w}, {-l, w}});
     }
 
+    Footprint Footprint::grown(double clearance) const
+    {
+        if (!(clearance >= 0.0) || !std::isfinite(clearance))
+            throw std::invalid_argument("footprint clearance must be finite and non-negative");
+        std::vector<HalfPlane> moved = polygon_.halfPlanes();
+        for (HalfPlane &h : moved)
+            h.offset += clearance;
+        const double reach = 2.0 * (circumscribedRadius_ + clearance) + 1.0;  // bounds the moved half-planes
+        const Box2 bounds(Eigen::Vector2d::Constant(-reach), Eigen::Vector2d::Constant(reach));
+        return Footprint(ConvexPolygon::fromHalfPlanes(moved, bounds).vertices());
+    }
+
     std::vector<Eigen::Vector2d> Footprint::verticesAt(const Pose2 &pose) const
     {
         std::vector<Eigen::Vector2d> world;

@@ -334,7 +334,8 @@ namespace ompl_frtree
         for (const char *push : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
                                  "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
             options->SetNumericValue(push, params.resolvePush);
-        options->SetNumericValue("max_cpu_time", params.maxCpuTime);
+        if (params.maxCpuTime > 0.0)
+            options->SetNumericValue("max_cpu_time", params.maxCpuTime);
         options->SetStringValue("hessian_approximation", "exact");
         options->SetStringValue("linear_solver", "mumps");
         options->SetIntegerValue("mumps_pivot_order", params.mumpsPivotOrder);
@@ -651,7 +652,7 @@ namespace ompl_frtree
                 "OptimizerParams::dualInfeasibilityTolerance must be positive");
         require(params.complementarityTolerance > 0.0, "OptimizerParams::complementarityTolerance must be positive");
         require(params.constraintTolerance > 0.0, "OptimizerParams::constraintTolerance must be positive");
-        require(params.maxCpuTime > 0.0, "OptimizerParams::maxCpuTime must be positive");
+        require(params.maxCpuTime >= 0.0, "OptimizerParams::maxCpuTime must be non-negative");
         require(params.handOverComfortSlack >= 0.0, "OptimizerParams::handOverComfortSlack must be non-negative");
         require(params.handOverYawStep > 0.0, "OptimizerParams::handOverYawStep must be positive");
         require(params.handOverYawRange >= 0.0, "OptimizerParams::handOverYawRange must be non-negative");

@@ -50,6 +50,12 @@ namespace ompl_frtree
         declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin, "0.:0.005:0.2");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, "0:1:360");
+        declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
+                                  "paper,global");
+        declareParam<double>("branch_switch_cost", this, &FRTree::setBranchSwitchCost, &FRTree::getBranchSwitchCost,
+                             "0.:0.1:10.");
+        declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
+                             "1.:0.1:10.");
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans, "1:1:5000");
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
@@ -183,6 +189,43 @@ namespace ompl_frtree
     {
         return impl_->directionParams.sampledDirections;
     }
+    void FRTree::setGoalSelection(const std::string &mode)
+    {
+        if (mode == "paper")
+            impl_->goalSelection = GoalSelectionMode::Paper;
+        else if (mode == "global")
+            impl_->goalSelection = GoalSelectionMode::Global;
+        else
+            throw ompl::Exception("FRTree", "parameter goal_selection must be 'paper' or 'global', got '" + mode + "'");
+    }
+    std::string FRTree::getGoalSelection() const
+    {
+        return impl_->goalSelection == GoalSelectionMode::Paper ? "paper" : "global";
+    }
+    GoalSelectionMode FRTree::getGoalSelectionMode() const
+    {
+        return impl_->goalSelection;
+    }
+    void FRTree::setBranchSwitchCost(double cost)
+    {
+        if (!(cost >= 0.0) || !std::isfinite(cost))
+            throw ompl::Exception("FRTree", "parameter branch_switch_cost must be a non-negative number");
+        impl_->branchSwitchCost = cost;
+    }
+    double FRTree::getBranchSwitchCost() const
+    {
+        return impl_->branchSwitchCost;
+    }
+    void FRTree::setCostToGoWeight(double weight)
+    {
+        if (!(weight >= 1.0) || !std::isfinite(weight))
+            throw ompl::Exception("FRTree", "parameter cost_to_go_weight must be a number of at least 1");
+        impl_->costToGoWeight = weight;
+    }
+    double FRTree::getCostToGoWeight() const
+    {
+        return impl_->costToGoWeight;
+    }
     void FRTree::setMaxReplans(unsigned int replans)
     {
         impl_->maxReplans = std::max(1u, replans);
@@ -220,6 +263,9 @@ namespace ompl_frtree
         impl_->history.clear();
         impl_->anchors.clear();
         impl_->passages.clear();
+        impl_->graph.reset();
+        impl_->field.reset();
+        impl_->passageEnd.clear();
         impl_->stats = NavigationStats();
         impl_->velocity.setZero();
         progressReplans_ = 0;
@@ -289,7 +335,9 @@ namespace ompl_frtree
         Impl::Outcome outcome;
         try
         {
-            outcome = impl_->navigate(*sensor_, start, goal, ptc, progressReplans_, progressNodes_);
+            const ob::RealVectorBounds &b = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
+            const Box2 bounds(Eigen::Vector2d(b.low[0], b.low[1]), Eigen::Vector2d(b.high[0], b.high[1]));
+            outcome = impl_->navigate(*sensor_, start, goal, bounds, ptc, progressReplans_, progressNodes_);
         }
         catch (const std::exception &e)
         {
@@ -306,11 +354,8 @@ namespace ompl_frtree
         progressNodes_ = stats.treeNodes;
 
         if (stats.exhausted)
-        {
             OMPL_INFORM("%s: the goal is unreachable from what was seen (tree exhausted after %d replans)",
                         getName().c_str(), stats.replans);
-            return ob::PlannerStatus::ABORT;
-        }
         auto path = std::make_shared<og::PathGeometric>(si_);
         appendPoses(impl_->path, *path);
         const double distance = (impl_->pose.position() - goal).norm();

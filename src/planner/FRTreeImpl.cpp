@@ -75,6 +75,12 @@ namespace ompl_frtree
                     push(q, b.id);
             }
         }
+        startFromRobot(corridor);
+        return corridor;
+    }
+
+    void FRTree::Impl::startFromRobot(std::vector<CorridorRegion> &corridor) const
+    {
         // Start from the last region that already holds the robot: no detour through regions behind it.
         std::size_t first = 0;
         for (std::size_t j = corridor.size(); j-- > 1;)
@@ -84,7 +90,67 @@ namespace ompl_frtree
                 break;
             }
         corridor.erase(corridor.begin(), corridor.begin() + static_cast<std::ptrdiff_t>(first));
+    }
+
+    std::vector<CorridorRegion> FRTree::Impl::graphCorridor(NodeId target) const
+    {
+        // The shortest route of known free regions from the robot to the node's Q_B, across branches.
+        std::vector<CorridorRegion> corridor;
+        if (target >= passageEnd.size() || passageEnd[target] == RegionGraph::NO_REGION)
+            return corridor;
+        for (RegionId id : graph->routeTo(passageEnd[target]).regions)
+            corridor.push_back({graph->region(id), graph->owner(id)});
+        startFromRobot(corridor);
         return corridor;
+    }
+
+    void FRTree::Impl::startGlobalChoice(const Box2 &bounds)
+    {
+        graph = std::make_unique<RegionGraph>(robot.footprint, optimizerParams.margin);
+        // Inflate seen points by half the robot's width less 0.75 cells: every gap it can pass stays open.
+        CostToGoParams params;
+        params.resolution = costToGoResolution;
+        params.inflation = std::max(0.0, 0.5 * robot.footprint.minimumWidth() - 0.75 * costToGoResolution);
+        field = std::make_unique<CostToGoField>(bounds, params);
+        passageEnd.clear();
+        lastRobotArea = RegionGraph::NO_REGION;
+    }
+
+    void FRTree::Impl::updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal)
+    {
+        // This cycle's obstacles and free region around the robot, and the passages of nodes new to the choice.
+        field->addObstaclePoints(scan.hitPoints());
+        field->update(goal);
+        // The robot area is the last cycle's region again when this scan gave none that holds the footprint.
+        if (lastRobotArea == RegionGraph::NO_REGION || graph->region(lastRobotArea).vertices() != robotArea.vertices())
+            lastRobotArea = graph->add(robotArea, current);
+        passageEnd.resize(tree->size(), RegionGraph::NO_REGION);
+        passages.resize(tree->size());
+        for (const TreeNode &n : tree->nodes())
+        {
+            if (n.status != NodeStatus::Open || passageEnd[n.id] != RegionGraph::NO_REGION)
+                continue;
+            for (const ConvexPolygon &q : passages[n.id])
+                passageEnd[n.id] = graph->add(q, n.id);
+        }
+        graph->search(pose, -optimizerParams.margin);
+    }
+
+    GoalSelectionResult FRTree::Impl::selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal)
+    {
+        if (goalSelection == GoalSelectionMode::Paper)
+            return m.selection.select(*tree, current, goal);
+        GlobalGoalCosts costs;
+        costs.driveLength = [this](NodeId id)
+        {
+            return id < passageEnd.size() && passageEnd[id] != RegionGraph::NO_REGION ?
+                       graph->distanceTo(passageEnd[id], tree->node(id).replanPoint) :
+                       std::numeric_limits<double>::infinity();
+        };
+        costs.costToGo = [this](const Eigen::Vector2d &p) { return field->costToGo(p); };
+        costs.branchSwitchCost = branchSwitchCost;
+        costs.costToGoWeight = costToGoWeight;
+        return m.selection.selectGlobal(*tree, current, goal, costs);
     }
 
     bool FRTree::Impl::execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs)
@@ -337,7 +403,7 @@ namespace ompl_frtree
     }
 
     FRTree::Impl::Outcome FRTree::Impl::navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal,
-                                                 const ob::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
+                                                 const Box2 &bounds, const ob::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
                                                  std::atomic<int> &nodes)
     {
         Modules m{DynamicTreeUpdate(robot.footprint, treeParams, featureParams, directionParams, sequenceParams),
@@ -346,6 +412,8 @@ namespace ompl_frtree
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         tree = std::make_unique<FreeRegionTree>(start.position());
+        if (goalSelection == GoalSelectionMode::Global)
+            startGlobalChoice(bounds);
         pose = start;
         path.assign(1, start);
         NodeId current = tree->root();
@@ -383,15 +451,18 @@ namespace ompl_frtree
             }
             stats.treeConstructionMs.push_back(msSince(t0));
 
-            // Algorithm 2, then Eq. (1) in the corridor to the chosen node; a node whose corridor the robot cannot
-            // traverse is dead, and the choice is made again.
-            stats.goalSelectionMs.push_back(0.0);
+            // Algorithm 2 (or the global choice), then Eq. (1) in the corridor to the chosen node; a node whose
+            // corridor the robot cannot traverse is dead, and the choice is made again.
+            t0 = Clock::now();
+            if (goalSelection == GoalSelectionMode::Global)
+                updateGlobalChoice(robotArea, current, goal);
+            stats.goalSelectionMs.push_back(msSince(t0));
             stats.trajectoryOptimizationMs.push_back(0.0);
             bool moved = false;
             while (!moved && !ptc)
             {
                 t0 = Clock::now();
-                const GoalSelectionResult choice = m.selection.select(*tree, current, goal);
+                const GoalSelectionResult choice = selectGoal(m, current, goal);
                 stats.goalSelectionMs.back() += msSince(t0);
                 if (!choice.selected())
                 {
@@ -407,17 +478,32 @@ namespace ompl_frtree
                     return Outcome::Exhausted;
                 }
                 const TreeNode &chosen = tree->node(choice.node);
+                OMPL_DEBUG("FRTree: chose node %zu at (%.2f, %.2f) of %zu candidates: drive %.2f + to go %.2f = %.2f",
+                           choice.node, chosen.replanPoint.x(), chosen.replanPoint.y(), choice.candidates.size(),
+                           choice.candidates.front().pathLength, choice.candidates.front().costToGo, choice.cost);
                 const bool goalInReach = std::any_of(chosen.sequence.regions.begin(), chosen.sequence.regions.end(),
                                                      [&goal](const ConvexPolygon &q) { return q.contains(goal); });
                 const Eigen::Vector2d target = goalInReach ? goal : chosen.replanPoint;
-                std::vector<CorridorRegion> corridor = buildCorridor(choice.path, robotArea);
-                if (goalInReach && !chosen.sequence.regions[2].isEmpty())
-                    corridor.push_back({chosen.sequence.regions[2], chosen.id});
+                // The global choice drives through the shortest corridor of known regions, and along the tree
+                // if that corridor cannot be driven; Algorithm 2 drives along the tree.
+                std::vector<std::vector<CorridorRegion>> corridors;
+                if (goalSelection == GoalSelectionMode::Global)
+                    corridors.push_back(graphCorridor(choice.node));
+                corridors.push_back(buildCorridor(choice.path, robotArea));
                 rec.chosenNode = static_cast<int>(choice.node);
                 rec.intermediateGoal = target;
                 const std::size_t pathBefore = path.size();
                 NodeId lastNode = FreeRegionTree::NO_NODE;
-                const bool arrived = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
+                bool arrived = false;
+                for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore; ++k)
+                {
+                    std::vector<CorridorRegion> &corridor = corridors[k];
+                    if (corridor.empty())
+                        continue;
+                    if (goalInReach && !chosen.sequence.regions[2].isEmpty())
+                        corridor.push_back({chosen.sequence.regions[2], chosen.id});
+                    arrived = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
+                }
                 moved = path.size() > pathBefore;
                 rec.optimizationSucceeded = arrived;
                 if (arrived)
@@ -429,7 +515,14 @@ namespace ompl_frtree
                     // Stopped on the way: continue from the node whose region holds the robot (one already
                     // expanded, so the next cycle selects again from there).
                     if (moved && lastNode != FreeRegionTree::NO_NODE)
-                        current = tree->node(lastNode).expanded ? lastNode : tree->node(choice.node).parent;
+                    {
+                        // Through the graph the last region may belong to any node: its own or its parent's.
+                        const NodeId fallback = goalSelection == GoalSelectionMode::Global ?
+                                                    tree->node(lastNode).parent :
+                                                    tree->node(choice.node).parent;
+                        current = tree->node(lastNode).expanded || fallback == FreeRegionTree::NO_NODE ? lastNode :
+                                                                                                          fallback;
+                    }
                 }
             }
             stats.cycleMs.push_back(stats.treeConstructionMs.back() + stats.goalSelectionMs.back() +

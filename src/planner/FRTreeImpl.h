@@ -14,9 +14,11 @@
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/tree/CostToGoField.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/tree/IntermediateGoalSelection.h"
+#include "ompl_frtree/tree/RegionGraph.h"
 
 namespace ompl_frtree
 {
@@ -57,6 +59,14 @@ namespace ompl_frtree
         int bridgeOrientations{12};
         /** \brief Bridging regions grow from a thin ellipse: strips as wide as the gap they pass (m). */
         double bridgeShortAxis{0.1};
+        /** \brief The intermediate-goal choice (Algorithm 2 as published, or the global choice). */
+        GoalSelectionMode goalSelection{GoalSelectionMode::Global};
+        /** \brief Global choice: extra cost of leaving the current node's subtree (m). */
+        double branchSwitchCost{1.0};
+        /** \brief Global choice: weight of the cost-to-go against the drive. */
+        double costToGoWeight{1.0};
+        /** \brief Global choice: cell size of the cost-to-go grid over the seen obstacles (m). */
+        double costToGoResolution{0.1};
 
         Impl()
         {
@@ -82,6 +92,12 @@ namespace ompl_frtree
         // Per node: its Q_A and Q_B with the bridging regions their hand-overs needed, from the parent's anchor on
         // (found with the scan the regions were built from, which saw that place best).
         std::vector<std::vector<ConvexPolygon>> passages;
+        // Global choice: every free region seen so far joined at its hand-overs, the cost-to-go over the seen
+        // obstacles, and per node the graph region its passage ends in (NO_REGION until the node is in the graph).
+        std::unique_ptr<RegionGraph> graph;
+        std::unique_ptr<CostToGoField> field;
+        std::vector<RegionId> passageEnd;
+        RegionId lastRobotArea{RegionGraph::NO_REGION};
 
         Eigen::Vector3d velocity{0.0, 0.0, 0.0};
         Pose2 pose;
@@ -95,7 +111,7 @@ namespace ompl_frtree
             Stopped,  // ptc fired or the replanning guard ran out
         };
 
-        Outcome navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal,
+        Outcome navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal, const Box2 &bounds,
                          const ompl::base::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
                          std::atomic<int> &nodes);
 
@@ -116,6 +132,11 @@ namespace ompl_frtree
         bool buildPassage(NodeId child);
         std::vector<frtree_detail::CorridorRegion> buildCorridor(const TreePath &path,
                                                                  const ConvexPolygon &start) const;
+        std::vector<frtree_detail::CorridorRegion> graphCorridor(NodeId target) const;
+        void startFromRobot(std::vector<frtree_detail::CorridorRegion> &corridor) const;
+        void startGlobalChoice(const Box2 &bounds);
+        void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal);
+        GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);
         bool drive(Modules &m, Sensor &sensor, std::vector<frtree_detail::CorridorRegion> corridor,
                    const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,
                    NodeId &lastNode);

@@ -9,6 +9,9 @@ namespace ompl_frtree
 {
     namespace
     {
+        // A candidate the seen obstacles seem to enclose stays selectable, after every other one.
+        constexpr double kEnclosedPenalty = 1e4;
+
         GoalCandidate costed(const FreeRegionTree &tree, NodeId from, NodeId id, const Eigen::Vector2d &goal)
         {
             GoalCandidate c;
@@ -30,11 +33,15 @@ namespace ompl_frtree
         params_.validate();
     }
 
-    double IntermediateGoalSelection::costToGo(const TreeNode &node, const Eigen::Vector2d &goal)
+    const Eigen::Vector2d &IntermediateGoalSelection::furthestPoint(const TreeNode &node)
     {
         const ConvexPolygon &furthest = node.sequence.regions[2];
-        const Eigen::Vector2d &from = furthest.isEmpty() ? node.replanPoint : furthest.centroid();
-        return (goal - from).norm();
+        return furthest.isEmpty() ? node.replanPoint : furthest.centroid();
+    }
+
+    double IntermediateGoalSelection::costToGo(const TreeNode &node, const Eigen::Vector2d &goal)
+    {
+        return (goal - furthestPoint(node)).norm();
     }
 
     ConvexPolygon IntermediateGoalSelection::visitedRegion(const TreeNode &node) const
@@ -121,9 +128,52 @@ namespace ompl_frtree
                 collectBestSibling(tree, n, goal, result.candidates);
         }
         result.from = n;
-        if (result.candidates.empty())
-            return result;
+        choose(tree, current, result);
+        return result;
+    }
 
+    GoalSelectionResult IntermediateGoalSelection::selectGlobal(FreeRegionTree &tree, NodeId current,
+                                                                const Eigen::Vector2d &goal,
+                                                                const GlobalGoalCosts &costs) const
+    {
+        if (!std::isfinite(goal.x()) || !std::isfinite(goal.y()))
+            throw std::invalid_argument("IntermediateGoalSelection::selectGlobal: goal is not finite");
+        tree.node(current);  // std::out_of_range for a bad id
+        GoalSelectionResult result;
+        result.from = current;
+        for (const TreeNode &n : tree.nodes())
+        {
+            // The robot's wanderings cover places with V that open nodes only pass through: a node stays a
+            // candidate while the place its directions lead to, C(Q_C), is new.
+            if (n.status != NodeStatus::Open)
+                continue;
+            if (tree.inHistory(furthestPoint(n)))
+            {
+                tree.markPruned(n.id, PruneReason::History);
+                continue;
+            }
+            GoalCandidate c;
+            c.node = n.id;
+            c.pathLength = costs.driveLength(n.id);
+            if (!std::isfinite(c.pathLength))
+                c.pathLength = tree.pathLength(current, n.id);
+            c.costToGo = costs.costToGo(furthestPoint(n));
+            if (!std::isfinite(c.costToGo))
+                c.costToGo = costToGo(n, goal) + kEnclosedPenalty;
+            c.cost = c.pathLength + costs.costToGoWeight * c.costToGo;
+            if (tree.lowestCommonAncestor(current, n.id) != current)
+                c.cost += costs.branchSwitchCost;
+            result.candidates.push_back(c);
+        }
+        choose(tree, current, result);
+        result.backtracked = result.selected() && tree.lowestCommonAncestor(current, result.node) != current;
+        return result;
+    }
+
+    void IntermediateGoalSelection::choose(FreeRegionTree &tree, NodeId current, GoalSelectionResult &result) const
+    {
+        if (result.candidates.empty())
+            return;
         std::sort(result.candidates.begin(), result.candidates.end(), cheaper);
         const GoalCandidate &chosen = result.candidates.front();
         result.status = GoalSelectionStatus::Selected;
@@ -131,6 +181,5 @@ namespace ompl_frtree
         result.cost = chosen.cost;
         tree.markVisited(chosen.node, visitedRegion(tree.node(chosen.node)));
         result.path = tree.path(current, chosen.node);
-        return result;
     }
 }  // namespace ompl_frtree

@@ -15,6 +15,9 @@
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
+#include <atomic>
+#include <thread>
+
 #include "../support/NavigationFixture.h"
 
 namespace ob = ompl::base;
@@ -179,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                              return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
 
-TEST(FRTree, EnclosedGoalEndsWithNoSolution)
+TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
 {
     Scenario s = openWorld();
     // A closed box of walls around the goal.
@@ -189,10 +192,82 @@ TEST(FRTree, EnclosedGoalEndsWithNoSolution)
     s.world.setBounds(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(11, 5)));
     Navigation nav(s);
     const auto status = nav.solve(300.0);
-    EXPECT_EQ(status, ob::PlannerStatus::ABORT);  // the tree ran out, long before the time limit
+    // The tree ran out, long before the time limit: the path driven so far, with the distance left.
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(nav.planner->getStats().exhausted);
-    EXPECT_FALSE(nav.pdef->hasSolution());
+    EXPECT_FALSE(nav.planner->getStats().reached);
+    ASSERT_TRUE(nav.pdef->hasApproximateSolution());
+    const auto *path = nav.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    EXPECT_EQ(path->getStateCount(), nav.planner->getExecutedPath().size());
+    const double left = (nav.planner->getExecutedPath().back().position() - s.goal).norm();
+    EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
+    EXPECT_GT(left, 0.9);  // outside the walls, 1 m from the goal at best
     EXPECT_TRUE(nav.check().collisionFree);
+}
+
+TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
+{
+    // Nothing FRTree decides may depend on the machine's load: Ipopt is bounded by iterations alone. The same
+    // navigation alone, then while busy threads keep every core loaded, drives the identical path.
+    const Scenario scenario = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_moderate.yaml");
+    auto drive = [&scenario]
+    {
+        Navigation nav(scenario);
+        EXPECT_EQ(nav.solve(600.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return nav.planner->getExecutedPath();
+    };
+    const std::vector<Pose2> alone = drive();
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> load;
+    for (unsigned k = 0; k < std::max(2u, 2 * std::thread::hardware_concurrency()); ++k)
+        load.emplace_back(
+            [&stop]
+            {
+                volatile double x = 1.0;
+                while (!stop.load(std::memory_order_relaxed))
+                    x = x * 1.0000001 + 1e-9;
+            });
+    const std::vector<Pose2> loaded = drive();
+    stop = true;
+    for (std::thread &t : load)
+        t.join();
+    ASSERT_EQ(alone.size(), loaded.size());
+    for (std::size_t i = 0; i < alone.size(); ++i)
+    {
+        ASSERT_EQ(alone[i].x, loaded[i].x) << "pose " << i;
+        ASSERT_EQ(alone[i].y, loaded[i].y) << "pose " << i;
+        ASSERT_EQ(alone[i].yaw, loaded[i].yaw) << "pose " << i;
+    }
+}
+
+TEST(FRTree, GoalSelectionParameters)
+{
+    Navigation nav(openWorld());
+    EXPECT_EQ(nav.planner->getGoalSelection(), "global");
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "paper"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Paper);
+    try
+    {
+        nav.planner->params().setParam("goal_selection", "greedy");
+        ADD_FAILURE() << "goal_selection greedy accepted";
+    }
+    catch (const std::exception &e)
+    {
+        EXPECT_STREQ(e.what(), "FRTree: parameter goal_selection must be 'paper' or 'global', got 'greedy'");
+    }
+    EXPECT_THROW(nav.planner->setBranchSwitchCost(-1.0), ompl::Exception);
+    EXPECT_THROW(nav.planner->setCostToGoWeight(0.5), ompl::Exception);
+    EXPECT_TRUE(nav.planner->params().setParam("branch_switch_cost", "2.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getBranchSwitchCost(), 2.5);
+    EXPECT_TRUE(nav.planner->params().setParam("cost_to_go_weight", "1.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getCostToGoWeight(), 1.5);
+    // Both choices reach the goal of the open world.
+    for (const char *mode : {"paper", "global"})
+    {
+        Navigation run(openWorld());
+        run.planner->setGoalSelection(mode);
+        expectReachedSafely(run, run.solve(60.0), mode);
+    }
 }
 
 TEST(FRTree, RejectsANonSE2Space)

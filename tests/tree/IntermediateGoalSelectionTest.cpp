@@ -412,3 +412,69 @@ TEST(IntermediateGoalSelection, RejectsBadInput)
         EXPECT_STREQ(e.what(), "TreeParams: visitedSeedHalfSize must be finite and positive, got 0.000000");
     }
 }
+
+// The global choice: every open node of the tree is a candidate, costed by the drive and cost-to-go it is given,
+// and those outside the current node's subtree pay the branch switch cost.
+TEST(IntermediateGoalSelection, GlobalChoiceWeighsEveryOpenNodeWithItsCosts)
+{
+    Explorer x;
+    FreeRegionTree &tree = x.tree;
+    const Eigen::Vector2d goal(8.0, 0.0);
+    const std::vector<NodeId> bcd = x.expand(tree.root(), {{0.0, 2.0}, {1.2, 2.0}, {-1.2, 2.0}});
+    GlobalGoalCosts costs;
+    costs.driveLength = [&tree](NodeId id) { return (tree.node(id).replanPoint - Eigen::Vector2d(0, 0)).norm(); };
+    costs.costToGo = [&goal](const Eigen::Vector2d &p) { return 2.0 * (goal - p).norm(); };
+    costs.branchSwitchCost = 0.0;
+    GoalSelectionResult r = x.selection.selectGlobal(tree, tree.root(), goal, costs);
+    ASSERT_TRUE(r.selected());
+    EXPECT_EQ(r.node, bcd[0]);  // straight at the goal
+    EXPECT_EQ(tree.node(bcd[0]).status, NodeStatus::Visited);
+    // The drive to the replan point, the cost-to-go from C(Q_C), as in Algorithm 2.
+    const Eigen::Vector2d pb = tree.node(bcd[0]).replanPoint;
+    const Eigen::Vector2d qc = furthestAlong(Eigen::Vector2d(0, 0), 0.0, 2.0);
+    EXPECT_LT((IntermediateGoalSelection::furthestPoint(tree.node(bcd[0])) - qc).norm(), 1e-12);
+    EXPECT_NEAR(candidate(r, bcd[0]).cost, pb.norm() + 2.0 * (goal - qc).norm(), 1e-9);
+
+    // At b, its children lead back (a wall ahead): the global choice may take c, a sibling, directly, and the
+    // branch switch cost decides between c and b's own child when they are nearly equal.
+    const std::vector<NodeId> ef = x.expand(bcd[0], {{1.4, 1.5}, {-1.4, 1.5}});
+    ASSERT_EQ(tree.node(ef[0]).status, NodeStatus::Open);
+    costs.costToGo = [&](const Eigen::Vector2d &p) { return p.y() > 0.5 ? 5.0 : 9.0; };
+    costs.driveLength = [&](NodeId id) { return id == bcd[1] ? 1.9 : 1.0; };
+    r = x.selection.selectGlobal(tree, bcd[0], goal, costs);
+    EXPECT_EQ(candidateSet(r), (std::set<NodeId>{bcd[1], bcd[2], ef[0], ef[1]}));
+    EXPECT_EQ(r.node, ef[0]);  // 1.0 + 5.0 below b against 1.9 + 5.0 for c
+    EXPECT_FALSE(r.backtracked);
+
+    costs.driveLength = [&](NodeId id) { return id == bcd[1] ? 0.5 : 1.0; };
+    Explorer y;  // the same layout, again, to compare with and without the switch cost
+    y.expand(y.tree.root(), {{0.0, 2.0}, {1.2, 2.0}, {-1.2, 2.0}});
+    y.tree.markVisited(bcd[0], ConvexPolygon());
+    y.expand(bcd[0], {{1.4, 1.5}, {-1.4, 1.5}});
+    costs.branchSwitchCost = 1.0;
+    r = y.selection.selectGlobal(y.tree, bcd[0], goal, costs);
+    EXPECT_EQ(r.node, ef[0]);  // c is 0.5 m closer but pays 1 m for leaving b's subtree
+    EXPECT_NEAR(candidate(r, bcd[1]).cost, 0.5 + 5.0 + 1.0, 1e-9);
+    costs.branchSwitchCost = 0.0;
+    r = x.selection.selectGlobal(tree, bcd[0], goal, costs);
+    EXPECT_EQ(r.node, bcd[1]);
+    EXPECT_TRUE(r.backtracked);
+    EXPECT_EQ(r.path.nodes, (std::vector<NodeId>{bcd[0], tree.root(), bcd[1]}));
+}
+
+TEST(IntermediateGoalSelection, GlobalChoiceFallsBackToTheTreeWhereNoDriveIsKnown)
+{
+    Explorer x;
+    FreeRegionTree &tree = x.tree;
+    const std::vector<NodeId> b = x.expand(tree.root(), {{0.0, 2.0}});
+    GlobalGoalCosts costs;
+    costs.driveLength = [](NodeId) { return std::numeric_limits<double>::infinity(); };
+    costs.costToGo = [](const Eigen::Vector2d &) { return std::numeric_limits<double>::infinity(); };
+    const Eigen::Vector2d goal(8.0, 0.0);
+    const GoalSelectionResult r = x.selection.selectGlobal(tree, tree.root(), goal, costs);
+    ASSERT_TRUE(r.selected());
+    EXPECT_NEAR(candidate(r, b[0]).pathLength, tree.pathLength(tree.root(), b[0]), 1e-12);
+    // Enclosed by what was seen: still a candidate, after the straight line and a large penalty.
+    EXPECT_GT(candidate(r, b[0]).costToGo, 1e3);
+    EXPECT_THROW(x.selection.selectGlobal(tree, tree.root(), Eigen::Vector2d(NAN, 0.0), costs), std::invalid_argument);
+}

@@ -20,6 +20,11 @@ namespace ompl_frtree
         /** \brief A box of \e length along the body x axis and \e width along y, centred at the origin. */
         static Footprint box(double length, double width);
 
+        /** \brief This footprint with every edge moved out by \e clearance (m, >= 0): it contains every point
+            within \e clearance of the footprint, so a pose free for it keeps that clearance. Throws
+            std::invalid_argument for a negative or non-finite clearance. */
+        Footprint grown(double clearance) const;
+
         /** \brief The body-frame polygon. */
         const ConvexPolygon &polygon() const { return polygon_; }
 

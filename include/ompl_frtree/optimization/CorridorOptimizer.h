@@ -70,9 +70,10 @@ namespace ompl_frtree
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
 
-        /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. */
+        /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. Solves are bounded by iterations
+            alone by default (maxCpuTime 0: no CPU-time limit), so no outcome depends on the machine's load. */
         int maxIterations{100};
-        double maxCpuTime{0.5};  ///< Ipopt max_cpu_time per solve (s)
+        double maxCpuTime{0.0};  ///< Ipopt max_cpu_time per solve (s); 0: none
         int printLevel{0};       ///< Ipopt print_level (0: silent)
 
         /** \brief Ipopt termination: overall (scaled) tolerance, and the unscaled dual infeasibility,

@@ -47,6 +47,13 @@ namespace ompl_frtree
         bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
     };
 
+    /** \brief How FRTree chooses the next intermediate goal. */
+    enum class GoalSelectionMode
+    {
+        Paper,  ///< Algorithm 2: among the nodes below the current one, backtracking up the tree when none is left
+        Global  ///< over every open node: drive through the seen free regions + cost-to-go around seen obstacles
+    };
+
     /** \brief Median of \e values (0 when empty). */
     double median(std::vector<double> values);
 
@@ -67,8 +74,9 @@ namespace ompl_frtree
         ~FRTree() override;
 
         /** \brief Navigate: scan, Algorithm 1, Algorithm 2, trajectory optimization, drive, until the goal is
-            within the goal tolerance (EXACT_SOLUTION), the tree is exhausted (ABORT: the goal is unreachable from
-            what was seen), or \e ptc fires (APPROXIMATE_SOLUTION with the path driven so far). Bad input gives an
+            within the goal tolerance (EXACT_SOLUTION), the tree is exhausted (the goal is unreachable from what was
+            seen) or \e ptc fires: then APPROXIMATE_SOLUTION with the path driven so far and the distance left
+            (getStats().exhausted tells the two apart). Bad input gives an
             OMPL_ERROR message and INVALID_START, INVALID_GOAL, UNRECOGNIZED_GOAL_TYPE or ABORT; never an
             exception. The sensor is asked for each scan at the pose the robot has driven to. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
@@ -137,6 +145,24 @@ namespace ompl_frtree
         void setSampledDirections(unsigned int count);
         /** \brief The number of evenly spread directions added at every expansion. */
         unsigned int getSampledDirections() const;
+        /** \brief The intermediate-goal choice: "global" (default) or "paper" (Algorithm 2 as published).
+            Throws ompl::Exception for any other name. */
+        void setGoalSelection(const std::string &mode);
+        /** \brief The intermediate-goal choice in use: "global" or "paper". */
+        std::string getGoalSelection() const;
+        /** \brief The intermediate-goal choice in use. */
+        GoalSelectionMode getGoalSelectionMode() const;
+        /** \brief Global choice: the extra cost (m) of a candidate outside the current node's subtree, so the
+            robot does not alternate between two frontiers of nearly equal cost. Throws ompl::Exception when
+            negative or not finite. */
+        void setBranchSwitchCost(double cost);
+        /** \brief The branch switch cost (m). */
+        double getBranchSwitchCost() const;
+        /** \brief Global choice: how many times the estimated cost-to-go counts against the drive (>= 1; 1 is
+            the plain sum). Throws ompl::Exception below 1 or when not finite. */
+        void setCostToGoWeight(double weight);
+        /** \brief The cost-to-go weight. */
+        double getCostToGoWeight() const;
         /** \brief Upper bound on replanning cycles in one solve (a guard; the tree bounds them anyway). */
         void setMaxReplans(unsigned int replans);
         /** \brief The replanning guard. */

@@ -1,6 +1,7 @@
 #ifndef OMPL_FRTREE_TREE_INTERMEDIATE_GOAL_SELECTION_
 #define OMPL_FRTREE_TREE_INTERMEDIATE_GOAL_SELECTION_
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -56,6 +57,25 @@ namespace ompl_frtree
         bool selected() const { return status == GoalSelectionStatus::Selected; }
     };
 
+    /** \brief What the global choice of the intermediate goal needs to cost a candidate node. */
+    struct GlobalGoalCosts
+    {
+        /** \brief Length of the drive from the robot to the node's replan point through the free regions seen so
+            far (+infinity: no known way; the length through the tree is used instead). */
+        std::function<double(NodeId)> driveLength;
+
+        /** \brief Estimated length from a point to the goal around the obstacles seen so far. */
+        std::function<double(const Eigen::Vector2d &)> costToGo;
+
+        /** \brief The cost-to-go counts this many times the drive (>= 1: a weighted A* choice, greedier toward
+            the goal, explores fewer frontiers whose optimistic estimate is low only because their way is unseen). */
+        double costToGoWeight{1.0};
+
+        /** \brief Added to every candidate that is not below the current node: leaving the branch the robot
+            explores must pay, so two frontiers of nearly equal cost do not take turns (m). */
+        double branchSwitchCost{0.0};
+    };
+
     /** \brief Algorithm 2 of the paper (Intermediate Goal Selection) with backtracking. The candidates at a node
         n are the feasible nodes below it (open, replan point outside V and D; at a freshly expanded node, its
         kept children) plus the best feasible sibling of n reached through n's parent (the paper's second-best
@@ -74,6 +94,17 @@ namespace ompl_frtree
             a bad id and std::invalid_argument when \e goal is not finite. Never loops: each node is examined at
             most once per call. */
         GoalSelectionResult select(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal) const;
+
+        /** \brief The global choice: over every feasible open node of the tree (not only those below the current
+            node), the one with the least drive length from the robot plus cost-to-go from its furthestPoint(), both
+            from \e costs (plus the branch switch cost where it applies). Marks the choice visited like select();
+            the result's path is the route through the tree (a fallback corridor), from is \e current, and
+            backtracked says whether the choice lies outside the current node's subtree. */
+        GoalSelectionResult selectGlobal(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal,
+                                         const GlobalGoalCosts &costs) const;
+
+        /** \brief Where a node's cost-to-go is measured from: C(Q_C), or the replan point when Q_C is empty. */
+        static const Eigen::Vector2d &furthestPoint(const TreeNode &node);
 
         /** \brief The estimated cost-to-go of \e node: the straight line from C(Q_C) to \e goal (unknown space
             assumed free); from the replan point when Q_C is empty. */
@@ -94,6 +125,9 @@ namespace ompl_frtree
         /** \brief Appends the cheapest feasible sibling of \e n (if any), costed from \e n. */
         void collectBestSibling(FreeRegionTree &tree, NodeId n, const Eigen::Vector2d &goal,
                                 std::vector<GoalCandidate> &candidates) const;
+
+        /** \brief Sorts the candidates, marks the cheapest visited and fills the result's choice and path. */
+        void choose(FreeRegionTree &tree, NodeId current, GoalSelectionResult &result) const;
 
         /** \brief True iff \e id is open and outside V and D; an open node inside them is marked pruned. */
         bool feasible(FreeRegionTree &tree, NodeId id) const;

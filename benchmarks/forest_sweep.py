@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Navigate seeded forests with FRTree in several configurations and summarise them against the known-map optimum.
+
+For every density and seed: frtree_generate writes the forest, frtree_scenario_info --reference decides whether a
+path exists for the footprint grown by --clearance (default 1 cm per side) and gives the optimum length (cached in
+OUT/references.json), and frtree_navigate drives it once per mode (every driven path checked against the true world).
+The summary gives per density and mode: completion over the passable worlds, collisions, length over optimal
+(mean, median, 90th percentile, max) and the median whole replanning cycle.
+
+  benchmarks/forest_sweep.py --build build --densities 0.4 0.7 1.0 --seeds 1-50 --out /tmp/sweep \\
+      --mode global: --mode paper:goal_selection=paper --jobs 2
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+
+def seeds(text):
+    out = []
+    for part in text.split(","):
+        a, _, b = part.partition("-")
+        out.extend(range(int(a), int(b or a) + 1))
+    return out
+
+
+def reference(build, scenario, clearance):
+    cmd = [f"{build}/bin/frtree_scenario_info", "--scenario", scenario, "--reference", "--clearance", str(clearance)]
+    text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    m = re.search(r"reference: ([0-9.]+) m", text)
+    return float(m.group(1)) if m else None
+
+
+def navigate(build, scenario, params, out_json, time_limit):
+    cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit)]
+    for p in params:
+        cmd += ["--param", p]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode not in (0, 1):
+        return {"error": proc.stderr.strip() or f"exit {proc.returncode}"}
+    with open(out_json) as f:
+        run = json.load(f)
+    run.pop("path", None)
+    return run
+
+
+def percentile(values, q):
+    v = sorted(values)
+    k = min(len(v) - 1, max(0, int(round(q * (len(v) - 1)))))
+    return v[k]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--densities", nargs="+", type=float, default=[0.4, 0.7, 1.0])
+    ap.add_argument("--seeds", default="1-50")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--mode", action="append", default=[],
+                    help="NAME:PARAM=VALUE,PARAM=VALUE (repeatable; default one mode 'default' with no parameters)")
+    ap.add_argument("--clearance", type=float, default=0.01)
+    ap.add_argument("--time-limit", type=float, default=120.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--length", type=float, default=15.0)
+    ap.add_argument("--width", type=float, default=5.0)
+    args = ap.parse_args()
+    modes = []
+    for m in args.mode or ["default:"]:
+        name, _, params = m.partition(":")
+        modes.append((name, [p for p in params.split(",") if p]))
+    os.makedirs(args.out, exist_ok=True)
+    ref_file = os.path.join(args.out, "references.json")
+    refs = json.load(open(ref_file)) if os.path.exists(ref_file) else {}
+
+    worlds = []
+    for d in args.densities:
+        for s in seeds(args.seeds):
+            scenario = os.path.join(args.out, f"forest_{d}_{s}.yaml")
+            if not os.path.exists(scenario):
+                subprocess.run([f"{args.build}/bin/frtree_generate", "forest", "--density", str(d), "--seed", str(s),
+                                "--length", str(args.length), "--width", str(args.width), "--output", scenario],
+                               check=True, capture_output=True)
+            worlds.append((d, s, scenario))
+
+    with cf.ThreadPoolExecutor(args.jobs) as pool:
+        todo = {pool.submit(reference, args.build, sc, args.clearance): (d, s, sc) for d, s, sc in worlds
+                if sc not in refs}
+        for f in cf.as_completed(todo):
+            refs[todo[f][2]] = f.result()
+        json.dump(refs, open(ref_file, "w"), indent=1)
+        jobs = {}
+        for d, s, sc in worlds:
+            if refs[sc] is None:
+                continue
+            for name, params in modes:
+                out_json = os.path.join(args.out, f"run_{name}_{d}_{s}.json")
+                jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit)] = (d, s, name)
+        results = {}
+        for f in cf.as_completed(jobs):
+            results[jobs[f]] = f.result()
+
+    rows = []
+    for (d, s, name), r in sorted(results.items()):
+        sc = os.path.join(args.out, f"forest_{d}_{s}.yaml")
+        r.update(density=d, seed=s, mode=name, optimum=refs[sc])
+        if "path_length" in r:
+            r["over_optimal"] = r["path_length"] / refs[sc]
+        rows.append(r)
+    json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
+
+    print(f"| density | mode | passable | reached | collisions | length / optimal mean | median | p90 | max "
+          f"| cycle median (ms) | not reached (seed: status) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for d in args.densities:
+        for name, _ in modes:
+            rs = [r for r in rows if r["density"] == d and r["mode"] == name]
+            ok = [r for r in rs if r.get("reached") and r.get("collision_free")]
+            coll = sum(1 for r in rs if r.get("collision_free") is False)
+            ratios = [r["over_optimal"] for r in ok]
+            cycles = [r["replanning_cycle_ms"] for r in rs if "replanning_cycle_ms" in r]
+            failed = ", ".join(f"{r['seed']}: {r.get('status', r.get('error'))}" for r in rs if r not in ok)
+            stat = (f"{statistics.mean(ratios):.2f} | {statistics.median(ratios):.2f} | {percentile(ratios, 0.9):.2f}"
+                    f" | {max(ratios):.2f}") if ratios else "- | - | - | -"
+            cyc = f"{statistics.median(cycles):.1f}" if cycles else "-"
+            print(f"| {d} | {name} | {len(rs)} | {len(ok)} | {coll} | {stat} | {cyc} | {failed} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

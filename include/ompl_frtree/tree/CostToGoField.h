@@ -1,0 +1,71 @@
+#ifndef OMPL_FRTREE_TREE_COST_TO_GO_FIELD_
+#define OMPL_FRTREE_TREE_COST_TO_GO_FIELD_
+
+#include <cstdint>
+#include <vector>
+
+#include "ompl_frtree/geometry/ConvexPolygon.h"
+
+namespace ompl_frtree
+{
+    /** \brief Parameters of the cost-to-go estimate over the obstacles seen so far. */
+    struct CostToGoParams
+    {
+        /** \brief Cell size of the grid (m); coarsened as needed so the grid has at most maxCells cells. */
+        double resolution{0.1};
+
+        /** \brief A cell is blocked when a seen obstacle point lies within this distance of its centre (m). Keep it
+            below half the robot's minimum width minus 0.75 cells, so every gap the robot can pass stays open in
+            the grid (the estimate must be optimistic). */
+        double inflation{0.125};
+
+        /** \brief Largest number of cells; bounds memory and time for very large worlds. */
+        std::size_t maxCells{2000000};
+
+        /** \brief Throws std::invalid_argument naming the first invalid field. */
+        void validate() const;
+    };
+
+    /** \brief An estimate of the length of the way from any point to the goal that respects the obstacles seen so
+        far, unknown space counted free: 8-connected Dijkstra from the goal over a grid whose cells near seen
+        obstacle points are blocked. Replaces the straight line of Algorithm 2's cost-to-go in the global choice of
+        the intermediate goal, so a frontier behind a seen wall of trunks no longer looks close to the goal. */
+    class CostToGoField
+    {
+    public:
+        /** \brief An empty field over \e bounds. Throws std::invalid_argument for empty or non-finite bounds or
+            invalid \e params. */
+        CostToGoField(const Box2 &bounds, const CostToGoParams &params = CostToGoParams());
+
+        /** \brief Block the cells near \e points (seen obstacle points; points outside the bounds are ignored). */
+        void addObstaclePoints(const std::vector<Eigen::Vector2d> &points);
+
+        /** \brief Recompute the field towards \e goal (its own cell is never blocked). */
+        void update(const Eigen::Vector2d &goal);
+
+        /** \brief The estimated length from \e p to the goal: through the grid from the cell of \e p (or the
+            cheapest free cell next to it), plus the way to that cell's centre; +infinity when the seen obstacles
+            enclose \e p or the goal, or \e p lies outside the bounds. */
+        double costToGo(const Eigen::Vector2d &p) const;
+
+        /** \brief True iff the cell of \e p is blocked (false outside the bounds). */
+        bool blocked(const Eigen::Vector2d &p) const;
+
+        /** \brief The cell size in use (m). */
+        double resolution() const { return resolution_; }
+
+    private:
+        bool cellOf(const Eigen::Vector2d &p, int &i, int &j) const;
+        Eigen::Vector2d centre(int i, int j) const;
+        std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
+
+        CostToGoParams params_;
+        Box2 bounds_;
+        double resolution_;
+        int nx_{0}, ny_{0};
+        std::vector<std::uint8_t> blocked_;
+        std::vector<double> cost_;
+    };
+}  // namespace ompl_frtree
+
+#endif
