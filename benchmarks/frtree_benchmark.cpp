@@ -1,7 +1,8 @@
 // frtree_benchmark: FRTree against RRTstar and RRTXstatic (with the full map, and with FRTree's sensor through the
 // receding-horizon wrapper) on generated and shipped worlds, with OMPL's Benchmark class. Every returned path is
 // checked against the true world; the logs become one SQLite database (ompl_benchmark_statistics), a summary in the
-// form of the paper's Table II, and plots. See docs/benchmarks.md.
+// form of the paper's Table II, and plots. --shard K/N runs one share of the worlds (one task of a Slurm job array);
+// --merge builds the one database from the shards' logs. See docs/benchmarks.md.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <boost/program_options.hpp>
@@ -19,6 +21,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "suite/ReferencePath.h"
+#include "suite/ShardMerge.h"
 #include "suite/SuiteConfig.h"
 #include "suite/WorldBenchmark.h"
 
@@ -32,6 +35,8 @@ namespace
     struct Options
     {
         std::vector<std::string> configs;
+        std::vector<std::string> merge;  ///< --merge: shard output directories
+        std::optional<ShardSpec> shard;  ///< --shard K/N
         std::string outputDir;
         unsigned int jobs{1};
         bool report{true};
@@ -43,15 +48,23 @@ namespace
 
     bool parseOptions(int argc, char **argv, Options &o)
     {
-        po::options_description desc("frtree_benchmark --config FILE [--config FILE...] [--output-dir DIR]");
+        po::options_description desc("frtree_benchmark --config FILE [--config FILE...] [--output-dir DIR] [--shard K/N]\n"
+                                     "frtree_benchmark --merge DIR [DIR...] --output-dir OUT");
+        std::string shard;
         desc.add_options()("help,h", "this help")(
-            "config,c", po::value(&o.configs)->required(),
+            "config,c", po::value(&o.configs),
             "benchmark configuration (.cfg): [problem], [benchmark], [planner]; or a [suite] of them; repeatable")(
             "output-dir,o", po::value(&o.outputDir),
             "directory for logs, database, summary and plots (default: ./benchmark-results/<output>)")(
             "jobs,j", po::value(&o.jobs)->default_value(1),
             "worlds benchmarked at the same time, one process each (planning times are only comparable when the "
-            "machine has a free core per job)")("no-report", "stop after the logs and the database")(
+            "machine has a free core per job)")(
+            "shard", po::value(&shard),
+            "run only share K (0 <= K < N) of N of the worlds (every N-th from K): logs, references and "
+            "manifest.json in the output directory, no database")(
+            "merge", po::value(&o.merge)->multitoken(),
+            "build the database, summary and plots in --output-dir from the output directories of --shard runs")(
+            "no-report", "stop after the logs and the database")(
             "statistics", po::value(&o.statistics)->default_value(o.statistics), "ompl_benchmark_statistics to run")(
             "python", po::value(&o.python)->default_value(o.python), "python with matplotlib for the report")(
             "report-script", po::value(&o.reportScript)->default_value(o.reportScript), "the report script")(
@@ -67,8 +80,14 @@ namespace
                 return false;
             }
             po::notify(vm);
+            if (o.merge.empty() == o.configs.empty())
+                throw po::error("give either --config (a benchmark, or a shard of it) or --merge (shards to combine)");
+            if (!o.merge.empty() && (o.outputDir.empty() || !shard.empty()))
+                throw po::error("--merge needs --output-dir and takes no --shard");
+            if (!shard.empty())
+                o.shard = parseShard(shard);
         }
-        catch (const po::error &e)
+        catch (const std::exception &e)  // po::error, and parseShard's std::invalid_argument
         {
             std::cerr << "frtree_benchmark: " << e.what() << "\n" << desc << "\n";
             return false;
@@ -103,6 +122,13 @@ namespace
         return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
     }
 
+    /** \brief The reference cache key of \e world (it identifies the world in the manifest too). */
+    std::string referenceKey(const WorldCase &world)
+    {
+        const BenchmarkSettings &b = world.config->benchmark;
+        return ReferenceCache::key(world.scenario, b.reference, b.motionResolution);
+    }
+
     /** \brief References of every world, from the cache or computed (\e jobs threads). */
     std::vector<Reference> references(const std::vector<WorldCase> &worlds, const fs::path &cacheDir, unsigned int jobs)
     {
@@ -115,7 +141,7 @@ namespace
             for (std::size_t i; (i = next++) < worlds.size();)
             {
                 const BenchmarkSettings &b = worlds[i].config->benchmark;
-                const std::string key = ReferenceCache::key(worlds[i].scenario, b.reference, b.motionResolution);
+                const std::string key = referenceKey(worlds[i]);
                 const auto cached = cache.load(key);
                 refs[i] = cached ? *cached : computeReference(worlds[i].scenario, b.reference, b.motionResolution);
                 if (!cached)
@@ -201,6 +227,114 @@ namespace
             return 1;
         return run(tool + " -p > /dev/null 2>&1");
     }
+    /** \brief The database, then (unless --no-report) the summary and plots, in \e dir. 0 on success. */
+    int buildResults(const Options &o, const std::vector<std::string> &logs, const fs::path &dir,
+                     const std::string &output, const std::string &command)
+    {
+        const fs::path db = dir / (output + ".db");
+        if (makeDatabase(o, logs, db) != 0)
+        {
+            std::cerr << "frtree_benchmark: building the database " << db << " failed\n";
+            return 1;
+        }
+        if (o.report && run(shellQuote(o.python) + " " + shellQuote(o.reportScript) + " --db " +
+                            shellQuote(db.string()) + " --out-dir " + shellQuote(dir.string()) + " --stem " +
+                            shellQuote(output) + " --command " + shellQuote(command)) != 0)
+        {
+            std::cerr << "frtree_benchmark: the report failed\n";
+            return 1;
+        }
+        std::cout << "frtree_benchmark: database " << db << std::endl;
+        return 0;
+    }
+
+    /** \brief The manifest of a run of \e worlds in which the worlds at \e mine are this directory's. */
+    ShardManifest makeManifest(const Options &o, const ShardSpec &shard, const std::string &output,
+                               const std::vector<WorldCase> &worlds, const std::vector<std::size_t> &mine)
+    {
+        ShardManifest m;
+        m.shard = shard;
+        m.output = output;
+        for (const std::string &c : o.configs)
+            m.configs.push_back(fs::absolute(c).string());
+        for (const WorldCase &w : worlds)
+            m.worlds.push_back({w.name, referenceKey(w), false});
+        for (std::size_t i : mine)
+            m.worlds[i].here = true;
+        return m;
+    }
+
+    /** \brief --merge: the shards' logs (checked: every world exactly once) into one database, summary and plots. */
+    int mergeShards(const Options &o, const std::string &command)
+    {
+        MergePlan plan;
+        try
+        {
+            plan = planMerge(o.merge);
+        }
+        catch (const MergeError &e)
+        {
+            for (const std::string &problem : e.problems())
+                std::cerr << "frtree_benchmark: --merge: " << problem << "\n";
+            std::cerr << "frtree_benchmark: --merge: nothing merged\n";
+            return 2;
+        }
+        const fs::path dir = fs::absolute(o.outputDir);
+        fs::create_directories(dir);
+        const std::vector<std::string> logs = gatherShards(plan, dir.string());
+        std::cout << "frtree_benchmark: merged the logs of " << logs.size() << " worlds from " << o.merge.size()
+                  << " shards into " << dir << std::endl;
+        return buildResults(o, logs, dir, plan.manifest.output, command);
+    }
+
+    /** \brief --config: benchmarks the worlds (of the shard, with --shard); without --shard, then the results. */
+    int runBenchmark(const Options &o, const std::string &command)
+    {
+        std::vector<Suite> suites;
+        std::vector<WorldCase> worlds;
+        std::string output;
+        try
+        {
+            for (const std::string &c : o.configs)
+                suites.push_back(loadSuite(c));
+            output = suites.front().output;
+            ompl::RNG::setSeed(suites.front().configs.front().benchmark.seed);
+            for (const Suite &s : suites)
+                for (const SuiteConfig &config : s.configs)
+                {
+                    std::vector<WorldCase> w = makeWorlds(config);
+                    if (w.empty())
+                        throw ConfigError(config.file, 0, "", "no worlds");
+                    checkPlanners(config, w.front());
+                    worlds.insert(worlds.end(), w.begin(), w.end());
+                }
+        }
+        catch (const ConfigError &e)
+        {
+            std::cerr << "frtree_benchmark: " << e.what() << "\n";
+            return 2;
+        }
+        const fs::path dir =
+            fs::absolute(o.outputDir.empty() ? fs::path("benchmark-results") / output : fs::path(o.outputDir));
+        fs::create_directories(dir);
+        const ShardSpec shard = o.shard.value_or(ShardSpec{});
+        const std::vector<std::size_t> indices = shardIndices(worlds.size(), shard);
+        makeManifest(o, shard, output, worlds, indices).save(ShardManifest::file(dir.string()));
+        std::vector<WorldCase> mine;
+        for (std::size_t i : indices)
+            mine.push_back(worlds[i]);
+        std::cout << "frtree_benchmark: " << mine.size() << " worlds"
+                  << (o.shard ? " (shard " + shard.str() + " of " + std::to_string(worlds.size()) + ")" : "")
+                  << ", output in " << dir << std::endl;
+
+        const std::vector<Reference> refs = references(mine, dir / "references", o.jobs);
+        const std::vector<std::string> logs = benchmarkWorlds(mine, refs, dir, o.jobs);
+        std::cout << "frtree_benchmark: " << logs.size() << "/" << mine.size() << " worlds logged" << std::endl;
+        const int status = logs.size() == mine.size() ? 0 : 1;
+        if (o.shard)  // the shards' logs are combined by --merge
+            return status;
+        return buildResults(o, logs, dir, output, command) != 0 ? 1 : status;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -218,51 +352,6 @@ int main(int argc, char **argv)
         return 2;
     }
     ompl::msg::setLogLevel(levels.at(options.logLevel));
-    std::vector<Suite> suites;
-    std::vector<WorldCase> worlds;
-    std::string output;
-    try
-    {
-        for (const std::string &c : options.configs)
-            suites.push_back(loadSuite(c));
-        output = suites.front().output;
-        ompl::RNG::setSeed(suites.front().configs.front().benchmark.seed);
-        for (const Suite &s : suites)
-            for (const SuiteConfig &config : s.configs)
-            {
-                std::vector<WorldCase> w = makeWorlds(config);
-                if (w.empty())
-                    throw ConfigError(config.file, 0, "", "no worlds");
-                checkPlanners(config, w.front());
-                worlds.insert(worlds.end(), w.begin(), w.end());
-            }
-    }
-    catch (const ConfigError &e)
-    {
-        std::cerr << "frtree_benchmark: " << e.what() << "\n";
-        return 2;
-    }
-    const fs::path dir =
-        fs::absolute(options.outputDir.empty() ? fs::path("benchmark-results") / output : fs::path(options.outputDir));
-    fs::create_directories(dir);
-    std::cout << "frtree_benchmark: " << worlds.size() << " worlds, output in " << dir << std::endl;
-
-    const std::vector<Reference> refs = references(worlds, dir / "references", options.jobs);
-    const std::vector<std::string> logs = benchmarkWorlds(worlds, refs, dir, options.jobs);
-    const fs::path db = dir / (output + ".db");
-    if (makeDatabase(options, logs, db) != 0)
-    {
-        std::cerr << "frtree_benchmark: building the database " << db << " failed\n";
-        return 1;
-    }
-    if (options.report && run(shellQuote(options.python) + " " + shellQuote(options.reportScript) + " --db " +
-                              shellQuote(db.string()) + " --out-dir " + shellQuote(dir.string()) + " --stem " +
-                              shellQuote(output) + " --command " + shellQuote(commandLine(argc, argv))) != 0)
-    {
-        std::cerr << "frtree_benchmark: the report failed\n";
-        return 1;
-    }
-    std::cout << "frtree_benchmark: " << logs.size() << "/" << worlds.size() << " worlds logged; database " << db
-              << std::endl;
-    return logs.size() == worlds.size() ? 0 : 1;
+    const std::string command = commandLine(argc, argv);
+    return options.merge.empty() ? runBenchmark(options, command) : mergeShards(options, command);
 }

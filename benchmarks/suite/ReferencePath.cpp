@@ -25,18 +25,32 @@ namespace ompl_frtree
         namespace
         {
             // Bump when the way references are computed changes: old cache entries are then ignored.
-            constexpr const char *kVersion = "reference-v2";
+            constexpr const char *kVersion = "reference-v3";
             constexpr int kShortcutRounds = 6;
             // checkPath's motion resolution (CollisionChecker::motionValid's default), m.
             constexpr double kVerifyResolution = 0.005;
 
-            /** \brief \e poses shortened by PathSimplifier (vertex reduction and shortcuts), or \e poses unchanged if
-                the shortened path fails the dense ground-truth check or is not shorter. */
-            std::vector<Pose2> shorten(const KnownMap &map, const std::vector<Pose2> &poses)
+            /** \brief A PathSimplifier whose random shortcuts follow \e seed. OMPL's own draws its seed from the
+                process-wide sequence, which would make a world's reference depend on the worlds computed before it in
+                the same process (and differ between a whole run and its shards, or a cached and a fresh run). */
+            class SeededPathSimplifier : public og::PathSimplifier
+            {
+            public:
+                SeededPathSimplifier(const ob::SpaceInformationPtr &si, const ob::GoalPtr &goal, std::uint32_t seed)
+                  : og::PathSimplifier(si, goal)
+                {
+                    rng_.setLocalSeed(seed);
+                }
+            };
+
+            /** \brief \e poses shortened by PathSimplifier (vertex reduction and shortcuts, random choices from
+                \e seed), or \e poses unchanged if the shortened path fails the dense ground-truth check or is not
+                shorter. */
+            std::vector<Pose2> shorten(const KnownMap &map, const std::vector<Pose2> &poses, std::uint32_t seed)
             {
                 og::PathGeometric path(map.setup->getSpaceInformation());
                 appendPoses(poses, path);
-                og::PathSimplifier simplifier(map.setup->getSpaceInformation(), map.goal);
+                SeededPathSimplifier simplifier(map.setup->getSpaceInformation(), map.goal, seed);
                 for (int i = 0; i < kShortcutRounds; ++i)
                 {
                     simplifier.reduceVertices(path);
@@ -119,6 +133,14 @@ namespace ompl_frtree
                     << s.goalTolerance << '\n';
                 return out.str();
             }
+
+            /** \brief A seed that is a function of the world alone (never 0). */
+            std::uint32_t worldSeed(const Scenario &s)
+            {
+                std::uint64_t h = 1469598103934665603ULL;
+                hashInto(h, describeWorld(s));
+                return static_cast<std::uint32_t>(h ^ (h >> 32)) | 1u;
+            }
         }  // namespace
 
         Reference computeReference(const Scenario &scenario, const ReferenceSettings &settings, double motionResolution)
@@ -136,7 +158,7 @@ namespace ompl_frtree
             if (found)
             {
                 ref.feasible = true;
-                ref.path = settings.shortcut ? shorten(map, *found) : *found;
+                ref.path = settings.shortcut ? shorten(map, *found, worldSeed(scenario)) : *found;
                 if (pathLength(ref.path) < pathLength(*found))
                     ref.method += "+shortcut";
             }
