@@ -63,21 +63,23 @@ namespace ompl_frtree
         {
             std::vector<std::string> problems;
             std::vector<ShardManifest> manifests;
+            std::string first;  // the directory of manifests.front()
             for (const std::string &dir : dirs)
             {
                 try
                 {
                     manifests.push_back(ShardManifest::load(ShardManifest::file(dir)));
+                    if (first.empty())
+                        first = dir;
+                    else if (!sameBenchmark(manifests.front(), manifests.back()))
+                        problems.push_back(dir + " is a shard of another benchmark than " + first +
+                                           " (its output or its worlds differ)");
                 }
                 catch (const std::runtime_error &e)
                 {
                     problems.push_back(e.what());
                 }
             }
-            for (std::size_t d = 1; d < manifests.size(); ++d)
-                if (!sameBenchmark(manifests.front(), manifests[d]))
-                    problems.push_back(dirs[d] + " is a shard of another benchmark than " + dirs.front() +
-                                       " (its output or its worlds differ)");
             if (dirs.empty() || !problems.empty())
                 throw MergeError(dirs.empty() ? std::vector<std::string>{"no shard directory given"} : problems);
 

@@ -1,8 +1,10 @@
 // Benchmark: frtree_benchmark end to end on tiny configurations. The logs must load into the SQLite database
 // (ompl_benchmark_statistics) with the planners and the ground-truth run columns, infeasible worlds must be detected
-// and left out of the rates, and configuration errors must name the file, line and key.
+// and left out of the rates, and configuration errors must name the file, line and key. Shards (--shard K/N) merged
+// with --merge must make the database of the whole run, and the merge must refuse duplicate or missing worlds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -185,4 +187,174 @@ TEST(Benchmark, ConfigurationErrorsNameTheFileLineAndKey)
         EXPECT_EQ(run(kBinary + " --config " + config.string() + " --output-dir " + (dir / "out").string(), &out), 2);
         EXPECT_NE(out.find(config.string() + cases[i].message), std::string::npos) << out;
     }
+}
+
+namespace
+{
+    /** \brief The file names in \e dir, sorted. */
+    std::vector<std::string> filesIn(const fs::path &dir)
+    {
+        std::vector<std::string> names;
+        if (fs::is_directory(dir))
+            for (const fs::directory_entry &e : fs::directory_iterator(dir))
+                names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+    /** \brief A forest configuration of \e seeds (6 m x 3 m worlds) named \e name, with \e planners. */
+    fs::path forestConfig(const fs::path &dir, const std::string &name, const std::string &seeds,
+                          const std::string &planners, const std::string &benchmark)
+    {
+        return write(dir / (name + ".cfg"), "[problem]\nname = " + name +
+                                                "\ngenerator = forest\ndensity = 0.4\nlength = 6\nwidth = 3\nseeds = " +
+                                                seeds + "\n\n" + benchmark + planners);
+    }
+
+    /** \brief Runs shard \e k of \e n of \e config into \e out; fails the test if it does not succeed. */
+    void runShard(const fs::path &config, unsigned int k, unsigned int n, const fs::path &out)
+    {
+        std::string text;
+        EXPECT_EQ(run(kBinary + " --config " + config.string() + " --shard " + std::to_string(k) + "/" +
+                          std::to_string(n) + " --output-dir " + out.string(),
+                      &text),
+                  0)
+            << text;
+    }
+}  // namespace
+
+TEST(Benchmark, MergedShardsHoldExactlyTheExperimentsAndRunsOfTheUnshardedRun)
+{
+    const fs::path dir = workDir("sharded");
+    const fs::path config = forestConfig(dir, "tiny", "1-4", "[planner]\nfrtree =\nrrtstar =\nrrtstar.range = 1.0\n",
+                                         "[benchmark]\ntime_limit = 0.5\nrun_count = 2\noutput = tiny\n");
+    std::string out;
+    ASSERT_EQ(run(kBinary + " --config " + config.string() + " --no-report --output-dir " + (dir / "whole").string(),
+                  &out),
+              0)
+        << out;
+    for (unsigned int k = 0; k < 3; ++k)
+        runShard(config, k, 3, dir / ("shard" + std::to_string(k)));
+    // Every third world from K, so each shard has a part of every suite; a shard builds no database.
+    EXPECT_EQ(filesIn(dir / "shard0" / "logs"), (std::vector<std::string>{"tiny_seed01.log", "tiny_seed04.log"}));
+    EXPECT_EQ(filesIn(dir / "shard1" / "logs"), std::vector<std::string>{"tiny_seed02.log"});
+    EXPECT_EQ(filesIn(dir / "shard2" / "logs"), std::vector<std::string>{"tiny_seed03.log"});
+    EXPECT_FALSE(fs::exists(dir / "shard0" / "tiny.db"));
+
+    // The shards in any order: the database follows the benchmark's world order.
+    const fs::path merged = dir / "merged";
+    ASSERT_EQ(run(kBinary + " --merge " + (dir / "shard2").string() + " " + (dir / "shard0").string() + " " +
+                      (dir / "shard1").string() + " --output-dir " + merged.string(),
+                  &out),
+              0)
+        << out;
+    for (const fs::path &f : {merged / "tiny.db", merged / "tiny.pdf", merged / "tiny_summary.md",
+                              merged / "plots" / "tiny_complete_rate.png", merged / "manifest.json"})
+        EXPECT_TRUE(fs::exists(f)) << f;
+    EXPECT_EQ(filesIn(merged / "logs"), (std::vector<std::string>{"tiny_seed01.log", "tiny_seed02.log",
+                                                                  "tiny_seed03.log", "tiny_seed04.log"}));
+
+    const fs::path whole = dir / "whole" / "tiny.db";
+    const std::string experiments = "SELECT id, name, suite, category, world, worldseed, density, feasible, "
+                                    "optimallength, straightline, referencemethod, timelimit, runcount "
+                                    "FROM experiments ORDER BY id";
+    const std::vector<std::string> expected = sql(whole, experiments);
+    ASSERT_EQ(expected.size(), 4u);
+    EXPECT_EQ(expected.front().substr(0, 36), "1|tiny_seed01|tiny|forest 0.4|tiny_s");
+    EXPECT_EQ(sql(merged / "tiny.db", experiments), expected);
+    // Per world and planner: the number of runs and the world's properties repeated in each run.
+    const std::string runs = "SELECT e.name, p.name, COUNT(*), MIN(r.optimal_length), MAX(r.optimal_length), "
+                             "MIN(r.straight_line), MAX(r.straight_line), MIN(r.feasible), MAX(r.feasible) "
+                             "FROM runs r JOIN experiments e ON e.id = r.experimentid JOIN plannerConfigs p ON "
+                             "p.id = r.plannerid GROUP BY e.name, p.name ORDER BY e.name, p.name";
+    const std::vector<std::string> expectedRuns = sql(whole, runs);
+    ASSERT_EQ(expectedRuns.size(), 8u);  // 4 worlds x 2 planners, 2 runs each
+    EXPECT_EQ(expectedRuns.front().substr(0, 35), "tiny_seed01|geometric_FRTree|2|4.75");
+    EXPECT_EQ(sql(merged / "tiny.db", runs), expectedRuns);
+    EXPECT_EQ(sql(merged / "tiny.db", "SELECT COUNT(*) FROM runs"), std::vector<std::string>{"16"});
+}
+
+TEST(Benchmark, MergeRefusesDuplicateAndMissingWorldsNamingThem)
+{
+    const fs::path dir = workDir("merge_errors");
+    const fs::path config = forestConfig(dir, "dup", "1-3", "[planner]\nfrtree =\n",
+                                         "[benchmark]\ntime_limit = 0.5\nrun_count = 1\noutput = dup\n");
+    const std::string a = (dir / "a").string(), b = (dir / "b").string(), c = (dir / "c").string();
+    runShard(config, 0, 3, a);
+    runShard(config, 1, 3, b);
+    runShard(config, 2, 3, c);
+    const std::string out = (dir / "out").string();
+    auto merge = [&](const std::string &dirs)
+    {
+        std::string text;
+        EXPECT_EQ(run(kBinary + " --merge " + dirs + " --output-dir " + out, &text), 2) << text;
+        EXPECT_NE(text.find("frtree_benchmark: --merge: nothing merged\n"), std::string::npos) << text;
+        EXPECT_FALSE(fs::exists(dir / "out" / "dup.db"));
+        return text;
+    };
+    const std::string prefix = "frtree_benchmark: --merge: ";
+
+    std::string text = merge(a + " " + b + " " + b);
+    EXPECT_NE(text.find(prefix + "world dup_seed02 is in more than one shard: " + b + " (shard 1/3), " + b +
+                        " (shard 1/3)\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find(prefix + "world dup_seed03 is missing: no directory given holds it (it is in shard 2/3)\n"),
+              std::string::npos)
+        << text;
+
+    // A shard that ran every world (--shard 0/1, what a run without --shard writes) overlaps the others.
+    runShard(config, 0, 1, (dir / "all").string());
+    text = merge(a + " " + b + " " + c + " " + (dir / "all").string());
+    EXPECT_NE(text.find(prefix + "world dup_seed01 is in more than one shard: " + a + " (shard 0/3), " +
+                        (dir / "all").string() + " (shard 0/1)\n"),
+              std::string::npos)
+        << text;
+
+    fs::remove(dir / "c" / "logs" / "dup_seed03.log");
+    text = merge(a + " " + b + " " + c);
+    EXPECT_NE(text.find(prefix + "world dup_seed03 is missing: no log " + c +
+                        "/logs/dup_seed03.log (its benchmark failed or has not finished)\n"),
+              std::string::npos)
+        << text;
+
+    // A directory that is no shard, and a shard of another benchmark (other worlds).
+    fs::create_directories(dir / "empty");
+    const fs::path other = forestConfig(dir, "dup_other", "5-7", "[planner]\nfrtree =\n",
+                                        "[benchmark]\ntime_limit = 0.5\noutput = dup\n");
+    runShard(other, 3, 4, (dir / "other").string());  // no world of its own: only its manifest
+    EXPECT_TRUE(fs::exists(dir / "other" / "manifest.json"));
+    EXPECT_EQ(filesIn(dir / "other" / "logs"), std::vector<std::string>{});
+    text = merge(a + " " + (dir / "empty").string() + " " + (dir / "other").string());
+    EXPECT_NE(text.find(prefix + (dir / "empty").string() +
+                        "/manifest.json: cannot read it (not an frtree_benchmark output directory?)\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find(prefix + (dir / "other").string() + " is a shard of another benchmark than " + a +
+                        " (its output or its worlds differ)\n"),
+              std::string::npos)
+        << text;
+}
+
+TEST(Benchmark, ShardArgumentMustBeKOfN)
+{
+    const fs::path dir = workDir("shard_argument");
+    const fs::path config = forestConfig(dir, "arg", "1", "[planner]\nfrtree =\n", benchmarkSection("arg"));
+    for (const std::string shard : {"3/3", "1/0", "a/b", "-1/3", "1/3/4", "2"})
+    {
+        std::string out;
+        EXPECT_EQ(run(kBinary + " --config " + config.string() + " --shard=" + shard + " --output-dir " +
+                          (dir / "out").string(),
+                      &out),
+                  2);
+        EXPECT_NE(out.find("frtree_benchmark: --shard: expected K/N with 0 <= K < N (e.g. 0/3 for the first of "
+                           "three), got '" + shard + "'"),
+                  std::string::npos)
+            << out;
+    }
+    std::string out;
+    EXPECT_EQ(run(kBinary + " --merge " + (dir / "out").string(), &out), 2);
+    EXPECT_NE(out.find("frtree_benchmark: --merge needs --output-dir and takes no --shard"), std::string::npos) << out;
+    EXPECT_EQ(run(kBinary + " --config " + config.string() + " --merge " + (dir / "out").string(), &out), 2);
+    EXPECT_NE(out.find("frtree_benchmark: give either --config"), std::string::npos) << out;
 }
