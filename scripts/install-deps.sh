@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages.
 # Idempotent; works as root or through sudo.
+# "install-deps.sh slurm" also installs Slurm and munge for scripts/test-slurm.sh (not by default: on a machine with
+# systemd, installing them enables their system services).
 set -euo pipefail
 
 packages=(
@@ -13,6 +15,12 @@ packages=(
     python3 python3-matplotlib python3-numpy sqlite3
     doxygen graphviz
 )
+for group in "$@"; do
+    case "$group" in
+        slurm) packages+=(slurm-wlm munge) ;;
+        *) echo "install-deps: unknown group '$group' (known: slurm)" >&2; exit 2 ;;
+    esac
+done
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
 
