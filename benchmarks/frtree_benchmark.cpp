@@ -48,8 +48,9 @@ namespace
 
     bool parseOptions(int argc, char **argv, Options &o)
     {
-        po::options_description desc("frtree_benchmark --config FILE [--config FILE...] [--output-dir DIR] [--shard K/N]\n"
-                                     "frtree_benchmark --merge DIR [DIR...] --output-dir OUT");
+        po::options_description desc(
+            "frtree_benchmark --config FILE [--config FILE...] [--output-dir DIR] [--shard K/N]\n"
+            "frtree_benchmark --merge DIR [DIR...] --output-dir OUT");
         std::string shard;
         desc.add_options()("help,h", "this help")(
             "config,c", po::value(&o.configs),
@@ -227,6 +228,7 @@ namespace
             return 1;
         return run(tool + " -p > /dev/null 2>&1");
     }
+
     /** \brief The database, then (unless --no-report) the summary and plots, in \e dir. 0 on success. */
     int buildResults(const Options &o, const std::vector<std::string> &logs, const fs::path &dir,
                      const std::string &output, const std::string &command)
@@ -287,33 +289,41 @@ namespace
         return buildResults(o, logs, dir, plan.manifest.output, command);
     }
 
+    /** \brief Every world of the --config files, in order (they point into \e suites, filled here). Throws
+        ConfigError. */
+    std::vector<WorldCase> loadWorlds(const Options &o, std::vector<Suite> &suites)
+    {
+        for (const std::string &c : o.configs)
+            suites.push_back(loadSuite(c));
+        ompl::RNG::setSeed(suites.front().configs.front().benchmark.seed);
+        std::vector<WorldCase> worlds;
+        for (const Suite &s : suites)
+            for (const SuiteConfig &config : s.configs)
+            {
+                std::vector<WorldCase> w = makeWorlds(config);
+                if (w.empty())
+                    throw ConfigError(config.file, 0, "", "no worlds");
+                checkPlanners(config, w.front());
+                worlds.insert(worlds.end(), w.begin(), w.end());
+            }
+        return worlds;
+    }
+
     /** \brief --config: benchmarks the worlds (of the shard, with --shard); without --shard, then the results. */
     int runBenchmark(const Options &o, const std::string &command)
     {
         std::vector<Suite> suites;
         std::vector<WorldCase> worlds;
-        std::string output;
         try
         {
-            for (const std::string &c : o.configs)
-                suites.push_back(loadSuite(c));
-            output = suites.front().output;
-            ompl::RNG::setSeed(suites.front().configs.front().benchmark.seed);
-            for (const Suite &s : suites)
-                for (const SuiteConfig &config : s.configs)
-                {
-                    std::vector<WorldCase> w = makeWorlds(config);
-                    if (w.empty())
-                        throw ConfigError(config.file, 0, "", "no worlds");
-                    checkPlanners(config, w.front());
-                    worlds.insert(worlds.end(), w.begin(), w.end());
-                }
+            worlds = loadWorlds(o, suites);
         }
         catch (const ConfigError &e)
         {
             std::cerr << "frtree_benchmark: " << e.what() << "\n";
             return 2;
         }
+        const std::string output = suites.front().output;
         const fs::path dir =
             fs::absolute(o.outputDir.empty() ? fs::path("benchmark-results") / output : fs::path(o.outputDir));
         fs::create_directories(dir);
@@ -353,5 +363,13 @@ int main(int argc, char **argv)
     }
     ompl::msg::setLogLevel(levels.at(options.logLevel));
     const std::string command = commandLine(argc, argv);
-    return options.merge.empty() ? runBenchmark(options, command) : mergeShards(options, command);
+    try
+    {
+        return options.merge.empty() ? runBenchmark(options, command) : mergeShards(options, command);
+    }
+    catch (const std::exception &e)  // files that cannot be written or copied
+    {
+        std::cerr << "frtree_benchmark: " << e.what() << "\n";
+        return 1;
+    }
 }

@@ -37,7 +37,7 @@ namespace ompl_frtree
             {
             public:
                 SeededPathSimplifier(const ob::SpaceInformationPtr &si, const ob::GoalPtr &goal, std::uint32_t seed)
-                  : og::PathSimplifier(si, goal)
+                    : og::PathSimplifier(si, goal)
                 {
                     rng_.setLocalSeed(seed);
                 }

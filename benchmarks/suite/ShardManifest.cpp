@@ -30,8 +30,8 @@ namespace ompl_frtree
                 if (s.index < s.count)
                     return s;
             }
-            throw std::invalid_argument("--shard: expected K/N with 0 <= K < N (e.g. 0/3 for the first of three), got '" +
-                                        text + "'");
+            throw std::invalid_argument(
+                "--shard: expected K/N with 0 <= K < N (e.g. 0/3 for the first of three), got '" + text + "'");
         }
 
         std::vector<std::size_t> shardIndices(std::size_t worlds, const ShardSpec &shard)
@@ -84,8 +84,8 @@ namespace ompl_frtree
                 m.output = j.at("output").get<std::string>();
                 m.configs = j.at("configs").get<std::vector<std::string>>();
                 for (const nlohmann::json &w : j.at("worlds"))
-                    m.worlds.push_back({w.at("name").get<std::string>(), w.at("key").get<std::string>(),
-                                        w.at("here").get<bool>()});
+                    m.worlds.push_back(
+                        {w.at("name").get<std::string>(), w.at("key").get<std::string>(), w.at("here").get<bool>()});
                 return m;
             }
             catch (const std::exception &e)  // nlohmann::json's parse, key and type errors

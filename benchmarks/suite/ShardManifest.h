@@ -41,8 +41,8 @@ namespace ompl_frtree
         struct ShardManifest
         {
             ShardSpec shard;
-            std::string output;                ///< database and summary stem
-            std::vector<std::string> configs;  ///< the --config files, absolute
+            std::string output;                 ///< database and summary stem
+            std::vector<std::string> configs;   ///< the --config files, absolute
             std::vector<ManifestWorld> worlds;  ///< every world of the benchmark, in benchmark order
 
             /** \brief The manifest's file in output directory \e dir. */

@@ -55,7 +55,7 @@ namespace ompl_frtree
         }  // namespace
 
         MergeError::MergeError(std::vector<std::string> problems)
-          : std::runtime_error(join(problems, "\n")), problems_(std::move(problems))
+            : std::runtime_error(join(problems, "\n")), problems_(std::move(problems))
         {
         }
 
@@ -97,7 +97,8 @@ namespace ompl_frtree
                 if (holders.empty())
                 {
                     const ShardSpec &first = manifests.front().shard;
-                    problems.push_back("world " + world.name + " is missing: no directory given holds it (it is in shard " +
+                    problems.push_back("world " + world.name +
+                                       " is missing: no directory given holds it (it is in shard " +
                                        ShardSpec{static_cast<unsigned int>(i % first.count), first.count}.str() + ")");
                     continue;
                 }

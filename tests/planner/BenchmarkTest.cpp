@@ -229,9 +229,9 @@ TEST(Benchmark, MergedShardsHoldExactlyTheExperimentsAndRunsOfTheUnshardedRun)
     const fs::path config = forestConfig(dir, "tiny", "1-4", "[planner]\nfrtree =\nrrtstar =\nrrtstar.range = 1.0\n",
                                          "[benchmark]\ntime_limit = 0.5\nrun_count = 2\noutput = tiny\n");
     std::string out;
-    ASSERT_EQ(run(kBinary + " --config " + config.string() + " --no-report --output-dir " + (dir / "whole").string(),
-                  &out),
-              0)
+    ASSERT_EQ(
+        run(kBinary + " --config " + config.string() + " --no-report --output-dir " + (dir / "whole").string(), &out),
+        0)
         << out;
     for (unsigned int k = 0; k < 3; ++k)
         runShard(config, k, 3, dir / ("shard" + std::to_string(k)));
@@ -251,22 +251,24 @@ TEST(Benchmark, MergedShardsHoldExactlyTheExperimentsAndRunsOfTheUnshardedRun)
     for (const fs::path &f : {merged / "tiny.db", merged / "tiny.pdf", merged / "tiny_summary.md",
                               merged / "plots" / "tiny_complete_rate.png", merged / "manifest.json"})
         EXPECT_TRUE(fs::exists(f)) << f;
-    EXPECT_EQ(filesIn(merged / "logs"), (std::vector<std::string>{"tiny_seed01.log", "tiny_seed02.log",
-                                                                  "tiny_seed03.log", "tiny_seed04.log"}));
+    EXPECT_EQ(filesIn(merged / "logs"),
+              (std::vector<std::string>{"tiny_seed01.log", "tiny_seed02.log", "tiny_seed03.log", "tiny_seed04.log"}));
 
     const fs::path whole = dir / "whole" / "tiny.db";
-    const std::string experiments = "SELECT id, name, suite, category, world, worldseed, density, feasible, "
-                                    "optimallength, straightline, referencemethod, timelimit, runcount "
-                                    "FROM experiments ORDER BY id";
+    const std::string experiments =
+        "SELECT id, name, suite, category, world, worldseed, density, feasible, "
+        "optimallength, straightline, referencemethod, timelimit, runcount "
+        "FROM experiments ORDER BY id";
     const std::vector<std::string> expected = sql(whole, experiments);
     ASSERT_EQ(expected.size(), 4u);
     EXPECT_EQ(expected.front().substr(0, 36), "1|tiny_seed01|tiny|forest 0.4|tiny_s");
     EXPECT_EQ(sql(merged / "tiny.db", experiments), expected);
     // Per world and planner: the number of runs and the world's properties repeated in each run.
-    const std::string runs = "SELECT e.name, p.name, COUNT(*), MIN(r.optimal_length), MAX(r.optimal_length), "
-                             "MIN(r.straight_line), MAX(r.straight_line), MIN(r.feasible), MAX(r.feasible) "
-                             "FROM runs r JOIN experiments e ON e.id = r.experimentid JOIN plannerConfigs p ON "
-                             "p.id = r.plannerid GROUP BY e.name, p.name ORDER BY e.name, p.name";
+    const std::string runs =
+        "SELECT e.name, p.name, COUNT(*), MIN(r.optimal_length), MAX(r.optimal_length), "
+        "MIN(r.straight_line), MAX(r.straight_line), MIN(r.feasible), MAX(r.feasible) "
+        "FROM runs r JOIN experiments e ON e.id = r.experimentid JOIN plannerConfigs p ON "
+        "p.id = r.plannerid GROUP BY e.name, p.name ORDER BY e.name, p.name";
     const std::vector<std::string> expectedRuns = sql(whole, runs);
     ASSERT_EQ(expectedRuns.size(), 8u);  // 4 worlds x 2 planners, 2 runs each
     EXPECT_EQ(expectedRuns.front().substr(0, 35), "tiny_seed01|geometric_FRTree|2|4.75");
@@ -320,8 +322,8 @@ TEST(Benchmark, MergeRefusesDuplicateAndMissingWorldsNamingThem)
 
     // A directory that is no shard, and a shard of another benchmark (other worlds).
     fs::create_directories(dir / "empty");
-    const fs::path other = forestConfig(dir, "dup_other", "5-7", "[planner]\nfrtree =\n",
-                                        "[benchmark]\ntime_limit = 0.5\noutput = dup\n");
+    const fs::path other =
+        forestConfig(dir, "dup_other", "5-7", "[planner]\nfrtree =\n", "[benchmark]\ntime_limit = 0.5\noutput = dup\n");
     runShard(other, 3, 4, (dir / "other").string());  // no world of its own: only its manifest
     EXPECT_TRUE(fs::exists(dir / "other" / "manifest.json"));
     EXPECT_EQ(filesIn(dir / "other" / "logs"), std::vector<std::string>{});
@@ -348,7 +350,8 @@ TEST(Benchmark, ShardArgumentMustBeKOfN)
                       &out),
                   2);
         EXPECT_NE(out.find("frtree_benchmark: --shard: expected K/N with 0 <= K < N (e.g. 0/3 for the first of "
-                           "three), got '" + shard + "'"),
+                           "three), got '" +
+                           shard + "'"),
                   std::string::npos)
             << out;
     }
