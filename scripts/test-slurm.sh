@@ -14,7 +14,6 @@
 #   FRTREE_SLURM_TIMEOUT  seconds the jobs may take (default 240)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-repo=$(pwd)
 build=$(realpath -m "${1:-build}")
 state=${FRTREE_SLURM_STATE:-/tmp/frtree-slurm-test}
 timeout=${FRTREE_SLURM_TIMEOUT:-240}
@@ -85,7 +84,8 @@ running()
     # A zombie (state Z) has ended; it only waits for its parent.
     local stat
     stat=$(cat "/proc/$1/stat" 2> /dev/null) || return 1
-    [ "$(sed "s/.*) //" <<< "$stat" | cut -c1)" != Z ]
+    stat=${stat##*) }
+    [ "${stat:0:1}" != Z ]
 }
 
 # Stops the processes of this test: TERM, then KILL whatever is left after 10 s.
@@ -240,7 +240,7 @@ submit()
     echo "$out"
     array_job=$(sed -n 's/^benchmark.sbatch: array job \([0-9]*\):.*/\1/p' <<< "$out")
     merge_job=$(sed -n 's/^benchmark.sbatch: merge job \([0-9]*\) .*/\1/p' <<< "$out")
-    [ -n "$array_job" ] && [ -n "$merge_job" ] || fail "benchmark.sbatch did not report its two jobs"
+    if [ -z "$array_job" ] || [ -z "$merge_job" ]; then fail "benchmark.sbatch did not report its two jobs"; fi
 }
 
 jobs_done()
