@@ -52,6 +52,36 @@ namespace ompl_frtree
                     problems.push_back(log.string() + " is not a complete benchmark log of " + world);
                 return log.string();
             }
+
+            /** \brief The manifest of each of \e dirs. Throws MergeError naming every unreadable manifest and every
+                shard of another benchmark than the first. */
+            std::vector<ShardManifest> loadManifests(const std::vector<std::string> &dirs)
+            {
+                if (dirs.empty())
+                    throw MergeError({"no shard directory given"});
+                std::vector<std::string> problems;
+                std::vector<ShardManifest> manifests;
+                std::string first;  // the directory of manifests.front()
+                for (const std::string &dir : dirs)
+                {
+                    try
+                    {
+                        manifests.push_back(ShardManifest::load(ShardManifest::file(dir)));
+                        if (first.empty())
+                            first = dir;
+                        else if (!sameBenchmark(manifests.front(), manifests.back()))
+                            problems.push_back(dir + " is a shard of another benchmark than " + first +
+                                               " (its output or its worlds differ)");
+                    }
+                    catch (const std::runtime_error &e)
+                    {
+                        problems.push_back(e.what());
+                    }
+                }
+                if (!problems.empty())
+                    throw MergeError(problems);
+                return manifests;
+            }
         }  // namespace
 
         MergeError::MergeError(std::vector<std::string> problems)
@@ -61,32 +91,12 @@ namespace ompl_frtree
 
         MergePlan planMerge(const std::vector<std::string> &dirs)
         {
-            std::vector<std::string> problems;
-            std::vector<ShardManifest> manifests;
-            std::string first;  // the directory of manifests.front()
-            for (const std::string &dir : dirs)
-            {
-                try
-                {
-                    manifests.push_back(ShardManifest::load(ShardManifest::file(dir)));
-                    if (first.empty())
-                        first = dir;
-                    else if (!sameBenchmark(manifests.front(), manifests.back()))
-                        problems.push_back(dir + " is a shard of another benchmark than " + first +
-                                           " (its output or its worlds differ)");
-                }
-                catch (const std::runtime_error &e)
-                {
-                    problems.push_back(e.what());
-                }
-            }
-            if (dirs.empty() || !problems.empty())
-                throw MergeError(dirs.empty() ? std::vector<std::string>{"no shard directory given"} : problems);
-
+            const std::vector<ShardManifest> manifests = loadManifests(dirs);
             MergePlan plan;
             plan.dirs = dirs;
             plan.manifest = manifests.front();
             plan.manifest.shard = ShardSpec{};
+            std::vector<std::string> problems;
             for (std::size_t i = 0; i < plan.manifest.worlds.size(); ++i)
             {
                 ManifestWorld &world = plan.manifest.worlds[i];
@@ -96,10 +106,10 @@ namespace ompl_frtree
                         holders.push_back(d);
                 if (holders.empty())
                 {
-                    const ShardSpec &first = manifests.front().shard;
+                    const unsigned int n = manifests.front().shard.count;
                     problems.push_back("world " + world.name +
                                        " is missing: no directory given holds it (it is in shard " +
-                                       ShardSpec{static_cast<unsigned int>(i % first.count), first.count}.str() + ")");
+                                       ShardSpec{static_cast<unsigned int>(i % n), n}.str() + ")");
                     continue;
                 }
                 if (holders.size() > 1)
