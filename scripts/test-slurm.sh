@@ -134,7 +134,7 @@ diagnostics()
 {
     local f
     for f in "$state"/log/* "$state"/out/slurm/*.out; do
-        [ -f "$f" ] || continue
+        [ -s "$f" ] || continue
         echo "----- $f (last 25 lines)" >&2
         tail -n 25 "$f" >&2
     done
