@@ -10,8 +10,10 @@
 #include <optional>
 #include <random>
 
+#include "ompl_frtree/tree/CostToGoField.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/IntermediateGoalSelection.h"
+#include "ompl_frtree/tree/RegionGraph.h"
 #include "ompl_frtree/world/Lidar.h"
 
 using namespace ompl_frtree;
@@ -232,3 +234,48 @@ static void BM_GoalSelection500Backtracking(benchmark::State &state)
     selectFrom(state, selectionFixture().trapped);
 }
 BENCHMARK(BM_GoalSelection500Backtracking)->Unit(benchmark::kMicrosecond)->Iterations(2000);
+
+// The global choice's per-cycle work on a 15 x 5 m world (0.1 m cells; the paper has no such step, FRTree's
+// whole cycle must stay <= 20 ms): blocking the cells near one scan's hits
+// and the Dijkstra from the goal; adding a region to a graph of 400 seen regions and searching it from the robot.
+static void BM_CostToGoFieldScanAndUpdate(benchmark::State &state)
+{
+    const UpdateFixture &f = updateFixture();
+    const std::vector<Eigen::Vector2d> hits = f.scan.hitPoints();
+    CostToGoField field(Box2(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5)));
+    for (auto _ : state)
+    {
+        field.addObstaclePoints(hits);
+        field.update(f.goal);
+        benchmark::DoNotOptimize(field.costToGo(f.scan.pose.position()));
+    }
+    state.counters["hits"] = static_cast<double>(hits.size());
+}
+BENCHMARK(BM_CostToGoFieldScanAndUpdate)->Unit(benchmark::kMicrosecond);
+
+static void BM_RegionGraphAddAndSearch400(benchmark::State &state)
+{
+    // 400 regions of the children's shapes, spread along the forest as a navigation leaves them.
+    const UpdateFixture &f = updateFixture();
+    const Footprint robot = Footprint::box(0.6, 0.4);
+    RegionGraph graph(robot, 0.005);
+    std::mt19937_64 rng(kSeed);
+    std::uniform_real_distribution<double> dx(-6.0, 6.0), dy(-1.0, 1.0);
+    for (int k = 0; graph.size() < 400; ++k)
+    {
+        const ConvexPolygon &q = f.children[k % f.children.size()].second.regions[k % 2];
+        graph.add(q.transformed(Pose2(dx(rng), dy(rng), 0.0)), 0);
+    }
+    const ConvexPolygon fresh = f.children.front().second.regions[0];
+    for (auto _ : state)
+    {
+        state.PauseTiming();
+        RegionGraph g = graph;  // one more region each iteration, on the same 400 (the copy is not timed)
+        state.ResumeTiming();
+        g.add(fresh, 1);
+        g.search(Pose2(f.scan.pose.position(), 0.0), -0.005);
+        benchmark::DoNotOptimize(g.distanceTo(g.size() - 1, f.goal));
+    }
+    state.counters["edges"] = static_cast<double>(graph.edgeCount());
+}
+BENCHMARK(BM_RegionGraphAddAndSearch400)->Unit(benchmark::kMicrosecond)->Iterations(200);

@@ -51,7 +51,7 @@ namespace ompl_frtree
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, "0:1:360");
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
-                                  "paper,global");
+                                  "global,hybrid,paper");
         declareParam<double>("branch_switch_cost", this, &FRTree::setBranchSwitchCost, &FRTree::getBranchSwitchCost,
                              "0.:0.1:10.");
         declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
@@ -86,6 +86,9 @@ namespace ompl_frtree
             if (!(value > 0.0) || !std::isfinite(value))
                 throw ompl::Exception("FRTree", std::string("parameter ") + name + " must be a positive number");
         }
+
+        const std::pair<const char *, GoalSelectionMode> kGoalSelectionModes[] = {
+            {"global", GoalSelectionMode::Global}, {"hybrid", GoalSelectionMode::Hybrid}, {"paper", GoalSelectionMode::Paper}};
     }  // namespace
 
     void FRTree::setSensorRange(double range)
@@ -191,16 +194,21 @@ namespace ompl_frtree
     }
     void FRTree::setGoalSelection(const std::string &mode)
     {
-        if (mode == "paper")
-            impl_->goalSelection = GoalSelectionMode::Paper;
-        else if (mode == "global")
-            impl_->goalSelection = GoalSelectionMode::Global;
-        else
-            throw ompl::Exception("FRTree", "parameter goal_selection must be 'paper' or 'global', got '" + mode + "'");
+        for (const auto &[name, value] : kGoalSelectionModes)
+            if (mode == name)
+            {
+                impl_->goalSelection = value;
+                return;
+            }
+        throw ompl::Exception("FRTree", "parameter goal_selection must be 'global', 'hybrid' or 'paper', got '" +
+                                            mode + "'");
     }
     std::string FRTree::getGoalSelection() const
     {
-        return impl_->goalSelection == GoalSelectionMode::Paper ? "paper" : "global";
+        for (const auto &[name, value] : kGoalSelectionModes)
+            if (impl_->goalSelection == value)
+                return name;
+        return "global";
     }
     GoalSelectionMode FRTree::getGoalSelectionMode() const
     {
@@ -266,6 +274,7 @@ namespace ompl_frtree
         impl_->graph.reset();
         impl_->field.reset();
         impl_->passageEnd.clear();
+        impl_->driveFailures.clear();
         impl_->stats = NavigationStats();
         impl_->velocity.setZero();
         progressReplans_ = 0;

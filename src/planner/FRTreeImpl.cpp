@@ -140,7 +140,7 @@ namespace ompl_frtree
     {
         if (goalSelection == GoalSelectionMode::Paper)
             return m.selection.select(*tree, current, goal);
-        GlobalGoalCosts costs;
+        GlobalGoalCosts costs;  // the drive from the robot through the graph, the cost-to-go around seen obstacles
         costs.driveLength = [this](NodeId id)
         {
             return id < passageEnd.size() && passageEnd[id] != RegionGraph::NO_REGION ?
@@ -150,6 +150,8 @@ namespace ompl_frtree
         costs.costToGo = [this](const Eigen::Vector2d &p) { return field->costToGo(p); };
         costs.branchSwitchCost = branchSwitchCost;
         costs.costToGoWeight = costToGoWeight;
+        if (goalSelection == GoalSelectionMode::Hybrid)
+            return m.selection.select(*tree, current, goal, &costs);
         return m.selection.selectGlobal(*tree, current, goal, costs);
     }
 
@@ -406,13 +408,16 @@ namespace ompl_frtree
                                                  const Box2 &bounds, const ob::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
                                                  std::atomic<int> &nodes)
     {
-        Modules m{DynamicTreeUpdate(robot.footprint, treeParams, featureParams, directionParams, sequenceParams),
-                  IntermediateGoalSelection(treeParams),
+        // The global choice tests V and D where a node leads (TreeParams::historyAtFurthestRegion).
+        TreeParams treeRules = treeParams;
+        treeRules.historyAtFurthestRegion = goalSelection == GoalSelectionMode::Global;
+        Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceParams),
+                  IntermediateGoalSelection(treeRules),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         tree = std::make_unique<FreeRegionTree>(start.position());
-        if (goalSelection == GoalSelectionMode::Global)
+        if (goalSelection != GoalSelectionMode::Paper)
             startGlobalChoice(bounds);
         pose = start;
         path.assign(1, start);
@@ -454,7 +459,7 @@ namespace ompl_frtree
             // Algorithm 2 (or the global choice), then Eq. (1) in the corridor to the chosen node; a node whose
             // corridor the robot cannot traverse is dead, and the choice is made again.
             t0 = Clock::now();
-            if (goalSelection == GoalSelectionMode::Global)
+            if (goalSelection != GoalSelectionMode::Paper)
                 updateGlobalChoice(robotArea, current, goal);
             stats.goalSelectionMs.push_back(msSince(t0));
             stats.trajectoryOptimizationMs.push_back(0.0);
@@ -477,6 +482,7 @@ namespace ompl_frtree
                     history.push_back(std::move(rec));
                     return Outcome::Exhausted;
                 }
+                driveFailures.resize(tree->size(), 0);
                 const TreeNode &chosen = tree->node(choice.node);
                 OMPL_DEBUG("FRTree: chose node %zu at (%.2f, %.2f) of %zu candidates: drive %.2f + to go %.2f = %.2f",
                            choice.node, chosen.replanPoint.x(), chosen.replanPoint.y(), choice.candidates.size(),
@@ -487,7 +493,7 @@ namespace ompl_frtree
                 // The global choice drives through the shortest corridor of known regions, and along the tree
                 // if that corridor cannot be driven; Algorithm 2 drives along the tree.
                 std::vector<std::vector<CorridorRegion>> corridors;
-                if (goalSelection == GoalSelectionMode::Global)
+                if (goalSelection != GoalSelectionMode::Paper)
                     corridors.push_back(graphCorridor(choice.node));
                 corridors.push_back(buildCorridor(choice.path, robotArea));
                 rec.chosenNode = static_cast<int>(choice.node);
@@ -511,13 +517,18 @@ namespace ompl_frtree
                 else
                 {
                     ++stats.optimizationFailures;
-                    tree->markDead(choice.node, ConvexPolygon());
+                    // The global choice gives a node whose drive got under way another try from where the robot
+                    // stopped, nearer and with a fresher scan; a node that failed again, or at once, is dead.
+                    if (goalSelection == GoalSelectionMode::Global && moved && ++driveFailures[choice.node] < 2)
+                        tree->markOpenAgain(choice.node);
+                    else
+                        tree->markDead(choice.node, ConvexPolygon());
                     // Stopped on the way: continue from the node whose region holds the robot (one already
                     // expanded, so the next cycle selects again from there).
                     if (moved && lastNode != FreeRegionTree::NO_NODE)
                     {
                         // Through the graph the last region may belong to any node: its own or its parent's.
-                        const NodeId fallback = goalSelection == GoalSelectionMode::Global ?
+                        const NodeId fallback = goalSelection != GoalSelectionMode::Paper ?
                                                     tree->node(lastNode).parent :
                                                     tree->node(choice.node).parent;
                         current = tree->node(lastNode).expanded || fallback == FreeRegionTree::NO_NODE ? lastNode :

@@ -62,9 +62,9 @@ namespace ompl_frtree
         /** \brief The intermediate-goal choice (Algorithm 2 as published, or the global choice). */
         GoalSelectionMode goalSelection{GoalSelectionMode::Global};
         /** \brief Global choice: extra cost of leaving the current node's subtree (m). */
-        double branchSwitchCost{1.0};
+        double branchSwitchCost{3.0};
         /** \brief Global choice: weight of the cost-to-go against the drive. */
-        double costToGoWeight{1.0};
+        double costToGoWeight{2.0};
         /** \brief Global choice: cell size of the cost-to-go grid over the seen obstacles (m). */
         double costToGoResolution{0.1};
 
@@ -98,6 +98,7 @@ namespace ompl_frtree
         std::unique_ptr<CostToGoField> field;
         std::vector<RegionId> passageEnd;
         RegionId lastRobotArea{RegionGraph::NO_REGION};
+        std::vector<int> driveFailures;  // per node: drives to it that got under way and were cut short
 
         Eigen::Vector3d velocity{0.0, 0.0, 0.0};
         Pose2 pose;

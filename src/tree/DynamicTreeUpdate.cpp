@@ -162,7 +162,7 @@ namespace ompl_frtree
         if (travelDirection &&
             std::abs(angleDifference(child.direction.angle, *travelDirection)) > params_.backwardAngle)
             return PruneReason::BackwardAngle;
-        if (tree.inHistory(child.replanPoint))
+        if (tree.inHistory(params_.historyAtFurthestRegion ? child.furthestPoint() : child.replanPoint))
             return PruneReason::History;
         const PruneReason geometry = checkGeometry(child);
         if (geometry == PruneReason::None && traversable_ && !traversable_(tree, child.id))

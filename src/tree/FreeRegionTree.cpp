@@ -166,6 +166,15 @@ namespace ompl_frtree
         visited_.add(region);
     }
 
+    void FreeRegionTree::markOpenAgain(NodeId id)
+    {
+        TreeNode &n = mutableNode(id);
+        if (n.status != NodeStatus::Visited || n.expanded)
+            throw std::logic_error("FreeRegionTree::markOpenAgain: node " + std::to_string(id) +
+                                   " is not a chosen node that was never reached");
+        n.status = NodeStatus::Open;
+    }
+
     void FreeRegionTree::markDead(NodeId id, const ConvexPolygon &region)
     {
         mutableNode(id).status = NodeStatus::Dead;

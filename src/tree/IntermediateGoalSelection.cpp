@@ -12,13 +12,21 @@ namespace ompl_frtree
         // A candidate the seen obstacles seem to enclose stays selectable, after every other one.
         constexpr double kEnclosedPenalty = 1e4;
 
-        GoalCandidate costed(const FreeRegionTree &tree, NodeId from, NodeId id, const Eigen::Vector2d &goal)
+        // Algorithm 2's cost (through the tree from \e from + straight line), or the given estimates where they
+        // know an answer.
+        GoalCandidate costed(const FreeRegionTree &tree, NodeId from, NodeId id, const Eigen::Vector2d &goal,
+                             const GlobalGoalCosts *costs)
         {
             GoalCandidate c;
             c.node = id;
-            c.pathLength = tree.pathLength(from, id);
-            c.costToGo = IntermediateGoalSelection::costToGo(tree.node(id), goal);
-            c.cost = c.pathLength + c.costToGo;
+            const TreeNode &n = tree.node(id);
+            c.pathLength = costs ? costs->driveLength(id) : tree.pathLength(from, id);
+            if (!std::isfinite(c.pathLength))
+                c.pathLength = tree.pathLength(from, id);
+            c.costToGo = costs ? costs->costToGo(n.furthestPoint()) : IntermediateGoalSelection::costToGo(n, goal);
+            if (!std::isfinite(c.costToGo))
+                c.costToGo = IntermediateGoalSelection::costToGo(n, goal) + kEnclosedPenalty;
+            c.cost = c.pathLength + (costs ? costs->costToGoWeight : 1.0) * c.costToGo;
             return c;
         }
 
@@ -33,15 +41,9 @@ namespace ompl_frtree
         params_.validate();
     }
 
-    const Eigen::Vector2d &IntermediateGoalSelection::furthestPoint(const TreeNode &node)
-    {
-        const ConvexPolygon &furthest = node.sequence.regions[2];
-        return furthest.isEmpty() ? node.replanPoint : furthest.centroid();
-    }
-
     double IntermediateGoalSelection::costToGo(const TreeNode &node, const Eigen::Vector2d &goal)
     {
-        return (goal - furthestPoint(node)).norm();
+        return (goal - node.furthestPoint()).norm();
     }
 
     ConvexPolygon IntermediateGoalSelection::visitedRegion(const TreeNode &node) const
@@ -57,14 +59,14 @@ namespace ompl_frtree
         const TreeNode &n = tree.node(id);
         if (n.status != NodeStatus::Open)
             return false;
-        if (!tree.inHistory(n.replanPoint))
+        if (!tree.inHistory(params_.historyAtFurthestRegion ? n.furthestPoint() : n.replanPoint))
             return true;
         tree.markPruned(id, PruneReason::History);
         return false;
     }
 
     void IntermediateGoalSelection::collectBelow(FreeRegionTree &tree, NodeId n, NodeId skip,
-                                                 const Eigen::Vector2d &goal,
+                                                 const Eigen::Vector2d &goal, const GlobalGoalCosts *costs,
                                                  std::vector<GoalCandidate> &candidates) const
     {
         // Depth-first through visited nodes (only they have been expanded); an explicit stack keeps a deep
@@ -81,12 +83,13 @@ namespace ompl_frtree
                 if (tree.node(c).status == NodeStatus::Visited)
                     stack.push_back(c);
                 else if (feasible(tree, c))
-                    candidates.push_back(costed(tree, n, c, goal));
+                    candidates.push_back(costed(tree, n, c, goal, costs));
             }
         }
     }
 
     void IntermediateGoalSelection::collectBestSibling(FreeRegionTree &tree, NodeId n, const Eigen::Vector2d &goal,
+                                                       const GlobalGoalCosts *costs,
                                                        std::vector<GoalCandidate> &candidates) const
     {
         const NodeId parent = tree.node(n).parent;
@@ -96,7 +99,7 @@ namespace ompl_frtree
         for (NodeId s : tree.node(parent).children)
             if (s != n && feasible(tree, s))
             {
-                const GoalCandidate c = costed(tree, n, s, goal);
+                const GoalCandidate c = costed(tree, n, s, goal, costs);
                 if (!best || cheaper(c, *best))
                     best = c;
             }
@@ -105,7 +108,8 @@ namespace ompl_frtree
     }
 
     GoalSelectionResult IntermediateGoalSelection::select(FreeRegionTree &tree, NodeId current,
-                                                          const Eigen::Vector2d &goal) const
+                                                          const Eigen::Vector2d &goal,
+                                                          const GlobalGoalCosts *costs) const
     {
         if (!std::isfinite(goal.x()) || !std::isfinite(goal.y()))
             throw std::invalid_argument("IntermediateGoalSelection::select: goal is not finite");
@@ -113,8 +117,8 @@ namespace ompl_frtree
         NodeId n = current;
         if (tree.node(current).status != NodeStatus::Dead)
         {
-            collectBelow(tree, n, FreeRegionTree::NO_NODE, goal, result.candidates);
-            collectBestSibling(tree, n, goal, result.candidates);
+            collectBelow(tree, n, FreeRegionTree::NO_NODE, goal, costs, result.candidates);
+            collectBestSibling(tree, n, goal, costs, result.candidates);
         }
         // Backtracking (Algorithm 2, lines 1-4): up to the nearest ancestor with a feasible node below it. The
         // branch we come from was searched already, so each node is examined once.
@@ -123,9 +127,9 @@ namespace ompl_frtree
             result.backtracked = true;
             const NodeId from = n;
             n = tree.node(n).parent;
-            collectBelow(tree, n, from, goal, result.candidates);
+            collectBelow(tree, n, from, goal, costs, result.candidates);
             if (!result.candidates.empty())
-                collectBestSibling(tree, n, goal, result.candidates);
+                collectBestSibling(tree, n, goal, costs, result.candidates);
         }
         result.from = n;
         choose(tree, current, result);
@@ -143,24 +147,9 @@ namespace ompl_frtree
         result.from = current;
         for (const TreeNode &n : tree.nodes())
         {
-            // The robot's wanderings cover places with V that open nodes only pass through: a node stays a
-            // candidate while the place its directions lead to, C(Q_C), is new.
-            if (n.status != NodeStatus::Open)
+            if (!feasible(tree, n.id))
                 continue;
-            if (tree.inHistory(furthestPoint(n)))
-            {
-                tree.markPruned(n.id, PruneReason::History);
-                continue;
-            }
-            GoalCandidate c;
-            c.node = n.id;
-            c.pathLength = costs.driveLength(n.id);
-            if (!std::isfinite(c.pathLength))
-                c.pathLength = tree.pathLength(current, n.id);
-            c.costToGo = costs.costToGo(furthestPoint(n));
-            if (!std::isfinite(c.costToGo))
-                c.costToGo = costToGo(n, goal) + kEnclosedPenalty;
-            c.cost = c.pathLength + costs.costToGoWeight * c.costToGo;
+            GoalCandidate c = costed(tree, current, n.id, goal, &costs);
             if (tree.lowestCommonAncestor(current, n.id) != current)
                 c.cost += costs.branchSwitchCost;
             result.candidates.push_back(c);

@@ -125,12 +125,16 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
     EXPECT_GT(backtracks, 0);
 }
 
-// A forest density and how many of its first ten traversable seeds FRTree must reach: all of them. Every run,
-// reached or not, must be collision-free against the true world.
+// A forest density, the intermediate-goal choice, and what FRTree must achieve on the first `worlds` seeds that are
+// traversable with 1 cm clearance: at least `required` reached, each reached one within `maxOverOptimal` times the
+// known-map optimum. Every run, reached or not, must be collision-free against the true world.
 struct ForestCase
 {
     double density;
+    const char *selection;
+    int worlds;
     int required;
+    double maxOverOptimal;
 };
 
 class FRTreeForest : public ::testing::TestWithParam<ForestCase>
@@ -139,28 +143,31 @@ class FRTreeForest : public ::testing::TestWithParam<ForestCase>
 
 TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
-    // The first ten seeds whose forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on
-    // the known map, for the footprint grown by 1 cm, decides). A random forest at 1.0 / m^2 is not always
-    // traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has a path for
-    // the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm from the
-    // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
-    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 7 of the ten
-    // at 1.0.
+    // A seed counts when its forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on the
+    // known map, for the footprint grown by 1 cm, decides; its length is the optimum). A random forest at 1.0 / m^2
+    // is not always traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has
+    // a path for the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm
+    // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are
+    // not passable for it by design. The bounds are set from the measurements in docs/benchmarks.md (forest
+    // sweeps), with headroom.
+    const ForestCase &c = GetParam();
     constexpr double clearance = 0.01;
     const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
     int feasible = 0, reached = 0;
-    for (std::uint64_t seed = 1; feasible < 10 && seed <= 40; ++seed)
+    for (std::uint64_t seed = 1; feasible < c.worlds && seed <= 40; ++seed)
     {
         ForestParams params;
-        params.density = GetParam().density;
+        params.density = c.density;
         params.seed = seed;
         const Scenario scenario = generateForest(params);
         ASSERT_NEAR(scenario.robot.footprint.area(), 0.24, 1e-12) << "the generator's robot is the 0.6 x 0.4 m box";
         const CollisionChecker checker(scenario.world, grown);
-        if (!LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance).found)
+        const LatticePath optimum = LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance);
+        if (!optimum.found)
             continue;
         ++feasible;
         Navigation nav(scenario);
+        nav.planner->setGoalSelection(c.selection);
         const auto status = nav.solve(120.0);
         const PathCheck check = nav.check();
         EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
@@ -170,17 +177,23 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
             ++reached;
             EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
                       scenario.goalTolerance + 1e-9);
+            EXPECT_LE(check.length, c.maxOverOptimal * optimum.length) << "seed " << seed;
         }
     }
-    EXPECT_EQ(feasible, 10);
-    EXPECT_GE(reached, GetParam().required) << reached << " of " << feasible << " reached";
+    EXPECT_EQ(feasible, c.worlds);
+    EXPECT_GE(reached, c.required) << reached << " of " << feasible << " reached";
 }
 
-INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
-                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 10}),
-                         [](const ::testing::TestParamInfo<ForestCase> &info) {
-                             return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    FRTree, FRTreeForest,
+    ::testing::Values(ForestCase{0.4, "global", 10, 10, 1.6}, ForestCase{0.7, "global", 10, 10, 3.0},
+                      ForestCase{1.0, "global", 10, 10, 6.0}, ForestCase{1.0, "paper", 10, 10, 16.0},
+                      ForestCase{1.2, "global", 5, 4, 8.0}, ForestCase{1.5, "global", 5, 3, 8.0}),
+    [](const ::testing::TestParamInfo<ForestCase> &info)
+    {
+        return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") + "Density" +
+               std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
+    });
 
 TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
 {
@@ -253,7 +266,7 @@ TEST(FRTree, GoalSelectionParameters)
     }
     catch (const std::exception &e)
     {
-        EXPECT_STREQ(e.what(), "FRTree: parameter goal_selection must be 'paper' or 'global', got 'greedy'");
+        EXPECT_STREQ(e.what(), "FRTree: parameter goal_selection must be 'global', 'hybrid' or 'paper', got 'greedy'");
     }
     EXPECT_THROW(nav.planner->setBranchSwitchCost(-1.0), ompl::Exception);
     EXPECT_THROW(nav.planner->setCostToGoWeight(0.5), ompl::Exception);
@@ -261,8 +274,10 @@ TEST(FRTree, GoalSelectionParameters)
     EXPECT_DOUBLE_EQ(nav.planner->getBranchSwitchCost(), 2.5);
     EXPECT_TRUE(nav.planner->params().setParam("cost_to_go_weight", "1.5"));
     EXPECT_DOUBLE_EQ(nav.planner->getCostToGoWeight(), 1.5);
-    // Both choices reach the goal of the open world.
-    for (const char *mode : {"paper", "global"})
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "hybrid"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Hybrid);
+    // Every choice reaches the goal of the open world.
+    for (const char *mode : {"paper", "hybrid", "global"})
     {
         Navigation run(openWorld());
         run.planner->setGoalSelection(mode);

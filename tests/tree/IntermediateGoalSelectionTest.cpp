@@ -432,7 +432,7 @@ TEST(IntermediateGoalSelection, GlobalChoiceWeighsEveryOpenNodeWithItsCosts)
     // The drive to the replan point, the cost-to-go from C(Q_C), as in Algorithm 2.
     const Eigen::Vector2d pb = tree.node(bcd[0]).replanPoint;
     const Eigen::Vector2d qc = furthestAlong(Eigen::Vector2d(0, 0), 0.0, 2.0);
-    EXPECT_LT((IntermediateGoalSelection::furthestPoint(tree.node(bcd[0])) - qc).norm(), 1e-12);
+    EXPECT_LT((tree.node(bcd[0]).furthestPoint() - qc).norm(), 1e-12);
     EXPECT_NEAR(candidate(r, bcd[0]).cost, pb.norm() + 2.0 * (goal - qc).norm(), 1e-9);
 
     // At b, its children lead back (a wall ahead): the global choice may take c, a sibling, directly, and the

@@ -51,7 +51,8 @@ namespace ompl_frtree
     enum class GoalSelectionMode
     {
         Paper,  ///< Algorithm 2: among the nodes below the current one, backtracking up the tree when none is left
-        Global  ///< over every open node: drive through the seen free regions + cost-to-go around seen obstacles
+        Global,  ///< over every open node: drive through the seen free regions + cost-to-go around seen obstacles
+        Hybrid   ///< Algorithm 2's candidates and backtracking, ranked and driven to as the global choice does
     };
 
     /** \brief Median of \e values (0 when empty). */
@@ -145,10 +146,10 @@ namespace ompl_frtree
         void setSampledDirections(unsigned int count);
         /** \brief The number of evenly spread directions added at every expansion. */
         unsigned int getSampledDirections() const;
-        /** \brief The intermediate-goal choice: "global" (default) or "paper" (Algorithm 2 as published).
-            Throws ompl::Exception for any other name. */
+        /** \brief The intermediate-goal choice: "global", "hybrid" or "paper" (Algorithm 2 as published); see
+            GoalSelectionMode. Throws ompl::Exception for any other name. */
         void setGoalSelection(const std::string &mode);
-        /** \brief The intermediate-goal choice in use: "global" or "paper". */
+        /** \brief The intermediate-goal choice in use: "global", "hybrid" or "paper". */
         std::string getGoalSelection() const;
         /** \brief The intermediate-goal choice in use. */
         GoalSelectionMode getGoalSelectionMode() const;

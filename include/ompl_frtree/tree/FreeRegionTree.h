@@ -94,6 +94,12 @@ namespace ompl_frtree
 
         /** \brief True iff the node has no parent. */
         bool isRoot() const { return parent == std::numeric_limits<NodeId>::max(); }
+
+        /** \brief Where the node's direction leads: C(Q_C), or the replan point when Q_C is empty. */
+        const Eigen::Vector2d &furthestPoint() const
+        {
+            return sequence.regions[2].isEmpty() ? replanPoint : sequence.regions[2].centroid();
+        }
     };
 
     /** \brief A route through the tree between two nodes, up to their lowest common ancestor and down again. */
@@ -152,6 +158,11 @@ namespace ompl_frtree
 
         /** \brief Mark \e id visited; \e region (if not empty) joins V. */
         void markVisited(NodeId id, const ConvexPolygon &region);
+
+        /** \brief A chosen node the robot did not reach (its drive was cut short) becomes a candidate again: Visited
+            back to Open; the region its choice added to V stays. Throws std::logic_error unless \e id is Visited and
+            not expanded. */
+        void markOpenAgain(NodeId id);
 
         /** \brief Mark \e id dead; \e region (if not empty) joins D. */
         void markDead(NodeId id, const ConvexPolygon &region);

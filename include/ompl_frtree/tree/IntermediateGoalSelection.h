@@ -92,19 +92,18 @@ namespace ompl_frtree
         /** \brief Select the next intermediate goal from \e current (where the robot is) towards \e goal.
             Open nodes found inside V or D on the way are marked pruned (History). Throws std::out_of_range for
             a bad id and std::invalid_argument when \e goal is not finite. Never loops: each node is examined at
-            most once per call. */
-        GoalSelectionResult select(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal) const;
+            most once per call. With \e costs, Algorithm 2's candidates are ranked by those estimates (drive from
+            the robot, weighted cost-to-go) instead of the tree path and the straight line. */
+        GoalSelectionResult select(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal,
+                                   const GlobalGoalCosts *costs = nullptr) const;
 
         /** \brief The global choice: over every feasible open node of the tree (not only those below the current
-            node), the one with the least drive length from the robot plus cost-to-go from its furthestPoint(), both
+            node), the one with the least drive length from the robot plus cost-to-go from its TreeNode::furthestPoint(), both
             from \e costs (plus the branch switch cost where it applies). Marks the choice visited like select();
             the result's path is the route through the tree (a fallback corridor), from is \e current, and
             backtracked says whether the choice lies outside the current node's subtree. */
         GoalSelectionResult selectGlobal(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal,
                                          const GlobalGoalCosts &costs) const;
-
-        /** \brief Where a node's cost-to-go is measured from: C(Q_C), or the replan point when Q_C is empty. */
-        static const Eigen::Vector2d &furthestPoint(const TreeNode &node);
 
         /** \brief The estimated cost-to-go of \e node: the straight line from C(Q_C) to \e goal (unknown space
             assumed free); from the replan point when Q_C is empty. */
@@ -120,11 +119,11 @@ namespace ompl_frtree
     private:
         /** \brief Appends the feasible nodes below \e n, not under \e skip, as candidates costed from \e n. */
         void collectBelow(FreeRegionTree &tree, NodeId n, NodeId skip, const Eigen::Vector2d &goal,
-                          std::vector<GoalCandidate> &candidates) const;
+                          const GlobalGoalCosts *costs, std::vector<GoalCandidate> &candidates) const;
 
         /** \brief Appends the cheapest feasible sibling of \e n (if any), costed from \e n. */
         void collectBestSibling(FreeRegionTree &tree, NodeId n, const Eigen::Vector2d &goal,
-                                std::vector<GoalCandidate> &candidates) const;
+                                const GlobalGoalCosts *costs, std::vector<GoalCandidate> &candidates) const;
 
         /** \brief Sorts the candidates, marks the cheapest visited and fills the result's choice and path. */
         void choose(FreeRegionTree &tree, NodeId current, GoalSelectionResult &result) const;

@@ -40,6 +40,11 @@ namespace ompl_frtree
             a 0.6 m gap 2 m ahead gives it 0.22 m^2, less than the 0.24 m^2 of a 0.6 x 0.4 m robot. */
         bool pruneByFurthestIntersection{false};
 
+        /** \brief Test a node against V and D at C(Q_C), where its direction leads, instead of at its replan point
+            (the paper's rule). The global choice moves the robot across the whole tree, so V covers places that
+            open nodes only pass through on their way somewhere new. */
+        bool historyAtFurthestRegion{false};
+
         /** \brief Extra width, beyond the footprint's minimum width, a narrow passage must offer (m). */
         double passageClearance{0.0};
 
