@@ -73,8 +73,7 @@ namespace
     ob::ScopedState<ob::SE2StateSpace> toState(const ob::StateSpacePtr &space, const Pose2 &pose)
     {
         ob::ScopedState<ob::SE2StateSpace> s(space);
-        s->setXY(pose.x, pose.y);
-        s->setYaw(pose.yaw);
+        poseToState(pose, s.get());
         return s;
     }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ompl_frtree
@@ -29,7 +30,7 @@ namespace ompl_frtree
             const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
             const double c = e1.x() * e2.y() - e1.y() * e2.x();
             turning += std::atan2(c, e1.dot(e2));
-            if (std::abs(c) < 1e-12)
+            if (std::abs(c) <= 1e-12 * e1.norm() * e2.norm())  // collinear, whatever the size of the shape
                 continue;
             const int s = c > 0 ? 1 : -1;
             if (sign != 0 && s != sign)
@@ -38,8 +39,13 @@ namespace ompl_frtree
         }
         if (sign == 0 || std::abs(std::abs(turning) - 2.0 * M_PI) > 1e-6)
             return fail(sign == 0 ? "footprint is degenerate (zero area)" : "footprint is not convex");
-        if (ConvexPolygon::fromPoints(vertices).isEmpty())
-            return fail("footprint is degenerate (zero area)");
+        const ConvexPolygon polygon = ConvexPolygon::fromPoints(vertices);
+        if (polygon.isEmpty() || polygon.area() < kMinimumArea)
+        {
+            std::ostringstream message;
+            message << "footprint is too small: area below " << kMinimumArea << " m^2";
+            return fail(message.str());
+        }
         return true;
     }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 namespace ompl_frtree
@@ -11,7 +13,7 @@ namespace ompl_frtree
     Pose2 stateToPose(const ompl::base::State *state)
     {
         const auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
-        return {se2->getX(), se2->getY(), se2->getYaw()};
+        return {se2->getX(), se2->getY(), wrapAngle(se2->getYaw())};
     }
 
     void poseToState(const Pose2 &pose, ompl::base::State *state)
@@ -19,6 +21,18 @@ namespace ompl_frtree
         auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
         se2->setXY(pose.x, pose.y);
         se2->setYaw(wrapAngle(pose.yaw));
+    }
+
+    void wrapProblemYaws(ompl::base::ProblemDefinition &pdef)
+    {
+        auto wrap = [](ompl::base::State *state) { poseToState(stateToPose(state), state); };
+        for (unsigned int i = 0; i < pdef.getStartStateCount(); ++i)
+            wrap(pdef.getStartState(i));
+        if (auto *goal = dynamic_cast<ompl::base::GoalState *>(pdef.getGoal().get()))
+            wrap(goal->getState());
+        else if (auto *goals = dynamic_cast<ompl::base::GoalStates *>(pdef.getGoal().get()))
+            for (unsigned int i = 0; i < goals->getStateCount(); ++i)
+                wrap(const_cast<ompl::base::State *>(goals->getState(i)));  // its own copies, exposed const only
     }
 
     ompl::base::StateSpacePtr makeSE2StateSpace(const Box2 &bounds)

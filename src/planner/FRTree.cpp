@@ -257,6 +257,7 @@ namespace ompl_frtree
             OMPL_ERROR("%s: %s", getName().c_str(), e.what());
             return ob::PlannerStatus::INVALID_START;
         }
+        wrapProblemYaws(*pdef_);  // a start facing +pi (or 7 rad) is valid, not outside OMPL's SO(2) bounds
         const ob::State *startState = pis_.nextStart();
         if (!startState)
         {
@@ -273,6 +274,7 @@ namespace ompl_frtree
         ob::State *goalState = si_->allocState();
         goalRegion->sampleGoal(goalState);
         const Pose2 goalPose = stateToPose(goalState);
+        poseToState(goalPose, goalState);  // only the position bounds matter: the goal's heading is any heading
         const bool goalInBounds = si_->satisfiesBounds(goalState);
         si_->freeState(goalState);
         if (!goalInBounds || !goalPose.isFinite())

@@ -233,6 +233,7 @@ namespace ompl_frtree
             auto copy = std::make_shared<ob::GoalState>(innerSi_);
             ob::State *sample = si_->allocState();
             gs->sampleGoal(sample);
+            poseToState(stateToPose(sample), sample);  // the inner planner measures SO(2) distances to it
             copy->setState(sample);
             si_->freeState(sample);
             copy->setThreshold(gs->getThreshold());
@@ -373,6 +374,7 @@ namespace ompl_frtree
             OMPL_ERROR("%s: no sensor set", getName().c_str());
             return ob::PlannerStatus::ABORT;
         }
+        wrapProblemYaws(*pdef_);  // a start facing +pi (or 7 rad) is valid, not outside OMPL's SO(2) bounds
         const ob::State *start = pis_.nextStart();
         if (start == nullptr)
             return ob::PlannerStatus::INVALID_START;

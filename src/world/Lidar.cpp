@@ -199,7 +199,7 @@ namespace ompl_frtree
         if (params_.noiseStddev > 0.0 && rng == nullptr)
             throw std::invalid_argument("Lidar::scan: noise needs a random generator");
         Scan scan;
-        scan.pose = pose;
+        scan.pose = Pose2(pose.x, pose.y, wrapAngle(pose.yaw));  // the scan's heading in OMPL's [-pi, pi)
         scan.maxRange = params_.range;
         scan.angles = beamAngles();
         const std::size_t n = scan.angles.size();
@@ -208,7 +208,7 @@ namespace ompl_frtree
         scan.ranges.resize(n);
         for (std::size_t k = 0; k < n; ++k)
         {
-            directions[k] = unitVector(pose.yaw + scan.angles[k]);
+            directions[k] = unitVector(scan.pose.yaw + scan.angles[k]);
             scan.ranges[k] = castStatic(o, directions[k], params_.range);
         }
         // Each obstacle in range is tested only against the beams within its angular extent (plus one beam of
@@ -230,7 +230,8 @@ namespace ompl_frtree
                 continue;
             }
             const double halfWidth = std::asin(shape.bound.radius / dist) + step;
-            const double centre = std::fmod(std::atan2(rel.y(), rel.x()) - pose.yaw - first + 4.0 * M_PI, 2.0 * M_PI);
+            const double centre =
+                std::fmod(std::atan2(rel.y(), rel.x()) - scan.pose.yaw - first + 4.0 * M_PI, 2.0 * M_PI);
             for (double shift : {-2.0 * M_PI, 0.0, 2.0 * M_PI})
             {
                 const double lo = std::ceil((centre - halfWidth + shift) / step);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "YamlReader.h"
 #include "ompl_frtree/world/CollisionChecker.h"
@@ -65,8 +66,16 @@ namespace ompl_frtree
             if (box)
             {
                 r.expectMap(box, "robot.box", {"length", "width"});
-                return Footprint::box(r.positive(r.required(box, "robot.box", "length"), "robot.box.length"),
-                                      r.positive(r.required(box, "robot.box", "width"), "robot.box.width"));
+                const double length = r.positive(r.required(box, "robot.box", "length"), "robot.box.length");
+                const double width = r.positive(r.required(box, "robot.box", "width"), "robot.box.width");
+                try
+                {
+                    return Footprint::box(length, width);
+                }
+                catch (const std::invalid_argument &e)  // too small
+                {
+                    r.fail(box, "robot.box", e.what());
+                }
             }
             if (footprint)
             {
@@ -192,7 +201,7 @@ namespace ompl_frtree
                 s.sensor = readSensor(r, root["sensor"]);
             const YAML::Node start = r.required(root, "", "start");
             const auto pose = r.numbers(start, "start", 3, "[x, y, yaw]");
-            s.start = Pose2(pose[0], pose[1], pose[2]);
+            s.start = Pose2(pose[0], pose[1], wrapAngle(pose[2]));  // any heading, kept in OMPL's [-pi, pi)
             const YAML::Node goal = r.required(root, "", "goal");
             s.goal = r.point(goal, "goal");
             if (root["goal_tolerance"])

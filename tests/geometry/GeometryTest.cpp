@@ -260,6 +260,22 @@ TEST(Geometry, FootprintRejectsBadShapes)
     EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1, 0}, {0, std::nan("")}}, &why));
     EXPECT_EQ(why, "footprint vertices must be finite numbers");
     EXPECT_THROW(Footprint::box(-1.0, 0.4), std::invalid_argument);
+    // A shape too small for the planner's tolerances is refused with the threshold in the message.
+    const std::string tooSmall = "footprint is too small: area below 1e-06 m^2";
+    EXPECT_EQ(Footprint::kMinimumArea, 1e-6);
+    EXPECT_FALSE(Footprint::isValidShape({{0, 0}, {1e-9, 0}, {1e-9, 1e-9}, {0, 1e-9}}, &why));
+    EXPECT_EQ(why, tooSmall);
+    try
+    {
+        Footprint::box(1e-9, 1e-9);
+        ADD_FAILURE() << "a 1 nm box accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()), tooSmall);
+    }
+    EXPECT_THROW(Footprint({{0, 0}, {1e-4, 0}, {0, 1e-4}}), std::invalid_argument);
+    EXPECT_NO_THROW(Footprint::box(0.01, 0.01));
     EXPECT_TRUE(Footprint::isValidShape({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));  // clockwise is fine
 }
 
@@ -294,12 +310,35 @@ TEST(Geometry, TransformAndAngles)
     const auto bb = box.boundingBox();
     EXPECT_NEAR(bb.sizes().x(), 1.0, 1e-12);
     EXPECT_NEAR(bb.sizes().y(), 2.0, 1e-12);
-    EXPECT_NEAR(wrapAngle(3 * M_PI), M_PI, 1e-12);
+    EXPECT_NEAR(std::cos(wrapAngle(3 * M_PI)), -1.0, 1e-12);
     EXPECT_NEAR(angleDifference(-3.0, 3.0), 2 * M_PI - 6.0, 1e-12);
     const Pose2 a(0, 0, 3.0), b(1, 0, -3.0);
     EXPECT_NEAR(a.interpolate(b, 0.5).yaw, wrapAngle(3.0 + (2 * M_PI - 6.0) / 2), 1e-12);
     const Pose2 p(1, 2, 0.7);
     EXPECT_NEAR((p.inverseTransform(p.transform({0.3, -0.4})) - Vector2d(0.3, -0.4)).norm(), 0.0, 1e-12);
+}
+
+TEST(Geometry, WrapAngleGivesOmplsSo2Range)
+{
+    // OMPL's SO2StateSpace holds [-pi, pi): +pi itself is out of its bounds (a start "not valid", an assertion in
+    // SO2StateSpace::distance), so every angle the project makes lands in that half-open range.
+    EXPECT_EQ(wrapAngle(M_PI), -M_PI);
+    EXPECT_EQ(wrapAngle(-M_PI), -M_PI);
+    EXPECT_EQ(wrapAngle(M_PI - 1e-15), M_PI - 1e-15);
+    EXPECT_EQ(wrapAngle(-M_PI + 1e-15), -M_PI + 1e-15);
+    EXPECT_EQ(wrapAngle(0.0), 0.0);
+    EXPECT_EQ(angleDifference(M_PI, 0.0), -M_PI);  // a half turn is -pi too
+    for (double a : {M_PI, -M_PI, M_PI - 1e-15, -M_PI + 1e-15, 2.0 * M_PI, -3.0 * M_PI, 7.0, -7.0, 3 * M_PI, 1e6, -1e6,
+                     1e-300, std::nextafter(M_PI, 4.0), std::nextafter(-M_PI, -4.0)})
+    {
+        const double w = wrapAngle(a);
+        EXPECT_GE(w, -M_PI) << a;
+        EXPECT_LT(w, M_PI) << a;
+        EXPECT_NEAR(std::cos(w), std::cos(a), 1e-9) << a;
+        EXPECT_NEAR(std::sin(w), std::sin(a), 1e-9) << a;
+        EXPECT_EQ(wrapAngle(w), w) << a;  // idempotent
+    }
+    EXPECT_TRUE(std::isnan(wrapAngle(std::nan(""))));
 }
 
 TEST(Geometry, ScanFromPointsSortsByAngleAndDropsFarPoints)

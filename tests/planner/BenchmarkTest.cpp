@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/YawCases.h"
+
 namespace fs = std::filesystem;
 
 namespace
@@ -159,6 +161,65 @@ obstacles:
     std::ifstream summary(dir / "out" / "walled_summary.md");
     const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("- walled: walled_walled"), std::string::npos) << text;
+}
+
+TEST(Benchmark, AnyStartHeadingRunsEveryPlannerToTheEnd)
+{
+    // The reversed forest_sparse with the start facing +-pi and beyond: FRTree with both robot models, every
+    // baseline with the omnidirectional one (they plan in SE(2) whatever the model). A yaw outside [-pi, pi) used
+    // to end as "no valid start" or to abort the world's process in SO2StateSpace::distance (OMPL's Benchmark
+    // measures every returned path). Short limits keep it cheap: about 10 s of CPU.
+    const fs::path dir = workDir("yaws");
+    std::string frtreeFiles, baselineFiles;
+    int k = 0;
+    for (const std::string model : {"omnidirectional", "unicycle"})
+        for (double yaw : ompl_frtree::testing::awkwardYaws())
+        {
+            const std::string name = "yaw" + std::to_string(k++) + "_" + model;
+            write(dir / (name + ".yaml"), ompl_frtree::testing::yawScenarioText(name, yaw, model));
+            frtreeFiles += " " + name + ".yaml";
+            if (model == "omnidirectional")
+                baselineFiles += " " + name + ".yaml";
+        }
+    const std::string settings = "reference_resolution = 0.2\n";
+    write(dir / "frtree.cfg", "[problem]\nname = f\nscenario =" + frtreeFiles +
+                                  "\n[benchmark]\ntime_limit = 20\nrun_count = 1\noutput = f\n" + settings +
+                                  "[planner]\nfrtree =\n");
+    write(dir / "baselines.cfg",
+          "[problem]\nname = b\nscenario =" + baselineFiles +
+              "\n[benchmark]\ntime_limit = 0.15\nrun_count = 1\noutput = b\n" + settings +
+              "[planner]\nrrtstar =\nrrtstar.range = 1.0\nrrtxstatic =\nrrtxstatic.range = 1.0\n"
+              "rrtconnect =\nrrtconnect.range = 1.0\n"
+              "rh_rrtstar =\nrh_rrtstar.inner_time = 0.05\nrh_rrtstar.inner.range = 1.0\n"
+              "rh_rrtxstatic =\nrh_rrtxstatic.inner_time = 0.05\nrh_rrtxstatic.inner.range = 1.0\n"
+              "rh_rrtconnect =\nrh_rrtconnect.inner_time = 0.05\nrh_rrtconnect.inner.range = 1.0\n");
+    const fs::path suite = write(dir / "yaws.cfg", "[suite]\nconfigs = frtree.cfg baselines.cfg\noutput = yaws\n");
+    std::string out;
+    ASSERT_EQ(
+        run(kBinary + " --config " + suite.string() + " --output-dir " + (dir / "out").string() + " --no-report", &out),
+        0)
+        << out;
+    EXPECT_EQ(out.find("failed"), std::string::npos) << out;
+    EXPECT_NE(out.find("21/21 worlds logged"), std::string::npos) << out;
+    const fs::path db = dir / "out" / "yaws.db";
+    // Every world was feasible for the lattice reference from its start heading, and every run ended normally:
+    // no planner refused the start (status 1, INVALID_START, what a heading of +pi gave) or the goal, or crashed.
+    // Whether a baseline reaches the goal within 0.15 s depends on the machine's load, so only FRTree's arrival is
+    // asserted; every path returned went through OMPL's length (SO2StateSpace::distance) in the benchmark.
+    EXPECT_EQ(sql(db, "SELECT COUNT(*), SUM(feasible) FROM experiments"), std::vector<std::string>{"21|21"});
+    EXPECT_EQ(
+        sql(db,
+            "SELECT p.name, COUNT(*), SUM(r.status IN (4, 5, 6)) FROM runs r JOIN plannerConfigs p ON "
+            "p.id = r.plannerid GROUP BY p.name ORDER BY p.name"),
+        (std::vector<std::string>{"geometric_FRTree|14|14", "geometric_RRTConnect|7|7", "geometric_RRTXstatic|7|7",
+                                  "geometric_RRTstar|7|7", "geometric_RecedingHorizonRRTConnect|7|7",
+                                  "geometric_RecedingHorizonRRTXstatic|7|7", "geometric_RecedingHorizonRRTstar|7|7"}));
+    // FRTree drives every one of them to the goal, collision-free.
+    EXPECT_EQ(sql(db,
+                  "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name = "
+                  "'geometric_FRTree' AND r.reached_safely = 1"),
+              std::vector<std::string>{"14"});
+    EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE collision_free = 0"), std::vector<std::string>{"0"});
 }
 
 TEST(Benchmark, ConfigurationErrorsNameTheFileLineAndKey)

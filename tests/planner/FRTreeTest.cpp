@@ -5,7 +5,12 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LatticeSearch.h"
@@ -16,8 +21,10 @@
 #include "ompl_frtree/world/Scenario.h"
 
 #include "../support/NavigationFixture.h"
+#include "../support/YawCases.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using namespace ompl_frtree;
 using namespace ompl_frtree::testing;
 
@@ -178,6 +185,64 @@ INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                          [](const ::testing::TestParamInfo<ForestCase> &info) {
                              return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
+
+TEST(FRTree, SimpleSetupAcceptsAnyStartAndGoalHeading)
+{
+    // FRTree in a SimpleSetup as a user writes it (demos/SimpleSetupDemo.cpp), the start and goal states set with
+    // a raw yaw of +-pi or beyond OMPL's [-pi, pi). Used to end with "no valid start state", "the goal is outside
+    // the state space bounds", or an abort in SO2StateSpace::distance. About 0.15 s of CPU per run, 14 runs.
+    Scenario scenario = loadScenario(yawScenarioFile());
+    auto world = std::make_shared<const World>(scenario.world);
+    auto checker = std::make_shared<CollisionChecker>(*world, scenario.robot.footprint);
+    for (const RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+        for (double yaw : awkwardYaws())
+        {
+            std::ostringstream what;
+            what << (model == RobotModel::Unicycle ? "unicycle" : "omnidirectional") << " start yaw "
+                 << std::setprecision(17) << yaw;
+            og::SimpleSetup ss(makeSE2StateSpace(world->bounds()));
+            ss.setStateValidityChecker([checker](const ob::State *s) { return !checker->inCollision(stateToPose(s)); });
+            ob::ScopedState<ob::SE2StateSpace> start(ss.getStateSpace()), goal(ss.getStateSpace());
+            const Pose2 from = yawCaseStart(yaw);
+            start->setXY(from.x, from.y);
+            start->setYaw(yaw);
+            goal->setXY(yawCaseGoal().x(), yawCaseGoal().y());
+            goal->setYaw(yaw);
+            ss.setStartAndGoalStates(start, goal, scenario.goalTolerance);
+            auto planner = std::make_shared<FRTree>(ss.getSpaceInformation());
+            scenario.robot.model = model;
+            planner->setRobot(scenario.robot);
+            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, kSensorSeed));
+            ss.setPlanner(planner);
+            ASSERT_EQ(ss.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << what.str();
+            const og::PathGeometric &path = ss.getSolutionPath();
+            ASSERT_GE(path.getStateCount(), 2u) << what.str();
+            bool inRange = true;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                inRange = inRange && ss.getStateSpace()->satisfiesBounds(path.getState(i));
+            EXPECT_TRUE(inRange) << what.str();
+            EXPECT_GT(path.length(), 13.5) << what.str();  // SO2StateSpace::distance asserts on every state
+            const std::vector<Pose2> &driven = planner->getExecutedPath();
+            EXPECT_EQ(driven.front().yaw, wrapAngle(yaw)) << what.str();
+            EXPECT_TRUE(std::all_of(driven.begin(), driven.end(), [](const Pose2 &p) { return inSo2Range(p.yaw); }))
+                << what.str();
+            const PathCheck check = checkPath(*checker, driven);
+            EXPECT_TRUE(check.collisionFree) << what.str();
+            EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << what.str();  // no full turn hidden in a wrap
+            EXPECT_LE((driven.back().position() - yawCaseGoal()).norm(), scenario.goalTolerance + 1e-9) << what.str();
+        }
+}
+
+TEST(FRTree, SmallestAcceptedFootprintNavigates)
+{
+    // A footprint of Footprint::kMinimumArea (a 1 mm square) is a valid robot: it is driven through the shipped
+    // sparse forest like the real one, with no exception or abort from inside the planner. About 0.3 s of CPU.
+    Scenario s = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_sparse.yaml");
+    s.robot.footprint = Footprint::box(1e-3, 1e-3);
+    ASSERT_GE(s.robot.footprint.area(), Footprint::kMinimumArea);
+    Navigation nav(s);
+    expectReachedSafely(nav, nav.solve(60.0), "1 mm robot");
+}
 
 TEST(FRTree, EnclosedGoalEndsWithNoSolution)
 {

@@ -3,8 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -12,6 +14,8 @@
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
+
+#include "../support/YawCases.h"
 
 using namespace ompl_frtree;
 namespace fs = std::filesystem;
@@ -90,6 +94,53 @@ TEST(Navigate, BadScenarioExitsTwoNamingFileLineAndField)
     std::string output;
     EXPECT_EQ(run("--scenario " + file.string(), output), 2);
     EXPECT_NE(output.find(file.string() + ":5: obstacles[0].circle.radius"), std::string::npos) << output;
+    fs::remove_all(dir);
+}
+
+TEST(Navigate, AnyStartHeadingIsDrivenWithYawsInOmplsRange)
+{
+    // Headings of +-pi and beyond used to be refused ("no valid start state") or to abort the process in OMPL's
+    // SO2StateSpace::distance assertion (exit 134). Each one is now driven to the goal, and every yaw of the
+    // written path lies in [-pi, pi). About 0.15 s of CPU per run, 14 runs.
+    const fs::path dir = tempDir();
+    const Scenario world = loadScenario(ompl_frtree::testing::yawScenarioFile());
+    const CollisionChecker checker(world.world, world.robot.footprint);
+    for (const std::string model : {"omnidirectional", "unicycle"})
+        for (double yaw : ompl_frtree::testing::awkwardYaws())
+        {
+            std::ostringstream what;
+            what << model << " start yaw " << std::setprecision(17) << yaw;
+            const std::string file = (dir / "yaw.yaml").string(), json = (dir / "yaw.json").string();
+            std::ofstream(file) << ompl_frtree::testing::yawScenarioText("yaw", yaw, model);
+            std::string output;
+            ASSERT_EQ(run("--scenario " + file + " --json " + json, output), 0) << what.str() << "\n" << output;
+            std::ifstream in(json);
+            const nlohmann::json j = nlohmann::json::parse(in);
+            std::vector<Pose2> path;
+            for (const auto &p : j["path"])
+                path.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+            ASSERT_GE(path.size(), 2u) << what.str();
+            EXPECT_EQ(path.front().yaw, wrapAngle(yaw)) << what.str();
+            EXPECT_TRUE(std::all_of(path.begin(), path.end(),
+                                    [](const Pose2 &p) { return ompl_frtree::testing::inSo2Range(p.yaw); }))
+                << what.str();
+            EXPECT_TRUE(checkPath(checker, path).collisionFree) << what.str();
+            EXPECT_LE((path.back().position() - ompl_frtree::testing::yawCaseGoal()).norm(), world.goalTolerance + 1e-9)
+                << what.str();
+        }
+    fs::remove_all(dir);
+}
+
+TEST(Navigate, TinyFootprintExitsTwoNamingTheField)
+{
+    const fs::path dir = tempDir();
+    const fs::path file = dir / "tiny.yaml";
+    std::ofstream(file) << "bounds: {min: [0, 0], max: [5, 5]}\nstart: [1, 1, 0]\ngoal: [4, 4]\nrobot:\n"
+                           "  box: {length: 1e-9, width: 1e-9}\n";
+    std::string output;
+    EXPECT_EQ(run("--scenario " + file.string(), output), 2) << output;
+    EXPECT_EQ(output,
+              "frtree_navigate: " + file.string() + ":5: robot.box: footprint is too small: area below 1e-06 m^2\n");
     fs::remove_all(dir);
 }
 

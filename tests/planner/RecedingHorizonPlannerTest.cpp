@@ -2,7 +2,10 @@
 // honours the termination condition. Outcomes are checked against the true world with the exact footprint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -14,6 +17,8 @@
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
+
+#include "../support/YawCases.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -137,6 +142,39 @@ TEST(RecedingHorizonPlanner, HonoursTheTerminationCondition)
     EXPECT_EQ(p.planner->getStats().cycles, 1);
     EXPECT_EQ(p.planner->getStats().replans, 1);
     EXPECT_FALSE(p.planner->getStats().reached);
+}
+
+TEST(RecedingHorizonPlanner, AcceptsAnyStartAndGoalHeading)
+{
+    // Start and goal states set with a raw yaw of +-pi or beyond OMPL's [-pi, pi) (used to be "no valid start",
+    // or an abort in SO2StateSpace::distance when the goal's distance was measured). Two cycles each (stopped by
+    // a replan count, not a clock): the driven path starts at the wrapped heading and stays inside the range.
+    for (double yaw : ompl_frtree::testing::awkwardYaws())
+    {
+        Problem p(forestStrip(),
+                  [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTConnect>(si); });
+        ob::ScopedState<ob::SE2StateSpace> start(p.si), goal(p.si);
+        start->setXY(1.0, 2.0);
+        start->setYaw(yaw);
+        goal->setXY(11.0, 2.0);
+        goal->setYaw(yaw);
+        p.pdef->clearStartStates();
+        p.pdef->addStartState(start);
+        p.pdef->setGoalState(goal, 0.3);
+        p.planner->clear();
+        const RecedingHorizonPlanner &rh = *p.planner;
+        const ob::PlannerStatus status =
+            p.planner->solve(ob::PlannerTerminationCondition([&rh] { return rh.getStats().replans >= 2; }));
+        EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << yaw;
+        const auto &path = p.planner->getExecutedPath();
+        ASSERT_GE(path.size(), 2u) << yaw;
+        EXPECT_EQ(path.front().yaw, wrapAngle(yaw)) << yaw;
+        EXPECT_TRUE(std::all_of(path.begin(), path.end(),
+                                [](const Pose2 &q) { return ompl_frtree::testing::inSo2Range(q.yaw); }))
+            << yaw;
+        EXPECT_GT(p.pdef->getSolutionPath()->length(), 0.5) << yaw;  // SO2StateSpace::distance asserts on each state
+        EXPECT_TRUE(checkPath(p.truth->checker(), path).collisionFree) << yaw;
+    }
 }
 
 TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)

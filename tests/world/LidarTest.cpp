@@ -227,6 +227,27 @@ TEST(Lidar, FieldOfViewAndOrdering)
     EXPECT_TRUE(behind.hitPoints().empty());
 }
 
+TEST(Lidar, AnyHeadingScansAsItsWrappedEquivalent)
+{
+    // A heading of +-pi or beyond [-pi, pi) sees what the same heading inside the range sees, and the scan's
+    // pose carries the wrapped heading (what the planners compare with OMPL states).
+    std::mt19937_64 rng(5);
+    const World w = randomForest(rng, 40);
+    for (const double fov : {360.0, 120.0})
+    {
+        const Lidar lidar(w, params(6.0, fov, 360));
+        for (double yaw : {M_PI, -M_PI, 2.0 * M_PI, -3.0 * M_PI, 7.0, 40.0})
+        {
+            const Scan a = lidar.scan({10.0, 5.0, yaw});
+            const Scan b = lidar.scan({10.0, 5.0, wrapAngle(yaw)});
+            EXPECT_EQ(a.pose.yaw, wrapAngle(yaw)) << yaw;
+            ASSERT_EQ(a.size(), b.size());
+            for (std::size_t k = 0; k < a.size(); ++k)
+                ASSERT_EQ(a.ranges[k], b.ranges[k]) << "yaw " << yaw << " beam " << k;
+        }
+    }
+}
+
 TEST(Lidar, ScanMatchesCastRayOnRandomForest)
 {
     // The per-scan culling and angular bucketing must not lose any hit: compare with the unculled castRay.

@@ -198,6 +198,39 @@ TEST(Scenario, ErrorDegeneratePolygon)
                 "at least 3 vertices");
 }
 
+TEST(Scenario, ErrorFootprintTooSmall)
+{
+    // A 1 nm robot: the scenario error naming the field, not an exception from deep inside the loader.
+    expectError(kHead + "robot:\n  box: {length: 1e-9, width: 1e-9}\n", 5, "robot.box",
+                "footprint is too small: area below 1e-06 m^2");
+    expectError(kHead + "robot:\n  footprint: [[0, 0], [1e-4, 0], [0, 1e-4]]\n", 5, "robot.footprint",
+                "footprint is too small: area below 1e-06 m^2");
+}
+
+TEST(Scenario, StartYawIsWrappedIntoOmplsRange)
+{
+    // Any heading is accepted and stored in [-pi, pi), the range of OMPL's SO2StateSpace.
+    const fs::path dir = tempDir();
+    for (const auto &[text, yaw] : std::vector<std::pair<std::string, double>>{{"3.141592653589793", -M_PI},
+                                                                               {"-3.141592653589793", -M_PI},
+                                                                               {"7.0", 7.0 - 2.0 * M_PI},
+                                                                               {"6.283185307179586", 0.0},
+                                                                               {"-9.42477796076938", -M_PI},
+                                                                               {"0.25", 0.25}})
+    {
+        const Scenario s =
+            loadScenario(write(dir / "yaw.yaml", "bounds: {min: [0, 0], max: [15, 5]}\nstart: [7, 2.5, " + text +
+                                                     "]\ngoal: [14.5, 2.5]\n"));
+        EXPECT_GE(s.start.yaw, -M_PI) << text;
+        EXPECT_LT(s.start.yaw, M_PI) << text;
+        EXPECT_NEAR(std::abs(angleDifference(s.start.yaw, yaw)), 0.0, 1e-12) << text;
+        if (text == "3.141592653589793")
+        {
+            EXPECT_EQ(s.start.yaw, -M_PI);
+        }
+    }
+}
+
 TEST(Scenario, ErrorNonPositiveRadiusOrSize)
 {
     expectError(kHead + "obstacles:\n  - {circle: {center: [3, 2], radius: 0}}\n", 5, "obstacles[0].circle.radius",

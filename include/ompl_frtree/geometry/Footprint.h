@@ -10,10 +10,15 @@
 namespace ompl_frtree
 {
     /** \brief The robot's exact shape: a convex polygon in the body frame (origin = the pose's reference point).
-        Constructors throw std::invalid_argument for a non-convex, degenerate or non-finite shape. */
+        Constructors throw std::invalid_argument for a non-convex, degenerate, too small (area below kMinimumArea) or
+        non-finite shape, with the reason isValidShape gives. */
     class Footprint
     {
     public:
+        /** \brief The smallest footprint area accepted (m^2, a 1 mm square): below it the planner's geometric
+            tolerances (micrometres) are no longer small against the robot. */
+        static constexpr double kMinimumArea = 1e-6;
+
         /** \brief A convex polygon given by its body-frame vertices (either orientation; reordered CCW). */
         explicit Footprint(const std::vector<Eigen::Vector2d> &bodyVertices);
 

@@ -7,14 +7,16 @@
 
 namespace ompl_frtree
 {
-    /** \brief Wrap an angle to (-pi, pi]. */
+    /** \brief Wrap an angle to [-pi, pi), the range of OMPL's SO2StateSpace (+pi itself is outside it: such a
+        state is not a valid start, and SO2StateSpace::distance asserts on it). Every yaw the project hands to OMPL
+        or compares with OMPL states goes through this one function. NaN stays NaN. */
     inline double wrapAngle(double a)
     {
-        a = std::remainder(a, 2.0 * M_PI);
-        return a <= -M_PI ? a + 2.0 * M_PI : a;
+        a = std::remainder(a, 2.0 * M_PI);  // exact, in [-pi, pi]
+        return a >= M_PI ? a - 2.0 * M_PI : a;
     }
 
-    /** \brief Signed shortest rotation from \e from to \e to, in (-pi, pi]. */
+    /** \brief Signed shortest rotation from \e from to \e to, in [-pi, pi). */
     inline double angleDifference(double to, double from)
     {
         return wrapAngle(to - from);

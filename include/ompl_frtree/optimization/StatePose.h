@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -11,11 +12,17 @@
 
 namespace ompl_frtree
 {
-    /** \brief The pose held by an ompl::base::SE2StateSpace state. */
+    /** \brief The pose held by an ompl::base::SE2StateSpace state, its yaw wrapped to [-pi, pi) (wrapAngle): a
+        state set with a yaw of +pi or 7 rad reads as the same heading inside OMPL's SO(2) range. */
     Pose2 stateToPose(const ompl::base::State *state);
 
-    /** \brief Writes \e pose into an ompl::base::SE2StateSpace state. */
+    /** \brief Writes \e pose into an ompl::base::SE2StateSpace state, its yaw wrapped to [-pi, pi). */
     void poseToState(const Pose2 &pose, ompl::base::State *state);
+
+    /** \brief Wraps to [-pi, pi) the yaw of every start state of \e pdef (SE(2) states), and of its goal states
+        when the goal is an ompl::base::GoalState or GoalStates: a start facing +pi, or given as 7 rad, is then the
+        valid start it means instead of one outside OMPL's SO(2) bounds, and distances to the goal are defined. */
+    void wrapProblemYaws(ompl::base::ProblemDefinition &pdef);
 
     /** \brief An SE2StateSpace whose position bounds are \e bounds (e.g. a World's bounds). */
     ompl::base::StateSpacePtr makeSE2StateSpace(const Box2 &bounds);

@@ -27,7 +27,7 @@ namespace ompl_frtree
         densify() use that interpolation. */
     struct Trajectory
     {
-        /** \brief Knot poses (yaw wrapped to (-pi, pi]). */
+        /** \brief Knot poses (yaw wrapped to [-pi, pi), see wrapAngle). */
         std::vector<Pose2> knots;
 
         /** \brief Controls u_k applied from knot k to k+1: body-frame (vx, vy, yaw rate); vy = 0 for a unicycle. */
