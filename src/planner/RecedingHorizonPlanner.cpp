@@ -127,6 +127,8 @@ namespace ompl_frtree
     {
         declareParam<double>("inner_time", this, &RecedingHorizonPlanner::setInnerTime,
                              &RecedingHorizonPlanner::getInnerTime, "0.05:0.05:10.0");
+        declareParam<unsigned int>("inner_iterations", this, &RecedingHorizonPlanner::setInnerIterations,
+                                   &RecedingHorizonPlanner::getInnerIterations, "0:100:100000");
         declareParam<double>("horizon", this, &RecedingHorizonPlanner::setHorizon, &RecedingHorizonPlanner::getHorizon,
                              "0.0:0.1:10.0");
         declareParam<double>("margin", this, &RecedingHorizonPlanner::setMargin, &RecedingHorizonPlanner::getMargin,
@@ -157,6 +159,13 @@ namespace ompl_frtree
     {
         RecedingHorizonParams p = params_;
         p.innerTime = seconds;
+        setParams(p);
+    }
+
+    void RecedingHorizonPlanner::setInnerIterations(unsigned int iterations)
+    {
+        RecedingHorizonParams p = params_;
+        p.innerIterations = iterations;
         setParams(p);
     }
 
@@ -284,7 +293,7 @@ namespace ompl_frtree
         stats_.scanSeconds += secondsSince(start);
     }
 
-    std::vector<Pose2> RecedingHorizonPlanner::planFrom(const Pose2 &pose, double budget,
+    std::vector<Pose2> RecedingHorizonPlanner::planFrom(const Pose2 &pose, double factor,
                                                         const ob::PlannerTerminationCondition &ptc)
     {
         innerChecker_->setMargin(marginAt(pose));
@@ -297,8 +306,14 @@ namespace ompl_frtree
         innerSi_->freeState(start);
 
         const auto t0 = Clock::now();
-        const ob::PlannerStatus status =
-            inner_->solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(budget)));
+        ob::PlannerTerminationCondition budget = ob::timedPlannerTerminationCondition(params_.innerTime * factor);
+        if (params_.innerIterations > 0)
+        {
+            // Counted evaluations of the condition, not a clock: the same query gets the same budget under load.
+            auto left = std::make_shared<double>(params_.innerIterations * factor);
+            budget = ob::PlannerTerminationCondition([left] { return (*left -= 1.0) < 0.0; });
+        }
+        const ob::PlannerStatus status = inner_->solve(ob::plannerOrTerminationCondition(ptc, budget));
         stats_.innerSeconds += secondsSince(t0);
         ++stats_.replans;
         if (status != ob::PlannerStatus::EXACT_SOLUTION || !innerPdef_->hasExactSolution())
@@ -394,10 +409,9 @@ namespace ompl_frtree
             scanAt(executed_.back());
             if (clearanceAt(executed_.back()) < params_.margin)
                 escape();  // a scan showed a point inside the margin: back off before planning
-            // After a failed cycle the inner planner gets twice the time (up to maxInnerTimeFactor times).
-            const double budget =
-                params_.innerTime * std::min(std::pow(2.0, failures), static_cast<double>(params_.maxInnerTimeFactor));
-            const std::vector<Pose2> plan = planFrom(executed_.back(), budget, ptc);
+            // After a failed cycle the inner planner gets twice the budget (up to maxInnerTimeFactor times).
+            const double factor = std::min(std::pow(2.0, failures), static_cast<double>(params_.maxInnerTimeFactor));
+            const std::vector<Pose2> plan = planFrom(executed_.back(), factor, ptc);
             const double driven = plan.size() >= 2 ? drive(plan) : 0.0;
             OMPL_DEBUG("%s: cycle %d at (%.2f, %.2f, %.2f): %s, drove %.2f m, margin %.3f", getName().c_str(),
                        stats_.cycles, executed_[cycleStarts_.back()].x, executed_[cycleStarts_.back()].y,

@@ -30,6 +30,8 @@ namespace ompl_frtree
                 throw std::invalid_argument("LidarParams::beams must be >= 1");
             if (!(p.noiseStddev >= 0.0) || !std::isfinite(p.noiseStddev))
                 throw std::invalid_argument("LidarParams::noiseStddev must be finite and >= 0");
+            if (!(p.dropoutProbability >= 0.0) || !(p.dropoutProbability < 1.0))
+                throw std::invalid_argument("LidarParams::dropoutProbability must be in [0, 1)");
         }
 
         // Ray parameter of the exit from the closed box around o (o inside), 0 if o is outside.
@@ -196,7 +198,7 @@ namespace ompl_frtree
     {
         if (!pose.isFinite())
             throw std::invalid_argument("Lidar::scan: pose must be finite");
-        if (params_.noiseStddev > 0.0 && rng == nullptr)
+        if ((params_.noiseStddev > 0.0 || params_.dropoutProbability > 0.0) && rng == nullptr)
             throw std::invalid_argument("Lidar::scan: noise needs a random generator");
         Scan scan;
         scan.pose = Pose2(pose.x, pose.y, wrapAngle(pose.yaw));  // the scan's heading in OMPL's [-pi, pi)
@@ -241,9 +243,15 @@ namespace ompl_frtree
             }
         }
         std::normal_distribution<double> noise(0.0, params_.noiseStddev);
+        std::bernoulli_distribution dropped(params_.dropoutProbability);
         for (auto &r : scan.ranges)
         {
             if (!(r <= params_.range))
+            {
+                r = kInf;
+                continue;
+            }
+            if (params_.dropoutProbability > 0.0 && dropped(*rng))
             {
                 r = kInf;
                 continue;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -49,9 +51,13 @@ namespace
         return w;
     }
 
+    // The inner planner's budget in the tests: evaluations of its termination condition (one per iteration of
+    // RRT*, RRTConnect and RRTX), not seconds, so what the tests assert does not move with the machine's load.
+    constexpr unsigned int kInnerIterations = 500;
+
     struct Problem
     {
-        Problem(const World &w, const ob::PlannerAllocator &inner, double innerTime = 0.2)
+        Problem(const World &w, const ob::PlannerAllocator &inner, unsigned int innerIterations = kInnerIterations)
         {
             static const bool seeded = (ompl::RNG::setSeed(7), true);  // once per process: OMPL allows no reseed
             (void)seeded;
@@ -70,7 +76,7 @@ namespace
             planner = std::make_shared<RecedingHorizonPlanner>(si, inner);
             planner->setSensor(std::make_shared<LidarSensor>(world, LidarParams{3.0, 360.0, 360, 0.0}));
             planner->setFootprint(kBox);
-            planner->setInnerTime(innerTime);
+            planner->setInnerIterations(innerIterations);
             planner->setProblemDefinition(pdef);
             planner->setup();
         }
@@ -101,6 +107,7 @@ TEST(RecedingHorizonPlanner, ReachesTheGoalThroughTreesCollisionFree)
     EXPECT_LE(check.maxStep, 0.01 + 1e-9);
     EXPECT_LE(check.maxYawStep, 0.0174533 + 1e-9);
     EXPECT_GE(check.length, 10.0 - 0.3);
+    RecordProperty("driven_poses", static_cast<int>(path.size()));  // the same on every run: no clock decides
     // More than one scan-plan-drive cycle: the 3 m sensor cannot see the goal from the start.
     EXPECT_GT(p.planner->getStats().cycles, 1);
     EXPECT_TRUE(p.planner->getStats().reached);
@@ -177,6 +184,53 @@ TEST(RecedingHorizonPlanner, AcceptsAnyStartAndGoalHeading)
     }
 }
 
+namespace
+{
+    // An inner planner that never finds a path and records how many times it evaluated its termination condition
+    // before that fired: the budget it was given.
+    class CountingPlanner : public ob::Planner
+    {
+    public:
+        CountingPlanner(const ob::SpaceInformationPtr &si, std::vector<long> *budgets)
+            : ob::Planner(si, "Counting"), budgets_(budgets)
+        {
+        }
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+        {
+            long evaluations = 0;  // those that let it go on
+            while (!ptc)
+            {
+                ++evaluations;
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));  // slower than the inner time allows
+            }
+            budgets_->push_back(evaluations);
+            return ob::PlannerStatus::TIMEOUT;
+        }
+
+    private:
+        std::vector<long> *budgets_;
+    };
+}  // namespace
+
+TEST(RecedingHorizonPlanner, InnerIterationsAreADeterministicBudget)
+{
+    // With inner_iterations set, each inner query gets exactly that many evaluations of its termination condition
+    // that let it go on (the next one stops it), doubled after each failed cycle up to maxInnerTimeFactor (8) times,
+    // whatever the clock says: the inner time is not used at all. The counting planner takes at least 1 ms per
+    // evaluation, so 60 evaluations outlast the 50 ms inner time (and so on for each doubling): a time budget would cut
+    // them short. About 1.4 s of sleeping, no CPU to speak of.
+    std::vector<long> budgets;
+    Problem p(forestStrip(), [&budgets](const ob::SpaceInformationPtr &si)
+              { return std::make_shared<CountingPlanner>(si, &budgets); });
+    p.planner->setInnerTime(0.05);
+    EXPECT_TRUE(p.planner->params().setParam("inner_iterations", "60"));
+    EXPECT_EQ(p.planner->getInnerIterations(), 60u);
+    EXPECT_EQ(p.planner->solve(ob::timedPlannerTerminationCondition(600.0)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(budgets, (std::vector<long>{60, 120, 240, 480, 480}));  // maxFailures 5 cycles without progress
+    EXPECT_EQ(p.planner->getStats().replans, 5);
+    EXPECT_EQ(p.planner->getStats().failures, 5);
+}
+
 TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)
 {
     Problem p(forestStrip(), [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTXstatic>(si); });
@@ -186,6 +240,9 @@ TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)
     EXPECT_DOUBLE_EQ(p.planner->getInnerTime(), 0.3);
     EXPECT_TRUE(params.setParam("inner.range", "0.75"));
     EXPECT_DOUBLE_EQ(std::static_pointer_cast<og::RRTXstatic>(p.planner->getInnerPlanner())->getRange(), 0.75);
+    EXPECT_TRUE(params.hasParam("inner_iterations"));
+    EXPECT_TRUE(params.setParam("inner_iterations", "0"));
+    EXPECT_EQ(p.planner->getInnerIterations(), 0u);
     EXPECT_TRUE(params.hasParam("horizon"));
     EXPECT_TRUE(params.hasParam("margin"));
     EXPECT_THROW(p.planner->setInnerTime(0.0), std::invalid_argument);

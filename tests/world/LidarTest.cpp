@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "ompl_frtree/world/Lidar.h"
@@ -315,6 +316,70 @@ TEST(Lidar, SeededNoiseIsReproducible)
     EXPECT_THROW(lidar.scan(pose), std::invalid_argument);
 }
 
+TEST(Lidar, SeededDropoutDropsHitsAtItsRate)
+{
+    // Dropped beams: a beam that hits reads +infinity with the dropout probability, and only such a beam; the
+    // others read their exact range. 3600 beams inside a closed room (every beam hits a wall), four poses.
+    const World w(kBounds);
+    LidarParams p = params(30.0, 360.0, 3600);
+    p.dropoutProbability = 0.2;
+    const Lidar lidar(w, p);
+    const Lidar exact(w, params(30.0, 360.0, 3600));
+    std::mt19937_64 rng(7), again(7);
+    std::size_t dropped = 0, beams = 0;
+    for (const Pose2 &pose : {Pose2(7.0, 3.0, 0.4), Pose2(2.0, 8.0, -2.0), Pose2(15.0, 5.0, 3.0), Pose2(10, 1, 1)})
+    {
+        const Scan noisy = lidar.scan(pose, &rng), truth = exact.scan(pose);
+        EXPECT_EQ(noisy.ranges, lidar.scan(pose, &again).ranges);  // the same seed drops the same beams
+        ASSERT_EQ(noisy.size(), truth.size());
+        for (std::size_t k = 0; k < noisy.size(); ++k)
+        {
+            ASSERT_TRUE(truth.hit(k));
+            if (noisy.hit(k))
+                EXPECT_EQ(noisy.ranges[k], truth.ranges[k]) << "beam " << k;  // no range noise configured
+            else
+                ++dropped;
+        }
+        beams += noisy.size();
+    }
+    // Binomial(14400, 0.2): mean 2880, standard deviation 48; 4 standard deviations either side.
+    EXPECT_NEAR(static_cast<double>(dropped), 0.2 * beams, 4.0 * std::sqrt(0.2 * 0.8 * beams));
+    // A beam with nothing in range is no return whatever the draw, and consumes none.
+    LidarParams open = params(1.0, 360.0, 36);
+    open.dropoutProbability = 0.5;
+    std::mt19937_64 unused(3), fresh(3);
+    const Scan none = Lidar(w, open).scan(Pose2(10.0, 5.0, 0.0), &unused);
+    for (std::size_t k = 0; k < none.size(); ++k)
+        EXPECT_FALSE(none.hit(k));
+    EXPECT_EQ(unused(), fresh());
+    EXPECT_THROW(lidar.scan(Pose2(7.0, 3.0, 0.0)), std::invalid_argument);
+}
+
+TEST(Lidar, DropoutAndNoiseTogether)
+{
+    // Noise on the kept returns only, dropout 0 leaves the noise draws exactly as before the dropout model.
+    const World w(kBounds);
+    LidarParams noisy = params(30.0, 360.0, 720);
+    noisy.noiseStddev = 0.02;
+    LidarParams both = noisy;
+    both.dropoutProbability = 0.1;
+    LidarParams zero = noisy;
+    zero.dropoutProbability = 0.0;
+    const Pose2 pose(7.0, 3.0, 0.4);
+    std::mt19937_64 a(5), b(5), c(5);
+    EXPECT_EQ(Lidar(w, noisy).scan(pose, &a).ranges, Lidar(w, zero).scan(pose, &b).ranges);
+    const Scan s = Lidar(w, both).scan(pose, &c), truth = Lidar(w, params(30.0, 360.0, 720)).scan(pose);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < s.size(); ++k)
+        if (s.hit(k))
+        {
+            ++kept;
+            EXPECT_LT(std::abs(s.ranges[k] - truth.ranges[k]), 0.02 * 6.0) << "beam " << k;
+        }
+    EXPECT_GT(kept, 720u * 8 / 10);
+    EXPECT_LT(kept, 720u);
+}
+
 TEST(Lidar, SensorFramePointsMatchWorldPoints)
 {
     const World w = worldWith({CircleObstacle{{10.0, 5.0}, 1.0}});
@@ -336,4 +401,37 @@ TEST(Lidar, BadParametersAreRejected)
     EXPECT_THROW(Lidar(w, params(5.0, 0.0, 10)), std::invalid_argument);
     EXPECT_THROW(Lidar(w, params(5.0, 360.0, 0)), std::invalid_argument);
     EXPECT_THROW(Lidar(w, params(5.0, 360.0, 10)).scan({NAN, 0.0, 0.0}), std::invalid_argument);
+    // The noise model's parameters, with the whole message (it names the field and its range).
+    auto refusal = [&w](double noise, double dropout)
+    {
+        LidarParams p = params(5.0, 360.0, 10);
+        p.noiseStddev = noise;
+        p.dropoutProbability = dropout;
+        try
+        {
+            Lidar lidar(w, p);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    for (double dropout : {-0.1, 1.0, 1.5, double(NAN), std::numeric_limits<double>::infinity()})
+        EXPECT_EQ(refusal(0.0, dropout), "LidarParams::dropoutProbability must be in [0, 1)") << dropout;
+    for (double noise : {-0.01, double(NAN), std::numeric_limits<double>::infinity()})
+        EXPECT_EQ(refusal(noise, 0.0), "LidarParams::noiseStddev must be finite and >= 0") << noise;
+    EXPECT_EQ(refusal(0.0, 0.999), "accepted");
+    EXPECT_EQ(refusal(0.05, 0.0), "accepted");
+    LidarParams dropping = params(5.0, 360.0, 10);
+    dropping.dropoutProbability = 0.1;
+    try
+    {
+        Lidar(w, dropping).scan(Pose2(1.0, 1.0, 0.0));
+        ADD_FAILURE() << "a dropout scan without a generator";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "Lidar::scan: noise needs a random generator");
+    }
 }

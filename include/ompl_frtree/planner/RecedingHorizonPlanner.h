@@ -21,8 +21,12 @@ namespace ompl_frtree
     struct RecedingHorizonParams
     {
         double innerTime{0.5};  ///< time budget of each inner planning query (s) [0.5]
-        double horizon{0.0};    ///< path length driven per cycle before rescanning (m); 0: half the sensor range [0]
-        double margin{0.05};    ///< the footprint is inflated by this much against seen points (m) [0.05]
+        /// if > 0, each inner query may evaluate its termination condition this many times before it fires (one
+        /// evaluation per iteration for OMPL's sampling planners), instead of running for innerTime, so outcomes do not
+        /// depend on the machine's load (tests); doubled after each failed cycle as the time is [0: innerTime]
+        unsigned int innerIterations{0};
+        double horizon{0.0};  ///< path length driven per cycle before rescanning (m); 0: half the sensor range [0]
+        double margin{0.05};  ///< the footprint is inflated by this much against seen points (m) [0.05]
         unsigned int maxFailures{5};         ///< consecutive cycles without progress before giving up [5]
         unsigned int maxInnerTimeFactor{8};  ///< the inner time doubles after each failed cycle, up to this factor [8]
         double motionResolution{0.01};       ///< footprint travel between states the inner planner checks (m) [0.01]
@@ -102,6 +106,10 @@ namespace ompl_frtree
         void setInnerTime(double seconds);
         /** \brief Time budget of each inner planning query (s). */
         double getInnerTime() const { return params_.innerTime; }
+        /** \brief Inner query budget in termination-condition evaluations (0: use the inner time). */
+        void setInnerIterations(unsigned int iterations);
+        /** \brief Inner query budget in termination-condition evaluations (0: the inner time is used). */
+        unsigned int getInnerIterations() const { return params_.innerIterations; }
         /** \brief Path length driven per cycle (m, >= 0; 0: half the sensor range). */
         void setHorizon(double horizon);
         /** \brief Path length driven per cycle (m; 0: half the sensor range). */
@@ -133,8 +141,9 @@ namespace ompl_frtree
         bool prepareInner();
         /** \brief Scans at \e pose and adds what it saw to the maps. */
         void scanAt(const Pose2 &pose);
-        /** \brief An exact inner solution from \e pose within \e budget seconds, or no poses. */
-        std::vector<Pose2> planFrom(const Pose2 &pose, double budget,
+        /** \brief An exact inner solution from \e pose within \e factor times the inner budget (innerIterations
+            evaluations if set, else innerTime seconds), or no poses. */
+        std::vector<Pose2> planFrom(const Pose2 &pose, double factor,
                                     const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief Drives a prefix of \e plan from the last executed pose; returns the distance driven. */
         double drive(const std::vector<Pose2> &plan);

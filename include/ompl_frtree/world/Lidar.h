@@ -13,15 +13,18 @@ namespace ompl_frtree
     /** \brief Parameters of the simulated planar lidar. */
     struct LidarParams
     {
-        double range{5.0};        ///< maximum range (m)
-        double fovDeg{360.0};     ///< field of view (degrees), centred on the heading
-        int beams{720};           ///< number of beams
-        double noiseStddev{0.0};  ///< Gaussian range noise (m); 0 = none
+        double range{5.0};               ///< maximum range (m)
+        double fovDeg{360.0};            ///< field of view (degrees), centred on the heading
+        int beams{720};                  ///< number of beams
+        double noiseStddev{0.0};         ///< Gaussian range noise (m); 0 = none
+        double dropoutProbability{0.0};  ///< probability that a beam with a return reports none; 0 = none, < 1
     };
 
     /** \brief A simulated 2D lidar over a World: exact ray casting against circles, boxes, polygons, the bounds
         (walls) and grid cells (Amanatides-Woo traversal). Deterministic; noise comes from the caller's seeded
-        generator.
+        generator: Gaussian range noise on each return, and dropped beams (a beam whose ray hits something reports
+        no return, +infinity, with probability dropoutProbability, as a real lidar loses returns off dark or
+        glancing surfaces).
 
         Beams are spread evenly over the field of view centred on the heading, in increasing angle: with a full
         360 degree view, N beams at -pi + k 2pi/N (k = 0..N-1, no duplicate at +pi); otherwise from -fov/2 to +fov/2
@@ -33,12 +36,16 @@ namespace ompl_frtree
     {
     public:
         /** \brief Throws std::invalid_argument if \e params are out of range (range and fov positive, fov at most
-            360, beams >= 1, noise >= 0, all finite) or the world is invalid (World::validate). */
+            360, beams >= 1, noise >= 0, dropout probability in [0, 1), all finite) or the world is invalid
+           (World::validate). */
         Lidar(const World &world, const LidarParams &params);
 
-        /** \brief A scan from \e pose: ranges of beams with no return within the range are +infinity; with noise,
-            each hit range gets Gaussian noise and is clamped to [0, range]. Throws std::invalid_argument if the
-            pose is not finite, or noise > 0 and \e rng is null. */
+        /** \brief A scan from \e pose: ranges of beams with no return within the range are +infinity. With
+            dropout, each beam that hits is dropped (reads +infinity) with probability dropoutProbability; with
+            noise, each remaining hit range gets Gaussian noise and is clamped to [0, range]. Per beam in order,
+            the dropout draw (if dropout > 0) comes before the noise draw (if noise > 0): with dropout 0 the
+            generator is used exactly as without the dropout model. Throws std::invalid_argument if the pose is
+            not finite, or noise or dropout > 0 and \e rng is null. */
         Scan scan(const Pose2 &pose, std::mt19937_64 *rng = nullptr) const;
 
         /** \brief Distance along the ray from \e origin at world angle \e angle to the first obstacle or wall,
