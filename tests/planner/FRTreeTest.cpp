@@ -9,6 +9,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -117,6 +118,9 @@ TEST(FRTree, ReachesTheGoalInAnOpenWorld)
 TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 {
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/maze.yaml"));
+    // Algorithm 2's goal choice, set explicitly: it is the one that backtracks. The global choice (the default)
+    // compares every open node at once and drives the long way round with no backtracking to see.
+    nav.planner->setGoalSelection("paper");
     const auto status = nav.solve(240.0);
     expectReachedSafely(nav, status, "maze");
     // The tempting short route ends at an impassable gap: the robot must have backtracked through the tree at
@@ -169,7 +173,8 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         const Scenario scenario = generateForest(params);
         ASSERT_NEAR(scenario.robot.footprint.area(), 0.24, 1e-12) << "the generator's robot is the 0.6 x 0.4 m box";
         const CollisionChecker checker(scenario.world, grown);
-        const LatticePath optimum = LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance);
+        const LatticePath optimum =
+            LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance);
         if (!optimum.found)
             continue;
         ++feasible;
@@ -191,16 +196,206 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     EXPECT_GE(reached, c.required) << reached << " of " << feasible << " reached";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    FRTree, FRTreeForest,
-    ::testing::Values(ForestCase{0.4, "global", 10, 10, 1.6}, ForestCase{0.7, "global", 10, 10, 3.0},
-                      ForestCase{1.0, "global", 10, 10, 6.0}, ForestCase{1.0, "paper", 10, 10, 16.0},
-                      ForestCase{1.2, "global", 5, 4, 8.0}, ForestCase{1.5, "global", 5, 3, 8.0}),
-    [](const ::testing::TestParamInfo<ForestCase> &info)
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
+                         ::testing::Values(ForestCase{0.4, "global", 10, 10, 1.6},
+                                           ForestCase{0.7, "global", 10, 10, 3.0},
+                                           ForestCase{1.0, "global", 10, 10, 6.0},
+                                           ForestCase{1.0, "paper", 10, 10, 16.0}, ForestCase{1.2, "global", 5, 4, 8.0},
+                                           ForestCase{1.5, "global", 5, 3, 8.0}),
+                         [](const ::testing::TestParamInfo<ForestCase> &info)
+                         {
+                             return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
+                                    "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
+                         });
+
+// A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,
+// the seeds, and how many of them must be reached (set from measurement, see each instantiation).
+struct UntunedCase
+{
+    const char *name;
+    double density;
+    RobotModel model;
+    double noiseStddev;         ///< lidar range noise (m)
+    double dropoutProbability;  ///< lidar dropped beams
+    std::uint64_t firstSeed, lastSeed;
+    int required;  ///< reached at least
+};
+
+namespace
+{
+    // How far one step of a unicycle's driven path (at most 2 cm and 2 degrees) may move across the heading: the
+    // trajectory between its samples is not exactly a unicycle's arc. Measured on the unicycle cases below: at most
+    // 1.7 mm, 0.2 mm on average; the omnidirectional robot's paths in the same forests slide up to 10 mm a step,
+    // 4-6 mm on average, so a unicycle driven as an omnidirectional robot fails this bound.
+    constexpr double kMaxUnicycleSideways = 3e-3;
+
+    // The largest displacement across the heading (the mean of the step's two yaws) over the steps of \e path.
+    double maxSidewaysStep(const std::vector<Pose2> &path)
     {
-        return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") + "Density" +
-               std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
-    });
+        double worst = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            const double yaw = path[i - 1].yaw + 0.5 * wrapAngle(path[i].yaw - path[i - 1].yaw);
+            const Eigen::Vector2d d = path[i].position() - path[i - 1].position();
+            worst = std::max(worst, std::abs(-std::sin(yaw) * d.x() + std::cos(yaw) * d.y()));
+        }
+        return worst;
+    }
+
+    // The scenario's lidar really is noisy: its first scan (seeded as the navigation's) drops returns the exact
+    // lidar has and moves the others.
+    void expectNoisyScans(const Scenario &scenario, std::uint64_t seed)
+    {
+        auto world = std::make_shared<const World>(scenario.world);
+        LidarParams exactParams = scenario.sensor;
+        exactParams.noiseStddev = 0.0;
+        exactParams.dropoutProbability = 0.0;
+        const Scan noisy = LidarSensor(world, scenario.sensor, kSensorSeed).scan(scenario.start);
+        const Scan exact = Lidar(*world, exactParams).scan(scenario.start);
+        int dropped = 0, moved = 0;
+        for (std::size_t k = 0; k < exact.size(); ++k)
+            if (exact.hit(k))
+            {
+                dropped += noisy.hit(k) ? 0 : 1;
+                moved += noisy.hit(k) && noisy.ranges[k] != exact.ranges[k] ? 1 : 0;
+            }
+        EXPECT_GT(dropped, 0) << "seed " << seed;
+        EXPECT_GT(moved, 0) << "seed " << seed;
+    }
+}  // namespace
+
+void PrintTo(const UntunedCase &c, std::ostream *os)
+{
+    *os << c.name;
+}
+
+class FRTreeUntuned : public ::testing::TestWithParam<UntunedCase>
+{
+};
+
+TEST_P(FRTreeUntuned, NavigatesCollisionFree)
+{
+    // Every seed is navigated (no lattice filter: an untraversable seed would count as not reached, and the bound
+    // was measured with it included); every run, reached or not, is re-checked against the true world with the
+    // exact footprint, position and yaw steps included. The lidar's noise is seeded (kSensorSeed), and FRTree
+    // decides nothing by the clock, so the outcome is the same on any machine; the time limit is far above the
+    // measured CPU time and is never what stops a run.
+    const UntunedCase &c = GetParam();
+    int reached = 0;
+    double maxSideways = 0.0;
+    std::ostringstream outcomes;
+    for (std::uint64_t seed = c.firstSeed; seed <= c.lastSeed; ++seed)
+    {
+        ForestParams params;
+        params.density = c.density;
+        params.seed = seed;
+        Scenario scenario = generateForest(params);
+        scenario.robot.model = c.model;
+        scenario.sensor.noiseStddev = c.noiseStddev;
+        scenario.sensor.dropoutProbability = c.dropoutProbability;
+        Navigation nav(scenario);
+        nav.planner->setGoalSelection("global");
+        if (c.noiseStddev > 0.0 || c.dropoutProbability > 0.0)
+            expectNoisyScans(scenario, seed);
+        const auto status = nav.solve(600.0);
+        const PathCheck check = nav.check();
+        if (c.model == RobotModel::Unicycle)
+        {
+            // No sideways motion: each step of the driven path goes along the heading (at its mid-step value), up
+            // to the turn within the step. An omnidirectional drive slides sideways by up to a whole step.
+            const double worst = maxSidewaysStep(nav.planner->getExecutedPath());
+            EXPECT_LE(worst, kMaxUnicycleSideways) << "seed " << seed;
+            maxSideways = std::max(maxSideways, worst);
+        }
+        EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << "seed " << seed;
+        EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << "seed " << seed;
+        const bool ok = status == ob::PlannerStatus::EXACT_SOLUTION;
+        if (ok)
+        {
+            ++reached;
+            EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
+                      scenario.goalTolerance + 1e-9)
+                << "seed " << seed;
+        }
+        const NavigationStats &stats = nav.planner->getStats();
+        // Not stopped by the clock: reached, exhausted, or out of replans (all independent of the machine).
+        EXPECT_TRUE(ok || stats.exhausted || stats.replans >= static_cast<int>(nav.planner->getMaxReplans()))
+            << "seed " << seed << " stopped by the time limit after " << stats.replans << " replans";
+        outcomes << " " << seed
+                 << (ok                ? ":reached"
+                     : stats.exhausted ? ":exhausted"
+                                       : ":stopped")
+                 << "(" << stats.replans << " replans)";
+    }
+    RecordProperty("outcomes", outcomes.str());
+    RecordProperty("max_sideways_step_um", static_cast<int>(std::lround(maxSideways * 1e6)));
+    EXPECT_GE(reached, c.required) << reached << " reached of seeds " << c.firstSeed << "-" << c.lastSeed << ":"
+                                   << outcomes.str();
+}
+
+// Seeds from 101 on: outside every range used to tune or measure the defaults (1-20 in the benchmark, 1-12 in the
+// README, 1-50 at density 1.0). The required counts come from what was measured on this branch (issue 20, with
+// goal_selection=global, all deterministic): where the README reports every world reached (omnidirectional at 0.4
+// and 0.7) the bound is the measured count; elsewhere it is one below it, as a margin for changes of the defaults.
+// CPU in Release, measured: about 1, 1.5, 22, 2.6, 18 and 1.6 s.
+INSTANTIATE_TEST_SUITE_P(
+    FRTree, FRTreeUntuned,
+    ::testing::Values(
+        // Omnidirectional robot, exact lidar. Measured: 4 of 4 at 0.4 and at 0.7; 4 of 6 at 1.0, where seed 104
+        // has no path keeping 1 cm from the trunks (lattice search) and seed 101 has one (1.12 x the straight
+        // line) that FRTree misses: its tree runs out after 206 replans.
+        UntunedCase{"OmniDensity4", 0.4, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
+        UntunedCase{"OmniDensity7", 0.7, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
+        UntunedCase{"OmniDensity10", 1.0, RobotModel::Omnidirectional, 0.0, 0.0, 101, 106, 3},
+        // A unicycle (no sideways motion) through the sparse and moderate forests. Measured: 4 of 4 at 0.4; 3 of 4
+        // at 0.7, where the tree runs out for seed 104 after 4 replans (the omnidirectional robot reaches it).
+        UntunedCase{"UnicycleDensity4", 0.4, RobotModel::Unicycle, 0.0, 0.0, 101, 104, 3},
+        UntunedCase{"UnicycleDensity7", 0.7, RobotModel::Unicycle, 0.0, 0.0, 101, 104, 2},
+        // A noisy lidar in the moderate forest: 2 cm range noise and 5 % of the returns dropped, seeded.
+        // Measured: 4 of 4.
+        UntunedCase{"NoisyLidarDensity7", 0.7, RobotModel::Omnidirectional, 0.02, 0.05, 101, 104, 3}),
+    [](const ::testing::TestParamInfo<UntunedCase> &info) { return std::string(info.param.name); });
+
+namespace
+{
+    // The scenarios shipped in scenarios/ (not the map_server files in scenarios/maps/), by file stem.
+    std::vector<std::string> shippedScenarios()
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : std::filesystem::directory_iterator(FRTREE_SOURCE_DIR "/scenarios"))
+            if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+                names.push_back(entry.path().stem().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+}  // namespace
+
+class FRTreeShippedScenario : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(FRTreeShippedScenario, IsReachedCollisionFree)
+{
+    // Each scenario shipped in scenarios/ (found on disk, so a new one is covered without editing this file) is
+    // navigated end to end as frtree_navigate does it, the office's map_server grid included, and the path is
+    // re-checked against the true world with the exact footprint.
+    const std::string file = FRTREE_SOURCE_DIR "/scenarios/" + GetParam() + ".yaml";
+    Navigation nav(loadScenario(file));
+    nav.planner->setGoalSelection("global");
+    expectReachedSafely(nav, nav.solve(600.0), file);
+}
+
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeShippedScenario, ::testing::ValuesIn(shippedScenarios()),
+                         [](const ::testing::TestParamInfo<std::string> &info) { return info.param; });
+
+TEST(FRTree, ShipsTheDocumentedScenarios)
+{
+    // The list the test above iterates over is not empty or partial: the README's scenarios are all there.
+    const std::vector<std::string> names = shippedScenarios();
+    for (const char *name : {"forest_dense", "forest_moderate", "forest_sparse", "maze", "narrow_gap", "office"})
+        EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+}
 
 TEST(FRTree, SimpleSetupAcceptsAnyStartAndGoalHeading)
 {
@@ -466,17 +661,53 @@ TEST(FRTree, RejectsBadParameters)
 
 TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
 {
+    // The limit is a termination condition that fires once two replanning cycles are done, and records how many
+    // cycles had been done when it was first seen true: solve must return without starting another one (a
+    // planner that ignores its condition drives on to the goal). No clock is involved, so the bound holds on any
+    // machine under any load; the wall-clock side is the soak's and the benchmark's to check.
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_dense.yaml"));
-    const auto status = nav.solve(0.05);
-    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(nav.check().collisionFree);
+    nav.planner->setGoalSelection("global");
+    const FRTree &planner = *nav.planner;
+    int firedAt = -1;
+    const ob::PlannerTerminationCondition limit(
+        [&planner, &firedAt]
+        {
+            const bool fire = planner.getStats().replans >= 2;
+            if (fire && firedAt < 0)
+                firedAt = planner.getStats().replans;
+            return fire;
+        });
+    const auto status = nav.planner->solve(limit);
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(firedAt, 2);
+    EXPECT_EQ(nav.planner->getStats().replans, 2);  // none started after the condition was observed
+    EXPECT_FALSE(nav.planner->getStats().reached);
+    EXPECT_FALSE(nav.planner->getStats().exhausted);
+    EXPECT_EQ(nav.planner->getReplanHistory().size(), 2u);
+    ASSERT_TRUE(nav.pdef->hasApproximateSolution());
+    const double left = (nav.planner->getExecutedPath().back().position() - nav.scenario.goal).norm();
+    EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
+    EXPECT_GT(left, 5.0);  // two cycles of a 5 m sensor do not cross the 15 m forest
+    const PathCheck check = nav.check();
+    EXPECT_TRUE(check.collisionFree);
+    EXPECT_LE(check.maxStep, 0.02 + 1e-9);
+    EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9);
     ob::PlannerData data(nav.si);
     nav.planner->getPlannerData(data);
     for (const char *p : {"replans INTEGER", "tree nodes INTEGER", "dead nodes INTEGER", "tree construction time REAL",
                           "goal selection time REAL", "trajectory optimization time REAL", "scan time REAL"})
         EXPECT_EQ(data.properties.count(p), 1u) << p;
+    EXPECT_EQ(data.properties["replans INTEGER"], "2");
     EXPECT_GT(std::stod(data.properties["scan time REAL"]), 0.0);  // at least the first scan
     EXPECT_EQ(std::stoi(data.properties["tree nodes INTEGER"]), static_cast<int>(nav.planner->getTree().size()));
     EXPECT_GE(data.numVertices(), 1u);
     EXPECT_EQ(data.numEdges() + 1, data.numVertices());  // a tree
+
+    // A condition already true: no cycle, not even a scan; the solution is the start alone.
+    Navigation stopped(loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_dense.yaml"));
+    EXPECT_EQ(stopped.planner->solve(ob::PlannerTerminationCondition([] { return true; })),
+              ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(stopped.planner->getStats().replans, 0);
+    EXPECT_TRUE(stopped.planner->getStats().scanMs.empty());
+    EXPECT_EQ(stopped.planner->getExecutedPath().size(), 1u);
 }

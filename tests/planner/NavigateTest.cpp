@@ -144,13 +144,79 @@ TEST(Navigate, TinyFootprintExitsTwoNamingTheField)
     fs::remove_all(dir);
 }
 
-TEST(Navigate, BadArgumentsExitTwo)
+TEST(Navigate, BadArgumentsExitTwoWithTheWholeMessage)
 {
-    std::string output;
+    // The messages are the interface a user or script reads: each is asserted whole. A usage error is followed by
+    // the --help text itself.
+    std::string help, output;
+    ASSERT_EQ(run("--help", help), 0);
+    ASSERT_EQ(help.rfind("frtree_navigate: navigate a scenario with FRTree:\n", 0), 0u) << help;
     EXPECT_EQ(run("", output), 2);
-    EXPECT_NE(output.find("scenario"), std::string::npos) << output;
+    EXPECT_EQ(output, "frtree_navigate: the option '--scenario' is required but missing\n" + help);
+    EXPECT_EQ(run("--scenario " FRTREE_SOURCE_DIR "/scenarios/maze.yaml --bogus", output), 2);
+    EXPECT_EQ(output, "frtree_navigate: unrecognised option '--bogus'\n" + help);
+    EXPECT_EQ(run("--scenario " FRTREE_SOURCE_DIR "/scenarios/maze.yaml --time-limit abc", output), 2);
+    EXPECT_EQ(output, "frtree_navigate: the argument ('abc') for option '--time-limit' is invalid\n" + help);
     EXPECT_EQ(run("--scenario " FRTREE_SOURCE_DIR "/scenarios/maze.yaml --time-limit -1", output), 2);
-    EXPECT_NE(output.find("--time-limit must be positive"), std::string::npos) << output;
+    EXPECT_EQ(output, "frtree_navigate: --time-limit must be positive\n");
     EXPECT_EQ(run("--scenario /nonexistent/file.yaml", output), 2);
-    EXPECT_NE(output.find("/nonexistent/file.yaml"), std::string::npos) << output;
+    EXPECT_EQ(output, "frtree_navigate: /nonexistent/file.yaml: cannot open file: No such file or directory\n");
+    const std::string maze = "--scenario " FRTREE_SOURCE_DIR "/scenarios/maze.yaml ";
+    EXPECT_EQ(run(maze + "--param foo", output), 2);
+    EXPECT_EQ(output, "frtree_navigate: --param 'foo': expected NAME=VALUE\n");
+    EXPECT_EQ(run(maze + "--param foo=1", output), 2);
+    EXPECT_EQ(output, "frtree_navigate: --param 'foo=1': FRTree has no parameter 'foo'\n");
+    EXPECT_EQ(run(maze + "--param goal_selection=greedy", output), 2);
+    EXPECT_EQ(output,
+              "frtree_navigate: --param 'goal_selection=greedy': FRTree: parameter goal_selection must be "
+              "'global', 'hybrid' or 'paper', got 'greedy'\n");
+    // OMPL warns first (with its own source location); the program's message is the last line.
+    EXPECT_EQ(run(maze + "--param knots=abc", output), 2);
+    const std::string last = "frtree_navigate: --param 'knots=abc': not a valid value for knots\n";
+    ASSERT_GE(output.size(), last.size()) << output;
+    EXPECT_EQ(output.substr(output.size() - last.size()), last) << output;
+}
+
+TEST(Navigate, StatusStringsNameEachOutcome)
+{
+    // The outcome in the JSON ("status", and OMPL's status as it prints it) and the first line of the summary,
+    // for each of the three outcomes: reached, unreachable (the tree ran out), stopped (out of replans: a count,
+    // not a clock, so the outcome is the same under any load). Small worlds, under a second of CPU in all.
+    const fs::path dir = tempDir();
+    const std::string open = "bounds: {min: [0, 0], max: [5, 3]}\nstart: [1, 1.5, 0]\ngoal: [4, 1.5]\n";
+    // A closed box of walls around the start: the tree runs out after a few replans.
+    const std::string walls =
+        "obstacles:\n  - {box: {center: [0.3, 1.5], size: [0.1, 1.3]}}\n"
+        "  - {box: {center: [1.7, 1.5], size: [0.1, 1.3]}}\n"
+        "  - {box: {center: [1, 0.9], size: [1.5, 0.1]}}\n"
+        "  - {box: {center: [1, 2.1], size: [1.5, 0.1]}}\n";
+    struct Case
+    {
+        std::string name, text, args;
+        int code;
+        std::string status, omplStatus, firstLine;
+    };
+    const std::vector<Case> cases{
+        {"open", "name: open\n" + open, "", 0, "reached", "Exact solution",
+         "scenario open: reached the goal, collision-free (checked against the true world)"},
+        {"walled", "name: walled\n" + open + walls, "", 1, "unreachable", "Approximate solution",
+         "scenario walled: did NOT reach the goal, collision-free (checked against the true world)"},
+        {"short", "name: short\n" + open, " --param max_replans=1", 1, "stopped", "Approximate solution",
+         "scenario short: did NOT reach the goal, collision-free (checked against the true world)"}};
+    for (const Case &c : cases)
+    {
+        const std::string file = (dir / (c.name + ".yaml")).string(), json = (dir / (c.name + ".json")).string();
+        std::ofstream(file) << c.text;
+        std::string output;
+        EXPECT_EQ(run("--scenario " + file + " --json " + json + " --time-limit 600" + c.args, output), c.code)
+            << c.name << "\n"
+            << output;
+        EXPECT_EQ(output.substr(0, output.find('\n')), c.firstLine) << c.name;
+        std::ifstream in(json);
+        const nlohmann::json j = nlohmann::json::parse(in);
+        EXPECT_EQ(j["status"], c.status) << c.name;
+        EXPECT_EQ(j["ompl_status"], c.omplStatus) << c.name;
+        EXPECT_NE(output.find(", status " + c.status), std::string::npos) << c.name << "\n" << output;
+    }
+    fs::remove_all(dir);
 }
