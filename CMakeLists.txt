@@ -15,6 +15,7 @@ set(FRTREE_WARNINGS -Wall -Wextra)
 
 option(FRTREE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FRTREE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(FRTREE_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; see scripts/run-fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -84,6 +85,10 @@ endforeach()
 
 if(FRTREE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
     add_subdirectory(benchmarks)
+endif()
+
+if(FRTREE_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
 endif()
 
 if(FRTREE_BUILD_TESTS)

@@ -38,7 +38,10 @@ namespace ompl_frtree
 
         ConfigError::ConfigError(const std::string &file, int line, const std::string &key, const std::string &message)
             : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
-                                 (key.empty() ? "" : key + ": ") + message)
+                                 (key.empty() ? "" : key + ": ") + message),
+              file_(file),
+              line_(line),
+              key_(key)
         {
         }
 

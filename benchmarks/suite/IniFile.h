@@ -15,6 +15,17 @@ namespace ompl_frtree
         {
         public:
             ConfigError(const std::string &file, int line, const std::string &key, const std::string &message);
+            /** \brief The file the problem is in. */
+            const std::string &file() const { return file_; }
+            /** \brief The 1-based line of the problem, 0 when it has none. */
+            int line() const { return line_; }
+            /** \brief The key at fault (empty when the problem is the line's or the file's). */
+            const std::string &key() const { return key_; }
+
+        private:
+            std::string file_;
+            int line_;
+            std::string key_;
         };
 
         /** \brief One "key = value" line. */

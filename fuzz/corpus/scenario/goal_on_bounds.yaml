@@ -1,0 +1,4 @@
+bounds: {min: [0, 0], max: [8, 5]}
+start: [0.5, 2.5, 0.0]
+goal: [8, 5]
+goal_tolerance: 1e-12

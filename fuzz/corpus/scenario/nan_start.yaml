@@ -1,0 +1,3 @@
+bounds: {min: [0, 0], max: [8, 5]}
+start: [.nan, 2.5, 0.0]
+goal: [7.5, 2.5]
