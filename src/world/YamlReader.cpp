@@ -76,13 +76,14 @@ namespace ompl_frtree
     void YamlReader::expectMap(const YAML::Node &node, const std::string &field,
                                std::initializer_list<const char *> allowed, bool strict) const
     {
+        const std::string where = field.empty() ? "(document)" : field;
         if (!node.IsMap())
-            fail(node, field.empty() ? "(document)" : field, "expected a mapping, got " + describe(node));
+            fail(node, where, "expected a mapping, got " + describe(node));
         std::set<std::string> seen;
         for (auto it = node.begin(); it != node.end(); ++it)
         {
             if (!it->first.IsScalar())
-                fail(it->first, field, "keys must be plain names");
+                fail(it->first, where, "keys must be plain names");
             const std::string key = it->first.Scalar();
             bool known = false;
             for (const char *a : allowed)
