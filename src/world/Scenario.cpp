@@ -65,8 +65,16 @@ namespace ompl_frtree
             if (box)
             {
                 r.expectMap(box, "robot.box", {"length", "width"});
-                return Footprint::box(r.positive(r.required(box, "robot.box", "length"), "robot.box.length"),
-                                      r.positive(r.required(box, "robot.box", "width"), "robot.box.width"));
+                const double length = r.positive(r.required(box, "robot.box", "length"), "robot.box.length");
+                const double width = r.positive(r.required(box, "robot.box", "width"), "robot.box.width");
+                try
+                {
+                    return Footprint::box(length, width);
+                }
+                catch (const std::invalid_argument &e)  // positive but too small to have an area
+                {
+                    r.fail(box, "robot.box", e.what());
+                }
             }
             if (footprint)
             {
