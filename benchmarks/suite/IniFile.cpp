@@ -80,6 +80,9 @@ namespace ompl_frtree
             IniSection *current = nullptr;
             for (int number = 1; std::getline(in, raw); ++number)
             {
+                // A NUL would cut file names and messages short where they become C strings.
+                if (raw.find('\0') != std::string::npos)
+                    throw ConfigError(file, number, "", "contains a NUL byte (not a text file)");
                 const std::string line = trim(stripComment(raw));
                 if (line.empty())
                     continue;
