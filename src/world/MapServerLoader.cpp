@@ -16,7 +16,9 @@ namespace ompl_frtree
     namespace
     {
         // Larger images are refused rather than allocated (Nav2's warehouse map is 1.7 million cells).
-        constexpr long kMaxPixels = 100'000'000;
+        constexpr long kMaxPixels = ScenarioLimits::maxMapCells;
+        // No header number or pixel value is longer (the longest is 100000000); a longer token is not a PGM.
+        constexpr std::size_t kMaxTokenLength = 16;
         constexpr double kGreyMax = 255.0;
         constexpr double kRawMax = 100.0;
 
@@ -39,6 +41,9 @@ namespace ompl_frtree
                 std::string token;
                 while (c != EOF && !std::isspace(c) && c != '#')
                 {
+                    if (token.size() == kMaxTokenLength)
+                        throw std::runtime_error("a PGM header or data token longer than " +
+                                                 std::to_string(kMaxTokenLength) + " characters");
                     token.push_back(static_cast<char>(c));
                     c = in_.get();
                 }
@@ -81,6 +86,23 @@ namespace ompl_frtree
                                              std::to_string(image.maxValue));
                 image.pixels[i] = v;
             }
+        }
+
+        // The pixels must be in the file before they are allocated: P5 holds 1 or 2 bytes per pixel, P2 at least
+        // a digit and a separator.
+        void requireData(std::istream &in, const std::string &path, const std::string &magic, const GrayImage &image)
+        {
+            std::error_code error;
+            const auto bytes = std::filesystem::file_size(path, error);
+            const auto at = in.tellg();
+            if (error || at < 0)
+                return;  // the read itself reports what is missing
+            const std::uintmax_t left = bytes - static_cast<std::uintmax_t>(at);
+            const std::uintmax_t pixels = static_cast<std::uintmax_t>(image.width) * image.height;
+            const std::uintmax_t needed = magic == "P5" ? pixels * (image.maxValue < 256 ? 1 : 2) : 2 * pixels - 1;
+            if (left < needed)
+                throw std::runtime_error("truncated pixel data (" + std::to_string(left) + " of " +
+                                         std::to_string(needed) + (magic == "P5" ? "" : " or more") + " bytes)");
         }
 
         MapMode parseMode(const YamlReader &r, const YAML::Node &node)
@@ -132,6 +154,10 @@ namespace ompl_frtree
 
     GrayImage readPgm(const std::string &path)
     {
+        std::error_code error;
+        const auto status = std::filesystem::status(path, error);
+        if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+            throw std::runtime_error("not a regular file");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw std::runtime_error(std::string("cannot open: ") + std::strerror(errno));
@@ -145,6 +171,7 @@ namespace ompl_frtree
         if (static_cast<long>(image.width) * image.height > kMaxPixels)
             throw std::runtime_error("image too large (more than " + std::to_string(kMaxPixels) + " pixels)");
         image.maxValue = static_cast<int>(tokens.number("maximum value", 1, 65535));
+        requireData(in, path, magic, image);
         image.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
         if (magic == "P5")
             readBinaryPixels(in, image);  // the single whitespace after the maximum was consumed by the tokenizer

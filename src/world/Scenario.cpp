@@ -19,8 +19,7 @@ namespace ompl_frtree
         namespace fs = std::filesystem;
 
         constexpr double kDegToRad = M_PI / 180.0;
-        // Largest beam count accepted (a 0.01 degree lidar); more is surely a typo.
-        constexpr long kMaxBeams = 36000;
+        using Limits = ScenarioLimits;
 
         std::string formatMessage(const std::string &file, int line, const std::string &field,
                                   const std::string &message)
@@ -78,7 +77,7 @@ namespace ompl_frtree
             }
             if (footprint)
             {
-                const auto vertices = r.points(footprint, "robot.footprint");
+                const auto vertices = r.points(footprint, "robot.footprint", Limits::maxFootprintVertices);
                 requireConvex(r, footprint, "robot.footprint", vertices, "footprint");
                 return Footprint(vertices);
             }
@@ -122,8 +121,8 @@ namespace ompl_frtree
             if (node["beams"])
             {
                 const long beams = r.integer(node["beams"], "sensor.beams");
-                if (beams < 1 || beams > kMaxBeams)
-                    r.fail(node["beams"], "sensor.beams", "must be between 1 and " + std::to_string(kMaxBeams));
+                if (beams < 1 || beams > Limits::maxBeams)
+                    r.fail(node["beams"], "sensor.beams", "must be between 1 and " + std::to_string(Limits::maxBeams));
                 sensor.beams = static_cast<int>(beams);
             }
             return sensor;
@@ -157,7 +156,7 @@ namespace ompl_frtree
             }
             const std::string f = YamlReader::join(field, "polygon");
             const YAML::Node p = node["polygon"];
-            const auto vertices = r.points(p, f);
+            const auto vertices = r.points(p, f, Limits::maxPolygonVertices);
             requireConvex(r, p, f, vertices, "polygon");
             return PolygonObstacle{ConvexPolygon::fromPoints(vertices)};
         }
@@ -210,6 +209,10 @@ namespace ompl_frtree
             {
                 if (!obstacles.IsSequence() && !obstacles.IsNull())
                     r.fail(obstacles, "obstacles", "expected a sequence of obstacles");
+                if (obstacles.size() > Limits::maxObstacles)
+                    r.fail(obstacles, "obstacles",
+                           "at most " + std::to_string(Limits::maxObstacles) + " obstacles, got " +
+                               std::to_string(obstacles.size()));
                 for (std::size_t i = 0; obstacles.IsSequence() && i < obstacles.size(); ++i)
                 {
                     s.world.addObstacle(readObstacle(r, obstacles[i], YamlReader::index("obstacles", i)));

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -41,9 +42,19 @@ namespace ompl_frtree
 
     YamlReader::YamlReader(std::string path) : path_(std::move(path))
     {
+        // A device or a pipe could block or never end: only regular files of bounded size are read.
+        std::error_code error;
+        const auto status = std::filesystem::status(path_, error);
+        if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+            throw ScenarioError(path_, 0, "", "not a regular file");
         std::ifstream in(path_, std::ios::binary);
         if (!in)
             throw ScenarioError(path_, 0, "", std::string("cannot open file: ") + std::strerror(errno));
+        const auto bytes = std::filesystem::file_size(path_, error);
+        if (!error && bytes > ScenarioLimits::maxFileBytes)
+            throw ScenarioError(path_, 0, "",
+                                "file too large (" + std::to_string(bytes) + " bytes, at most " +
+                                    std::to_string(ScenarioLimits::maxFileBytes) + ")");
         std::stringstream text;
         text << in.rdbuf();
         if (in.bad())
@@ -170,10 +181,14 @@ namespace ompl_frtree
         return {v[0], v[1]};
     }
 
-    std::vector<Eigen::Vector2d> YamlReader::points(const YAML::Node &node, const std::string &field) const
+    std::vector<Eigen::Vector2d> YamlReader::points(const YAML::Node &node, const std::string &field,
+                                                    std::size_t maxCount) const
     {
         if (!node.IsSequence())
             fail(node, field, "expected a sequence of points [[x, y], ...], got " + describe(node));
+        if (node.size() > maxCount)
+            fail(node, field,
+                 "at most " + std::to_string(maxCount) + " vertices, got " + std::to_string(node.size()));
         std::vector<Eigen::Vector2d> result;
         for (std::size_t i = 0; i < node.size(); ++i)
             result.push_back(point(node[i], index(field, i)));

@@ -16,7 +16,8 @@ namespace ompl_frtree
     class YamlReader
     {
     public:
-        /** \brief Parses \e path. Throws ScenarioError if it cannot be read or is not valid YAML. */
+        /** \brief Parses \e path. Throws ScenarioError if it is not a regular file, cannot be read, is larger than
+            ScenarioLimits::maxFileBytes or is not valid YAML. */
         explicit YamlReader(std::string path);
 
         /** \brief The parsed document. */
@@ -36,10 +37,10 @@ namespace ompl_frtree
         /** \brief The value of \e key in the mapping \e map (at \e field), or a "missing required field" error. */
         YAML::Node required(const YAML::Node &map, const std::string &field, const char *key) const;
 
-        /** \brief A finite number. */
+        /** \brief A finite number of magnitude at most ScenarioLimits::maxMagnitude. */
         double number(const YAML::Node &node, const std::string &field) const;
 
-        /** \brief A finite number > 0. */
+        /** \brief A number (as number()) > 0. */
         double positive(const YAML::Node &node, const std::string &field) const;
 
         /** \brief An integer. */
@@ -58,8 +59,9 @@ namespace ompl_frtree
         /** \brief A point [x, y]. */
         Eigen::Vector2d point(const YAML::Node &node, const std::string &field) const;
 
-        /** \brief A sequence of points [[x, y], ...]. */
-        std::vector<Eigen::Vector2d> points(const YAML::Node &node, const std::string &field) const;
+        /** \brief A sequence of at most \e maxCount points [[x, y], ...]. */
+        std::vector<Eigen::Vector2d> points(const YAML::Node &node, const std::string &field,
+                                            std::size_t maxCount) const;
 
         /** \brief \e field + "." + \e key (or just \e key at the top level). */
         static std::string join(const std::string &field, const std::string &key);

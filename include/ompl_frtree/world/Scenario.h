@@ -1,6 +1,8 @@
 #ifndef OMPL_FRTREE_WORLD_SCENARIO_
 #define OMPL_FRTREE_WORLD_SCENARIO_
 
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +41,19 @@ namespace ompl_frtree
         /** \brief The map_server YAML the grid came from (as resolved when loading: the scenario's directory joined
             with the file's `map:` value); empty if none. saveScenario writes it relative to the output file. */
         std::string mapFile;
+    };
+
+    /** \brief The most a scenario or map file may ask for: more is refused with a ScenarioError instead of being
+        allocated or computed (docs/scenario-format.md, "Limits"). */
+    struct ScenarioLimits
+    {
+        static constexpr std::uintmax_t maxFileBytes = 16u << 20;  ///< a scenario or map YAML file (16 MiB)
+        static constexpr double maxMagnitude = 1e6;                ///< any number's absolute value
+        static constexpr std::size_t maxObstacles = 100000;        ///< entries of `obstacles`
+        static constexpr std::size_t maxPolygonVertices = 1000;    ///< vertices of an obstacle polygon
+        static constexpr std::size_t maxFootprintVertices = 100;   ///< vertices of robot.footprint
+        static constexpr long maxBeams = 36000;                    ///< sensor.beams (a 0.01 degree lidar)
+        static constexpr long maxMapCells = 100000000;             ///< width x height of a map image
     };
 
     /** \brief A problem in a scenario file. what() reads "FILE:LINE: FIELD: message" (LINE is 1-based; omitted
