@@ -126,6 +126,8 @@ namespace ompl_frtree
             fail(node, field, "expected a number, got " + describe(node));
         if (!std::isfinite(value))
             fail(node, field, "must be a finite number, got " + describe(node));
+        if (std::abs(value) > ScenarioLimits::maxMagnitude)
+            fail(node, field, "must be at most 1e6 in magnitude, got " + describe(node));
         return value;
     }
 
