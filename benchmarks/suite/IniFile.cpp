@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+namespace fs = std::filesystem;
 
 namespace ompl_frtree
 {
@@ -11,6 +15,9 @@ namespace ompl_frtree
     {
         namespace
         {
+            // A configuration is a few dozen lines; a megabyte is surely not one.
+            constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
+
             std::string trim(const std::string &s)
             {
                 const auto b = s.find_first_not_of(" \t\r");
@@ -63,9 +70,18 @@ namespace ompl_frtree
 
         IniFile IniFile::load(const std::string &path)
         {
+            // A device or a pipe could block or never end: only regular files of bounded size are read.
+            std::error_code error;
+            const auto status = fs::status(path, error);
+            if (fs::exists(status) && !fs::is_regular_file(status))
+                throw ConfigError(path, 0, "", "not a regular file");
             std::ifstream in(path);
             if (!in)
                 throw ConfigError(path, 0, "", "cannot read the file");
+            if (const auto bytes = fs::file_size(path, error); !error && bytes > kMaxFileBytes)
+                throw ConfigError(path, 0, "",
+                                  "file too large (" + std::to_string(bytes) + " bytes, at most " +
+                                      std::to_string(kMaxFileBytes) + ")");
             std::stringstream text;
             text << in.rdbuf();
             return parse(text.str(), path);

@@ -53,8 +53,9 @@ namespace ompl_frtree
         class IniFile
         {
         public:
-            /** \brief Reads \e path. Throws ConfigError for an unreadable file, a line outside any section, a line
-                without '=', an empty key, or a key repeated within a section. */
+            /** \brief Reads \e path. Throws ConfigError for an unreadable file, one that is not a regular file or
+                is over 1 MiB, a line outside any section, a line without '=', an empty key, a key repeated within a
+                section, or a NUL byte. */
             static IniFile load(const std::string &path);
 
             /** \brief Parses \e text as if read from \e file. Same errors as load. */

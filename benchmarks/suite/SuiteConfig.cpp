@@ -17,6 +17,8 @@ namespace ompl_frtree
         namespace
         {
             using Handler = std::function<void(const IniEntry &)>;
+            // More worlds than this in one configuration is surely a typo (and would be held in memory at once).
+            constexpr std::size_t kMaxSeeds = 100000;
 
             /** \brief Typed readers of entry values that throw ConfigError naming the line and key. */
             class Reader
@@ -86,6 +88,8 @@ namespace ompl_frtree
                         const long a = integer(lo, 0, 1L << 40), b = integer(hi, 0, 1L << 40);
                         if (b < a || b - a > 100000)
                             throw ini_.error(e, "bad seed range '" + item + "'");
+                        if (out.size() + static_cast<std::size_t>(b - a + 1) > kMaxSeeds)
+                            throw ini_.error(e, "at most " + std::to_string(kMaxSeeds) + " seeds");
                         for (long s = a; s <= b; ++s)
                             out.push_back(static_cast<std::uint64_t>(s));
                     }
