@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The whole CTest suite again, built with clang under AddressSanitizer (with LeakSanitizer) and
+# UndefinedBehaviorSanitizer (RelWithDebInfo, -fno-sanitize-recover=all) in its own build directory (build-asan),
+# with the libFuzzer targets of fuzz/ beside it. Any sanitizer report fails it, also one from a program a test runs
+# (the reports go to files, whatever the program's exit code). Tests labelled "slow" run their short seed lists
+# (FRTREE_SHORT_SEEDS=1); the doxygen check (label "docs") is not compiled code and is left out.
+# Usage: scripts/run-sanitizers.sh [extra ctest arguments, e.g. -R Scenario]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+dir=${FRTREE_SANITIZER_BUILD_DIR:-build-asan}
+start=$(date +%s)
+
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
+    -DFRTREE_BUILD_FUZZERS=ON
+cmake --build "$dir" -j"$(nproc)"
+built=$(date +%s)
+
+reports=$(mktemp -d "${TMPDIR:-/tmp}/frtree_sanitizer_reports.XXXXXX")
+export ASAN_OPTIONS="detect_leaks=1:strict_init_order=1:check_initialization_order=1:log_path=$reports/asan"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
+export FRTREE_SHORT_SEEDS=1
+status=0
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" -LE docs "$@" || status=$?
+end=$(date +%s)
+
+if compgen -G "$reports/*" > /dev/null; then
+    echo "run-sanitizers: sanitizer reports:"
+    for f in "$reports"/*; do
+        echo "=== $f"
+        cat "$f"
+    done
+    status=1
+fi
+rm -rf "$reports"
+echo "run-sanitizers: build $((built - start)) s, tests $((end - built)) s, status $status"
+exit $status
