@@ -134,7 +134,11 @@ namespace ompl_frtree
                         false);
             MapServerMetadata m;
             m.image = r.text(r.required(root, "", "image"), "image");
-            m.resolution = r.positive(r.required(root, "", "resolution"), "resolution");
+            const YAML::Node resolution = r.required(root, "", "resolution");
+            m.resolution = r.positive(resolution, "resolution");
+            // Finer cells would vanish beside the origin's coordinates (1e-300 m at x = 4 gives a map of no extent).
+            if (m.resolution < ScenarioLimits::minMapResolution)
+                r.fail(resolution, "resolution", "must be at least 0.001 m per cell, got '" + resolution.Scalar() + "'");
             const YAML::Node origin = r.required(root, "", "origin");
             const auto o = r.numbers(origin, "origin", 3, "[x, y, yaw]");
             if (o[2] != 0.0)

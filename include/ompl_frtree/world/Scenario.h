@@ -54,6 +54,7 @@ namespace ompl_frtree
         static constexpr std::size_t maxFootprintVertices = 100;   ///< vertices of robot.footprint
         static constexpr long maxBeams = 36000;                    ///< sensor.beams (a 0.01 degree lidar)
         static constexpr long maxMapCells = 100000000;             ///< width x height of a map image
+        static constexpr double minMapResolution = 1e-3;           ///< a map's resolution (m per cell)
     };
 
     /** \brief A problem in a scenario file. what() reads "FILE:LINE: FIELD: message" (LINE is 1-based; omitted
