@@ -6,6 +6,12 @@
 
 namespace ompl_frtree
 {
+    namespace
+    {
+        // Vertices closer than this are the same vertex (m).
+        constexpr double kSameVertex = 1e-12;
+    }  // namespace
+
     bool Footprint::isValidShape(const std::vector<Eigen::Vector2d> &vertices, std::string *why)
     {
         auto fail = [why](const std::string &message)
@@ -19,14 +25,24 @@ namespace ompl_frtree
         for (const auto &v : vertices)
             if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
                 return fail("footprint vertices must be finite numbers");
+        // A vertex repeated in a row (or the first repeated at the end) is one vertex: a zero-length edge has no
+        // direction, and its turn would be lost from the total below.
+        std::vector<Eigen::Vector2d> distinct;
+        for (const auto &v : vertices)
+            if (distinct.empty() || (v - distinct.back()).norm() > kSameVertex)
+                distinct.push_back(v);
+        while (distinct.size() > 1 && (distinct.front() - distinct.back()).norm() <= kSameVertex)
+            distinct.pop_back();
+        if (distinct.size() < 3)
+            return fail("footprint is degenerate (zero area)");
         // Convex iff every turn has the same sign (collinear turns allowed), and the polygon is simple.
         int sign = 0;
         double turning = 0.0;
-        const std::size_t n = vertices.size();
+        const std::size_t n = distinct.size();
         for (std::size_t i = 0; i < n; ++i)
         {
-            const Eigen::Vector2d e1 = vertices[(i + 1) % n] - vertices[i];
-            const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
+            const Eigen::Vector2d e1 = distinct[(i + 1) % n] - distinct[i];
+            const Eigen::Vector2d e2 = distinct[(i + 2) % n] - distinct[(i + 1) % n];
             const double c = e1.x() * e2.y() - e1.y() * e2.x();
             turning += std::atan2(c, e1.dot(e2));
             if (std::abs(c) < 1e-12)
