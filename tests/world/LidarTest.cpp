@@ -316,3 +316,18 @@ TEST(Lidar, BadParametersAreRejected)
     EXPECT_THROW(Lidar(w, params(5.0, 360.0, 0)), std::invalid_argument);
     EXPECT_THROW(Lidar(w, params(5.0, 360.0, 10)).scan({NAN, 0.0, 0.0}), std::invalid_argument);
 }
+
+TEST(Lidar, OneBeamScansMeasureOneRay)
+{
+    // With 360 degrees the single beam is the first of -pi + k 2pi/N: straight behind; with less, straight ahead.
+    const World w = worldWith({CircleObstacle{{12.0, 5.0}, 0.5}});
+    const Pose2 pose(10.0, 5.0, 0.0);
+    const Scan behind = Lidar(w, params(5.0, 360.0, 1)).scan(pose);
+    ASSERT_EQ(behind.size(), 1u);
+    EXPECT_NEAR(behind.angles[0], -M_PI, kTol);
+    EXPECT_TRUE(std::isinf(behind.ranges[0]));  // 10 m to the wall, beyond the 5 m range
+    const Scan ahead = Lidar(w, params(5.0, 1e-6, 1)).scan(pose);
+    ASSERT_EQ(ahead.size(), 1u);
+    EXPECT_NEAR(ahead.angles[0], 0.0, kTol);
+    EXPECT_NEAR(ahead.ranges[0], 1.5, kTol);
+}

@@ -397,3 +397,254 @@ TEST(Scenario, SavedMapPathIsRelativeToTheNewFile)
     EXPECT_NE(text.find("\nmap: maps/map.yaml\n"), std::string::npos) << text;
     EXPECT_EQ(loadScenario((dir / "out.yaml").string()).world.grid()->occupied, s.world.grid()->occupied);
 }
+
+namespace
+{
+    // Every number a scenario can hold, one slot each: its field, its line in kEveryNumber and a valid value.
+    struct NumberSlot
+    {
+        std::string field;
+        int line;
+        std::string value;
+    };
+
+    const std::vector<NumberSlot> kNumberSlots{
+        {"bounds.min[0]", 2, "0"},
+        {"bounds.min[1]", 2, "0"},
+        {"bounds.max[0]", 3, "15"},
+        {"bounds.max[1]", 3, "5"},
+        {"robot.footprint[0][0]", 5, "-0.3"},
+        {"robot.footprint[0][1]", 5, "0.2"},
+        {"robot.max_speed", 6, "1.0"},
+        {"robot.max_yaw_rate", 7, "1.5"},
+        {"sensor.range", 8, "5"},
+        {"sensor.fov_deg", 8, "360"},
+        {"start[0]", 9, "0.5"},
+        {"start[1]", 9, "2.5"},
+        {"start[2]", 9, "0.0"},
+        {"goal[0]", 10, "14.5"},
+        {"goal[1]", 10, "2.5"},
+        {"goal_tolerance", 11, "0.3"},
+        {"obstacles[0].circle.center[0]", 13, "3"},
+        {"obstacles[0].circle.center[1]", 13, "2"},
+        {"obstacles[0].circle.radius", 13, "0.2"},
+        {"obstacles[1].box.center[0]", 14, "5"},
+        {"obstacles[1].box.center[1]", 14, "1"},
+        {"obstacles[1].box.size[0]", 14, "0.4"},
+        {"obstacles[1].box.size[1]", 14, "1.2"},
+        {"obstacles[1].box.yaw", 14, "0.3"},
+        {"obstacles[2].polygon[0][0]", 15, "7"},
+        {"obstacles[2].polygon[0][1]", 15, "1"},
+    };
+
+    // The scenario with slot `replaced` (an index into kNumberSlots, or -1 for none) written as `value`.
+    std::string everyNumber(int replaced, const std::string &value)
+    {
+        std::vector<std::string> v;
+        for (std::size_t i = 0; i < kNumberSlots.size(); ++i)
+            v.push_back(static_cast<int>(i) == replaced ? value : kNumberSlots[i].value);
+        return "bounds:\n  min: [" + v[0] + ", " + v[1] + "]\n  max: [" + v[2] + ", " + v[3] +
+               "]\nrobot:\n  footprint: [[" + v[4] + ", " + v[5] +
+               "], [-0.3, -0.2], [0.3, -0.2], [0.3, 0.2]]\n  max_speed: " + v[6] + "\n  max_yaw_rate: " + v[7] +
+               "\nsensor: {range: " + v[8] + ", fov_deg: " + v[9] + "}\nstart: [" + v[10] + ", " + v[11] + ", " +
+               v[12] + "]\ngoal: [" + v[13] + ", " + v[14] + "]\ngoal_tolerance: " + v[15] +
+               "\nobstacles:\n  - {circle: {center: [" + v[16] + ", " + v[17] + "], radius: " + v[18] +
+               "}}\n  - {box: {center: [" + v[19] + ", " + v[20] + "], size: [" + v[21] + ", " + v[22] +
+               "], yaw: " + v[23] + "}}\n  - {polygon: [[" + v[24] + ", " + v[25] + "], [8, 1], [7.5, 2]]}\n";
+    }
+
+    // Loads `text` and expects exactly the message "FILE:LINE: " + `rest`.
+    void expectMessage(const std::string &text, int line, const std::string &rest)
+    {
+        const std::string file = write(tempDir() / "bad.yaml", text);
+        try
+        {
+            loadScenario(file);
+            ADD_FAILURE() << "no error for:\n" << text;
+        }
+        catch (const ScenarioError &e)
+        {
+            EXPECT_EQ(std::string(e.what()), file + ":" + std::to_string(line) + ": " + rest);
+        }
+    }
+
+    // The message of loading the map YAML `yaml` (with a 2 x 2 image), or "loaded".
+    std::string mapMessage(const std::string &yaml, const std::string &image = "P2\n2 2\n255\n0 255 255 255\n")
+    {
+        const std::string file = writeMap(tempDir(), yaml, image);
+        try
+        {
+            loadMapServerMap(file);
+            return "loaded";
+        }
+        catch (const ScenarioError &e)
+        {
+            return std::string(e.what()).substr(file.size());
+        }
+    }
+}  // namespace
+
+TEST(Scenario, EveryNumberMayBeAnyFiniteValueOnlyNotNanOrInfinite)
+{
+    const Scenario s = loadScenario(write(tempDir() / "ok.yaml", everyNumber(-1, "")));
+    EXPECT_EQ(s.world.obstacles().size(), 3u);
+    for (std::size_t i = 0; i < kNumberSlots.size(); ++i)
+        for (const char *bad : {".nan", ".inf", "-.inf"})
+        {
+            SCOPED_TRACE(kNumberSlots[i].field + " = " + bad);
+            expectMessage(everyNumber(static_cast<int>(i), bad), kNumberSlots[i].line,
+                          kNumberSlots[i].field + ": must be a finite number, got '" + bad + "'");
+        }
+    expectMessage(everyNumber(10, "2e6"), 9, "start[0]: must be at most 1e6 in magnitude, got '2e6'");
+    expectMessage(everyNumber(1, "-1e300"), 2, "bounds.min[1]: must be at most 1e6 in magnitude, got '-1e300'");
+    expectMessage(kHead + "robot: {box: {length: .nan, width: 0.4}}\n", 4,
+                  "robot.box.length: must be a finite number, got '.nan'");
+}
+
+TEST(Scenario, MapNumbersMustBeFinite)
+{
+    EXPECT_EQ(mapMessage("image: map.pgm\nresolution: .inf\norigin: [0, 0, 0]\n"),
+              ":2: resolution: must be a finite number, got '.inf'");
+    EXPECT_EQ(mapMessage("image: map.pgm\nresolution: 0.05\norigin: [0, .nan, 0]\n"),
+              ":3: origin[1]: must be a finite number, got '.nan'");
+    EXPECT_EQ(mapMessage("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: -.inf\n"),
+              ":4: occupied_thresh: must be a finite number, got '-.inf'");
+    EXPECT_EQ(mapMessage("image: map.pgm\nresolution: 0.05\norigin: [-1e300, 0, 0]\n"),
+              ":3: origin[0]: must be at most 1e6 in magnitude, got '-1e300'");
+}
+
+TEST(Scenario, StartTouchingAnObstacleEdgeOrTheBoundsIsInCollision)
+{
+    // The 0.6 x 0.4 m box at (0.5, 2.5) facing +x spans x 0.2..0.8 and y 2.3..2.7.
+    expectMessage(kHead + "obstacles:\n  - {box: {center: [0.5, 2.0], size: [1.0, 0.6]}}\n", 2,
+                  "start: the robot's footprint at the start pose overlaps obstacles[0] (line 5)");
+    expectMessage(kHead + "obstacles:\n  - {circle: {center: [1.0, 2.5], radius: 0.2}}\n", 2,
+                  "start: the robot's footprint at the start pose overlaps obstacles[0] (line 5)");
+    expectMessage(kHead + "obstacles:\n  - {polygon: [[0.8, 2.9], [0.8, 2.7], [1.5, 2.9]]}\n", 2,
+                  "start: the robot's footprint at the start pose overlaps obstacles[0] (line 5)");
+    expectMessage("bounds: {min: [0.2, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [14.5, 2.5]\n", 2,
+                  "start: the robot's footprint at the start pose touches or crosses the bounds");
+    // 20 micrometres away is free (the contact tolerance is 10).
+    const Scenario apart = loadScenario(
+        write(tempDir() / "apart.yaml", kHead + "obstacles:\n  - {box: {center: [0.5, 1.99998], size: [1.0, 0.6]}}\n"));
+    EXPECT_EQ(apart.world.obstacles().size(), 1u);
+}
+
+TEST(Scenario, ObstaclesOverlappingTheStartAreNamed)
+{
+    expectMessage(kHead +
+                      "obstacles:\n  - {circle: {center: [3, 2], radius: 0.2}}\n"
+                      "  - {box: {center: [0.5, 2.5], size: [0.1, 0.1]}}\n"
+                      "  - {circle: {center: [0.5, 2.5], radius: 1.0}}\n",
+                  2, "start: the robot's footprint at the start pose overlaps obstacles[1] (line 6)");
+    expectMessage(kHead + "obstacles:\n  - {polygon: [[-1, -1], [16, -1], [16, 6], [-1, 6]]}\n", 2,
+                  "start: the robot's footprint at the start pose overlaps obstacles[0] (line 5)");
+}
+
+TEST(Scenario, GoalOnTheBoundsLoads)
+{
+    const Scenario s = loadScenario(write(tempDir() / "corner.yaml",
+                                          "bounds: {min: [0, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [15, 5]\n"));
+    EXPECT_EQ(s.goal, Eigen::Vector2d(15, 5));
+    expectMessage("bounds: {min: [0, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [15.000001, 5]\n", 3,
+                  "goal: lies outside the bounds");
+}
+
+TEST(Scenario, DuplicatedAndCollinearVerticesAreDropped)
+{
+    const Scenario s = loadScenario(write(tempDir() / "vertices.yaml",
+                                          kHead +
+                                              "robot:\n  footprint: [[0.3, 0.2], [0.3, 0.2], [-0.3, 0.2], [-0.3, "
+                                              "-0.2], [0, -0.2], [0.3, -0.2]]\n"
+                                              "obstacles:\n  - {polygon: [[3, 1], [3, 1], [3.5, 1], [4, 1], [4, 2], "
+                                              "[3, 2], [3, 1]]}\n"));
+    const std::vector<Eigen::Vector2d> square{{3, 1}, {4, 1}, {4, 2}, {3, 2}};
+    EXPECT_EQ(std::get<PolygonObstacle>(s.world.obstacles()[0]).polygon.vertices(), square);
+    EXPECT_EQ(s.robot.footprint.vertices().size(), 4u);
+    EXPECT_DOUBLE_EQ(s.robot.footprint.area(), 0.24);
+    expectMessage(kHead + "obstacles:\n  - {polygon: [[3, 1], [3, 1], [3, 1]]}\n", 5,
+                  "obstacles[0].polygon: polygon is degenerate (zero area)");
+    expectMessage(kHead + "obstacles:\n  - {polygon: [[3, 1], [4, 1], [5, 1], [4, 1]]}\n", 5,
+                  "obstacles[0].polygon: polygon is degenerate (zero area)");
+}
+
+TEST(Scenario, ZeroWidthBoxesAreRefused)
+{
+    expectMessage(kHead + "obstacles:\n  - {box: {center: [5, 1], size: [0, 1.2]}}\n", 5,
+                  "obstacles[0].box.size: both sides must be positive");
+    expectMessage(kHead + "obstacles:\n  - {box: {center: [5, 1], size: [0.4, -0.0]}}\n", 5,
+                  "obstacles[0].box.size: both sides must be positive");
+    expectMessage(kHead + "robot: {box: {length: 0.6, width: 0}}\n", 4, "robot.box.width: must be positive, got '0'");
+    expectMessage(kHead + "robot: {box: {length: 1e-13, width: 0.4}}\n", 4,
+                  "robot.box: footprint is degenerate (zero area)");
+}
+
+TEST(Scenario, SensorWithOneBeamLoads)
+{
+    const Scenario s = loadScenario(write(tempDir() / "one.yaml", kHead + "sensor: {beams: 1, fov_deg: 90}\n"));
+    EXPECT_EQ(s.sensor.beams, 1);
+    expectMessage(kHead + "sensor: {beams: 0}\n", 4, "sensor.beams: must be between 1 and 36000");
+    expectMessage(kHead + "sensor: {beams: 36001}\n", 4, "sensor.beams: must be between 1 and 36000");
+}
+
+TEST(Scenario, LimitsAreErrorsNotAllocations)
+{
+    std::string many = kHead + "obstacles: [";
+    for (std::size_t i = 0; i <= ScenarioLimits::maxObstacles; ++i)
+        many += i ? ", {}" : "{}";
+    expectMessage(many + "]\n", 4, "obstacles: at most 100000 obstacles, got 100001");
+    std::string polygon = kHead + "obstacles:\n  - {polygon: [";
+    for (std::size_t i = 0; i <= ScenarioLimits::maxPolygonVertices; ++i)
+        polygon += (i ? ", [" : "[") + std::to_string(std::cos(i * 0.006)) + ", " + std::to_string(std::sin(i * 0.006)) + "]";
+    expectMessage(polygon + "]}\n", 5, "obstacles[0].polygon: at most 1000 vertices, got 1001");
+    std::string footprint = kHead + "robot:\n  footprint: [";
+    for (std::size_t i = 0; i <= ScenarioLimits::maxFootprintVertices; ++i)
+        footprint += std::string(i ? ", " : "") + "[0, 0]";
+    expectMessage(footprint + "]\n", 5, "robot.footprint: at most 100 vertices, got 101");
+
+    const fs::path dir = tempDir();
+    const std::string big = write(dir / "big.yaml", kHead + "# " + std::string(ScenarioLimits::maxFileBytes, 'x') + "\n");
+    try
+    {
+        loadScenario(big);
+        ADD_FAILURE() << "a file over 16 MiB loaded";
+    }
+    catch (const ScenarioError &e)
+    {
+        EXPECT_EQ(std::string(e.what()),
+                  big + ": file too large (" + std::to_string(fs::file_size(big)) + " bytes, at most 16777216)");
+    }
+    for (const std::string &special : {dir.string(), std::string("/dev/zero")})
+    {
+        try
+        {
+            loadScenario(special);
+            ADD_FAILURE() << special << " loaded";
+        }
+        catch (const ScenarioError &e)
+        {
+            EXPECT_EQ(std::string(e.what()), special + ": not a regular file");
+        }
+    }
+}
+
+TEST(Scenario, MapLimitsAreErrorsNotAllocations)
+{
+    const std::string yaml = "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+    EXPECT_EQ(mapMessage("image: map.pgm\nresolution: 0.0001\norigin: [0, 0, 0]\n"),
+              ":2: resolution: must be at least 0.001 m per cell, got '0.0001'");
+    EXPECT_EQ(mapMessage(yaml, "P5\n10000 10000\n255\n"),
+              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
+                  "': truncated pixel data (0 of 100000000 bytes)");
+    EXPECT_EQ(mapMessage(yaml, "P2\n100 100\n255\n0 0 0\n"),
+              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
+                  "': truncated pixel data (6 of 19999 or more bytes)");
+    EXPECT_EQ(mapMessage(yaml, "P5\n10001 10000\n255\n"),
+              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
+                  "': image too large (more than 100000000 pixels)");
+    EXPECT_EQ(mapMessage(yaml, "P2\n00000000000000002 2\n255\n0 0 0 0\n"),
+              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
+                  "': a PGM header or data token longer than 16 characters");
+    EXPECT_EQ(mapMessage("image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+              ":1: image: cannot read image '/dev/zero': not a regular file");
+}
