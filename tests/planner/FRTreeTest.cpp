@@ -1,6 +1,8 @@
 // FRTree: the OMPL planner, its errors, and navigation outcomes on seeded worlds checked against ground truth.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -324,4 +326,131 @@ TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
     EXPECT_EQ(std::stoi(data.properties["tree nodes INTEGER"]), static_cast<int>(nav.planner->getTree().size()));
     EXPECT_GE(data.numVertices(), 1u);
     EXPECT_EQ(data.numEdges() + 1, data.numVertices());  // a tree
+}
+
+namespace
+{
+    // A sensor that sees a wall at zero range in every direction (a robot blinded, or pressed against a wall).
+    class ZeroRangeSensor : public Sensor
+    {
+    public:
+        Scan scan(const Pose2 &pose) override
+        {
+            Scan s;
+            s.pose = pose;
+            s.maxRange = 5.0;
+            for (int i = 0; i < 360; ++i)
+            {
+                s.angles.push_back(-M_PI + i * M_PI / 180.0);
+                s.ranges.push_back(0.0);
+            }
+            return s;
+        }
+        double range() const override { return 5.0; }
+    };
+
+    // 5 x 3 m, empty: start and goal 3 m apart, in one scan of the default 5 m lidar.
+    Scenario smallWorld()
+    {
+        Scenario s = openWorld();
+        s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 3)));
+        s.start = Pose2(1.0, 1.5, 0.0);
+        s.goal = Eigen::Vector2d(4.0, 1.5);
+        return s;
+    }
+
+    // A navigation that ends within its time limit, collision-free against the true world, with status `status`.
+    void expectCleanEnd(Navigation &nav, ob::PlannerStatus::StatusType status, const std::string &what)
+    {
+        const ob::PlannerStatus result = nav.solve(60.0);
+        EXPECT_EQ(result, status) << what << ": " << result.asString();
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << what << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << what;
+        EXPECT_EQ(nav.planner->getStats().reached, status == ob::PlannerStatus::EXACT_SOLUTION) << what;
+    }
+}  // namespace
+
+TEST(FRTree, SensorWithOneBeamEndsCleanly)
+{
+    for (double fov : {360.0, 90.0})
+    {
+        Scenario s = openWorld();
+        s.sensor.beams = 1;
+        s.sensor.fovDeg = fov;
+        Navigation nav(s);
+        expectCleanEnd(nav, ob::PlannerStatus::ABORT, "one beam, fov " + std::to_string(fov));
+        EXPECT_TRUE(nav.planner->getStats().exhausted);
+    }
+}
+
+TEST(FRTree, ScansOfAllMissesLeadToTheGoal)
+{
+    // 2 m of range in the middle of a 30 x 30 m world: the first scans see nothing at all.
+    Scenario s = openWorld();
+    s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(30, 30)));
+    s.start = Pose2(10.0, 15.0, 0.0);
+    s.goal = Eigen::Vector2d(20.0, 15.0);
+    s.sensor.range = 2.0;
+    Navigation nav(s);
+    const Scan first = LidarSensor(nav.world, s.sensor).scan(s.start);
+    EXPECT_TRUE(std::all_of(first.ranges.begin(), first.ranges.end(), [](double r) { return std::isinf(r); }));
+    expectCleanEnd(nav, ob::PlannerStatus::EXACT_SOLUTION, "all misses");
+}
+
+TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
+{
+    Navigation nav(openWorld());
+    nav.planner->setSensor(std::make_shared<ZeroRangeSensor>());
+    expectCleanEnd(nav, ob::PlannerStatus::ABORT, "all zero");
+    EXPECT_TRUE(nav.planner->getStats().exhausted);
+    ASSERT_EQ(nav.planner->getExecutedPath().size(), 1u);
+    EXPECT_EQ(nav.planner->getExecutedPath().front().position(), nav.scenario.start.position());
+}
+
+TEST(FRTree, GoalOnTheBoundsEndsCleanly)
+{
+    // On the far wall of a 5 x 3 m world, within reach of a 0.4 m tolerance (the robot's centre can come within
+    // 0.3 m, half its length, plus FRTree's 2.5 cm), and in the corner, where it cannot come within 0.36 m. FRTree
+    // reaches neither: a goal on the wall lies in no free region, so the robot only ever aims at replanning
+    // points, explores everything and gives up.
+    for (const Eigen::Vector2d &goal : {Eigen::Vector2d(5.0, 1.5), Eigen::Vector2d(5.0, 3.0)})
+    {
+        Scenario s = smallWorld();
+        s.goal = goal;
+        s.goalTolerance = 0.4;
+        Navigation nav(s);
+        expectCleanEnd(nav, ob::PlannerStatus::ABORT, "goal on the bounds");
+        EXPECT_TRUE(nav.planner->getStats().exhausted);
+    }
+}
+
+TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
+{
+    // In a 5 x 3 m world every end of every range ends cleanly, collision-free; these do not reach the goal 3 m
+    // away (measured; each is a limit of the planner, not of the test): one replan ends before it gets there;
+    // a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's last trajectory towards
+    // the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with a 0.1 rad backward angle,
+    // a 0.2 m safety margin or only the paper's directions (sampled_directions 0) the tree runs out in this box.
+    const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
+        {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sensor_range = 0.5", ob::PlannerStatus::ABORT},
+        {"goal_tolerance = 0.01", ob::PlannerStatus::ABORT},
+        {"backward_angle = 0.1", ob::PlannerStatus::ABORT},
+        {"safety_margin = 0.2", ob::PlannerStatus::ABORT},
+        {"sampled_directions = 0", ob::PlannerStatus::ABORT}};
+    const Navigation probe(smallWorld());
+    for (const auto &[name, param] : probe.planner->params().getParams())
+    {
+        const std::string range = param->getRangeSuggestion();
+        const std::string lo = range.substr(0, range.find(':')), hi = range.substr(range.rfind(':') + 1);
+        for (const std::string &value : {lo, hi})
+        {
+            Navigation nav(smallWorld());
+            ASSERT_TRUE(nav.planner->params().setParam(name, value)) << name << " = " << value;
+            const auto it = notReached.find(name + " = " + value);
+            expectCleanEnd(nav, it == notReached.end() ? ob::PlannerStatus::EXACT_SOLUTION : it->second,
+                           name + " = " + value);
+        }
+    }
 }
