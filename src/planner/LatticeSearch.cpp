@@ -129,7 +129,8 @@ namespace ompl_frtree
                 std::uint8_t &s = state_[node];
                 if (s == Unknown)
                 {
-                    const double c = clearance(node);
+                    // Without a closed-form clearance (a world with a grid) only the exact test decides.
+                    const double c = field_.enabled() ? clearance(node) : inner_;
                     const bool blocked = c > outer_ ? false : c < inner_ ? true : checker_.inCollision(pose(node));
                     s = blocked ? Blocked : Free;
                 }

@@ -4,6 +4,7 @@
 
 #include "ompl_frtree/planner/LatticeSearch.h"
 #include "ompl_frtree/world/GroundTruth.h"
+#include "ompl_frtree/world/Scenario.h"
 
 using namespace ompl_frtree;
 
@@ -92,4 +93,24 @@ TEST(LatticeSearch, StartInCollisionOrBadParametersAreReported)
     LatticeParams huge;
     huge.maxNodes = 1000;
     EXPECT_THROW(LatticeSearch(checker, huge).search({3.0, 1.0, 0.0}, {5.0, 2.0}, 0.1), std::invalid_argument);
+}
+
+TEST(LatticeSearch, FindsPathsInGridWorlds)
+{
+    // The office map: the clearance field does not cover grids, so every pose gets the exact test.
+    const Scenario office = loadScenario(FRTREE_SOURCE_DIR "/scenarios/office.yaml");
+    const CollisionChecker checker(office.world, office.robot.footprint);
+    const LatticePath path = LatticeSearch(checker).search(office.start, office.goal, office.goalTolerance);
+    ASSERT_TRUE(path.found);
+    EXPECT_TRUE(checkPath(checker, path.poses).collisionFree);
+    EXPECT_GT(path.length, (office.goal - office.start.position()).norm());
+    // A wall of grid cells across the whole map closes it.
+    OccupancyGrid grid = *office.world.grid();  // the office has no other obstacles
+    World walled(office.world.bounds());
+    const int col = static_cast<int>((0.5 * (office.start.x + office.goal.x()) - grid.origin.x()) / grid.resolution);
+    for (int row = 0; row < grid.height; ++row)
+        grid.occupied[static_cast<std::size_t>(row) * grid.width + col] = true;
+    walled.setGrid(grid);
+    const CollisionChecker closed(walled, office.robot.footprint);
+    EXPECT_FALSE(LatticeSearch(closed).search(office.start, office.goal, office.goalTolerance).found);
 }
