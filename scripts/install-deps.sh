@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages.
+# Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages (clang, its sanitizer and
+# libFuzzer runtimes and llvm-symbolizer for scripts/run-sanitizers.sh and scripts/run-fuzz.sh).
 # Idempotent; works as root or through sudo.
 set -euo pipefail
 
@@ -12,6 +13,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     python3 python3-matplotlib python3-numpy sqlite3
     doxygen graphviz
+    clang libclang-rt-14-dev llvm-14
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi

@@ -30,6 +30,7 @@ seed_shipped() {
 }
 
 export ASAN_OPTIONS="detect_leaks=1:strict_init_order=1"
+[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ] && export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
 for target in "${targets[@]}"; do

@@ -19,6 +19,7 @@ built=$(date +%s)
 
 reports=$(mktemp -d "${TMPDIR:-/tmp}/frtree_sanitizer_reports.XXXXXX")
 export ASAN_OPTIONS="detect_leaks=1:strict_init_order=1:check_initialization_order=1:log_path=$reports/asan"
+[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ] && export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
 export FRTREE_SHORT_SEEDS=1
 status=0

@@ -15,7 +15,7 @@ foreach(layer geometry world perception decomposition tree optimization planner 
             FRTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FRTREE_BINARY_DIR="${PROJECT_BINARY_DIR}")
         frtree_link_layers(${target} ${layer} world)
         target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main fcl)
-        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} NO_PRETTY_VALUES
                              PROPERTIES TIMEOUT 600)
     endforeach()
 endforeach()
@@ -32,3 +32,6 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/CMakeTests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeTests.cmake)
 endif()
+
+# Labels of discovered cases (README, "Tests"): read by ctest after every executable's discovered cases.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/Labels.cmake)

@@ -9,7 +9,9 @@ find_program(FRTREE_DOXYGEN doxygen)
 add_test(NAME Docs.DoxygenHasNoWarnings
          COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${FRTREE_DOXYGEN} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/doxygen_check -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenNoWarnings.cmake)
-set_tests_properties(Docs.DoxygenHasNoWarnings PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: doxygen")
+# Label docs: no compiled code of ours runs in it, so the sanitizer pass leaves it out.
+set_tests_properties(Docs.DoxygenHasNoWarnings PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: doxygen"
+                                                          LABELS docs)
 
 # Benchmark.*: frtree_benchmark end to end (the test runs the program, so it must be built first).
 if(TARGET test_BenchmarkTest AND TARGET frtree_benchmark)

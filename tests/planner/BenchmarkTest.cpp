@@ -186,3 +186,22 @@ TEST(Benchmark, ConfigurationErrorsNameTheFileLineAndKey)
         EXPECT_NE(out.find(config.string() + cases[i].message), std::string::npos) << out;
     }
 }
+
+TEST(Benchmark, ConfigurationLimitsAreErrors)
+{
+    const fs::path dir = workDir("limits");
+    auto message = [&](const std::string &config)
+    {
+        std::string out;
+        EXPECT_EQ(run(kBinary + " --config '" + config + "' --output-dir " + (dir / "out").string(), &out), 2) << out;
+        return out.substr(0, out.find('\n'));
+    };
+    const fs::path nul = write(dir / "nul.cfg", std::string("[problem]\ngenerator = forest\nname = a") + '\0' + "b\n");
+    EXPECT_EQ(message(nul.string()), "frtree_benchmark: " + nul.string() + ":3: contains a NUL byte (not a text file)");
+    const fs::path seeds = write(dir / "seeds.cfg", "[problem]\ngenerator = forest\nseeds = 1-60000 70000-110000\n");
+    EXPECT_EQ(message(seeds.string()), "frtree_benchmark: " + seeds.string() + ":3: seeds: at most 100000 seeds");
+    const fs::path big = write(dir / "big.cfg", "# " + std::string(1u << 20, 'x') + "\n");
+    EXPECT_EQ(message(big.string()),
+              "frtree_benchmark: " + big.string() + ": file too large (1048579 bytes, at most 1048576)");
+    EXPECT_EQ(message(dir.string()), "frtree_benchmark: " + dir.string() + ": not a regular file");
+}

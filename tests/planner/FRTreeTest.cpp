@@ -1,6 +1,7 @@
 // FRTree: the OMPL planner, its errors, and navigation outcomes on seeded worlds checked against ground truth.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -145,10 +146,12 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
     // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 7 of the ten
     // at 1.0.
+    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three of them.
+    const int wanted = std::getenv("FRTREE_SHORT_SEEDS") ? 3 : 10;
     constexpr double clearance = 0.01;
     const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
     int feasible = 0, reached = 0;
-    for (std::uint64_t seed = 1; feasible < 10 && seed <= 40; ++seed)
+    for (std::uint64_t seed = 1; feasible < wanted && seed <= 40; ++seed)
     {
         ForestParams params;
         params.density = GetParam().density;
@@ -171,8 +174,8 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
                       scenario.goalTolerance + 1e-9);
         }
     }
-    EXPECT_EQ(feasible, 10);
-    EXPECT_GE(reached, GetParam().required) << reached << " of " << feasible << " reached";
+    EXPECT_EQ(feasible, wanted);
+    EXPECT_GE(reached, std::min(GetParam().required, wanted)) << reached << " of " << feasible << " reached";
 }
 
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
