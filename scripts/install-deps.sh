@@ -2,6 +2,8 @@
 # Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages (clang, its sanitizer and
 # libFuzzer runtimes and llvm-symbolizer for scripts/run-sanitizers.sh and scripts/run-fuzz.sh).
 # Idempotent; works as root or through sudo.
+# "install-deps.sh slurm" also installs Slurm and munge for scripts/test-slurm.sh (not by default: on a machine with
+# systemd, installing them enables their system services).
 set -euo pipefail
 
 packages=(
@@ -15,6 +17,12 @@ packages=(
     doxygen graphviz
     clang libclang-rt-14-dev llvm-14
 )
+for group in "$@"; do
+    case "$group" in
+        slurm) packages+=(slurm-wlm munge) ;;
+        *) echo "install-deps: unknown group '$group' (known: slurm)" >&2; exit 2 ;;
+    esac
+done
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
 

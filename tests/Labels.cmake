@@ -2,10 +2,13 @@
 #   slow: the navigation cases that take over 10 s in Release; under FRTREE_SHORT_SEEDS=1 the seeded ones run a
 #         shorter list of seeds (scripts/run-sanitizers.sh sets it); ctest -LE slow leaves them all out.
 set(frtree_slow_tests
-    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/Density4
-    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/Density7
-    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/Density10
-    FRTree.EnclosedGoalEndsWithNoSolution
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity4
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity7
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity10
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/PaperDensity10
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity12
+    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity15
+    FRTree.EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution
     FRTree.GoalOnTheBoundsEndsCleanly
     FRTree.ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly
     Benchmark.LogLoadsIntoTheDatabaseWithPlannersAndRunColumns

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ompl_frtree
@@ -45,7 +46,7 @@ namespace ompl_frtree
             const Eigen::Vector2d e2 = distinct[(i + 2) % n] - distinct[(i + 1) % n];
             const double c = e1.x() * e2.y() - e1.y() * e2.x();
             turning += std::atan2(c, e1.dot(e2));
-            if (std::abs(c) < 1e-12)
+            if (std::abs(c) <= 1e-12 * e1.norm() * e2.norm())  // collinear, whatever the size of the shape
                 continue;
             const int s = c > 0 ? 1 : -1;
             if (sign != 0 && s != sign)
@@ -54,8 +55,13 @@ namespace ompl_frtree
         }
         if (sign == 0 || std::abs(std::abs(turning) - 2.0 * M_PI) > 1e-6)
             return fail(sign == 0 ? "footprint is degenerate (zero area)" : "footprint is not convex");
-        if (ConvexPolygon::fromPoints(vertices).isEmpty())
-            return fail("footprint is degenerate (zero area)");
+        const ConvexPolygon polygon = ConvexPolygon::fromPoints(vertices);
+        if (polygon.isEmpty() || polygon.area() < kMinimumArea)
+        {
+            std::ostringstream message;
+            message << "footprint is too small: area below " << kMinimumArea << " m^2";
+            return fail(message.str());
+        }
         return true;
     }
 
@@ -85,6 +91,18 @@ namespace ompl_frtree
             throw std::invalid_argument("box footprint needs a positive finite length and width");
         const double l = 0.5 * length, w = 0.5 * width;
         return Footprint({{-l, -w}, {l, -w}, {l, w}, {-l, w}});
+    }
+
+    Footprint Footprint::grown(double clearance) const
+    {
+        if (!(clearance >= 0.0) || !std::isfinite(clearance))
+            throw std::invalid_argument("footprint clearance must be finite and non-negative");
+        std::vector<HalfPlane> moved = polygon_.halfPlanes();
+        for (HalfPlane &h : moved)
+            h.offset += clearance;
+        const double reach = 2.0 * (circumscribedRadius_ + clearance) + 1.0;  // bounds the moved half-planes
+        const Box2 bounds(Eigen::Vector2d::Constant(-reach), Eigen::Vector2d::Constant(reach));
+        return Footprint(ConvexPolygon::fromHalfPlanes(moved, bounds).vertices());
     }
 
     std::vector<Eigen::Vector2d> Footprint::verticesAt(const Pose2 &pose) const

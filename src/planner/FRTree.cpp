@@ -50,6 +50,12 @@ namespace ompl_frtree
         declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin, "0.:0.005:0.2");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, "0:1:360");
+        declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
+                                  "global,hybrid,paper");
+        declareParam<double>("branch_switch_cost", this, &FRTree::setBranchSwitchCost, &FRTree::getBranchSwitchCost,
+                             "0.:0.1:10.");
+        declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
+                             "1.:0.1:10.");
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans, "1:1:5000");
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
@@ -80,6 +86,9 @@ namespace ompl_frtree
             if (!(value > 0.0) || !std::isfinite(value))
                 throw ompl::Exception("FRTree", std::string("parameter ") + name + " must be a positive number");
         }
+
+        const std::pair<const char *, GoalSelectionMode> kGoalSelectionModes[] = {
+            {"global", GoalSelectionMode::Global}, {"hybrid", GoalSelectionMode::Hybrid}, {"paper", GoalSelectionMode::Paper}};
     }  // namespace
 
     void FRTree::setSensorRange(double range)
@@ -183,6 +192,48 @@ namespace ompl_frtree
     {
         return impl_->directionParams.sampledDirections;
     }
+    void FRTree::setGoalSelection(const std::string &mode)
+    {
+        for (const auto &[name, value] : kGoalSelectionModes)
+            if (mode == name)
+            {
+                impl_->goalSelection = value;
+                return;
+            }
+        throw ompl::Exception("FRTree", "parameter goal_selection must be 'global', 'hybrid' or 'paper', got '" +
+                                            mode + "'");
+    }
+    std::string FRTree::getGoalSelection() const
+    {
+        for (const auto &[name, value] : kGoalSelectionModes)
+            if (impl_->goalSelection == value)
+                return name;
+        return "global";
+    }
+    GoalSelectionMode FRTree::getGoalSelectionMode() const
+    {
+        return impl_->goalSelection;
+    }
+    void FRTree::setBranchSwitchCost(double cost)
+    {
+        if (!(cost >= 0.0) || !std::isfinite(cost))
+            throw ompl::Exception("FRTree", "parameter branch_switch_cost must be a non-negative number");
+        impl_->branchSwitchCost = cost;
+    }
+    double FRTree::getBranchSwitchCost() const
+    {
+        return impl_->branchSwitchCost;
+    }
+    void FRTree::setCostToGoWeight(double weight)
+    {
+        if (!(weight >= 1.0) || !std::isfinite(weight))
+            throw ompl::Exception("FRTree", "parameter cost_to_go_weight must be a number of at least 1");
+        impl_->costToGoWeight = weight;
+    }
+    double FRTree::getCostToGoWeight() const
+    {
+        return impl_->costToGoWeight;
+    }
     void FRTree::setMaxReplans(unsigned int replans)
     {
         impl_->maxReplans = std::max(1u, replans);
@@ -220,6 +271,10 @@ namespace ompl_frtree
         impl_->history.clear();
         impl_->anchors.clear();
         impl_->passages.clear();
+        impl_->graph.reset();
+        impl_->field.reset();
+        impl_->passageEnd.clear();
+        impl_->driveFailures.clear();
         impl_->stats = NavigationStats();
         impl_->velocity.setZero();
         progressReplans_ = 0;
@@ -257,6 +312,7 @@ namespace ompl_frtree
             OMPL_ERROR("%s: %s", getName().c_str(), e.what());
             return ob::PlannerStatus::INVALID_START;
         }
+        wrapProblemYaws(*pdef_);  // a start facing +pi (or 7 rad) is valid, not outside OMPL's SO(2) bounds
         const ob::State *startState = pis_.nextStart();
         if (!startState)
         {
@@ -273,6 +329,7 @@ namespace ompl_frtree
         ob::State *goalState = si_->allocState();
         goalRegion->sampleGoal(goalState);
         const Pose2 goalPose = stateToPose(goalState);
+        poseToState(goalPose, goalState);  // only the position bounds matter: the goal's heading is any heading
         const bool goalInBounds = si_->satisfiesBounds(goalState);
         si_->freeState(goalState);
         if (!goalInBounds || !goalPose.isFinite())
@@ -289,7 +346,9 @@ namespace ompl_frtree
         Impl::Outcome outcome;
         try
         {
-            outcome = impl_->navigate(*sensor_, start, goal, ptc, progressReplans_, progressNodes_);
+            const ob::RealVectorBounds &b = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
+            const Box2 bounds(Eigen::Vector2d(b.low[0], b.low[1]), Eigen::Vector2d(b.high[0], b.high[1]));
+            outcome = impl_->navigate(*sensor_, start, goal, bounds, ptc, progressReplans_, progressNodes_);
         }
         catch (const std::exception &e)
         {
@@ -306,11 +365,8 @@ namespace ompl_frtree
         progressNodes_ = stats.treeNodes;
 
         if (stats.exhausted)
-        {
             OMPL_INFORM("%s: the goal is unreachable from what was seen (tree exhausted after %d replans)",
                         getName().c_str(), stats.replans);
-            return ob::PlannerStatus::ABORT;
-        }
         auto path = std::make_shared<og::PathGeometric>(si_);
         appendPoses(impl_->path, *path);
         const double distance = (impl_->pose.position() - goal).norm();

@@ -8,7 +8,12 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LatticeSearch.h"
@@ -18,9 +23,14 @@
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
+#include <atomic>
+#include <thread>
+
 #include "../support/NavigationFixture.h"
+#include "../support/YawCases.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using namespace ompl_frtree;
 using namespace ompl_frtree::testing;
 
@@ -125,12 +135,16 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
     EXPECT_GT(backtracks, 0);
 }
 
-// A forest density and how many of its first ten traversable seeds FRTree must reach: all of them. Every run,
-// reached or not, must be collision-free against the true world.
+// A forest density, the intermediate-goal choice, and what FRTree must achieve on the first `worlds` seeds that are
+// traversable with 1 cm clearance: at least `required` reached, each reached one within `maxOverOptimal` times the
+// known-map optimum. Every run, reached or not, must be collision-free against the true world.
 struct ForestCase
 {
     double density;
+    const char *selection;
+    int worlds;
     int required;
+    double maxOverOptimal;
 };
 
 class FRTreeForest : public ::testing::TestWithParam<ForestCase>
@@ -139,30 +153,34 @@ class FRTreeForest : public ::testing::TestWithParam<ForestCase>
 
 TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
-    // The first ten seeds whose forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on
-    // the known map, for the footprint grown by 1 cm, decides). A random forest at 1.0 / m^2 is not always
-    // traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has a path for
-    // the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm from the
-    // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
-    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 7 of the ten
-    // at 1.0.
-    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three of them.
-    const int wanted = std::getenv("FRTREE_SHORT_SEEDS") ? 3 : 10;
+    // A seed counts when its forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on the
+    // known map, for the footprint grown by 1 cm, decides; its length is the optimum). A random forest at 1.0 / m^2
+    // is not always traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has
+    // a path for the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm
+    // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are
+    // not passable for it by design. The bounds are set from the measurements in docs/benchmarks.md (forest
+    // sweeps), with headroom.
+    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three of them, of which at least
+    // as many reach as the full list's bound implies.
+    const ForestCase &c = GetParam();
+    const int wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::min(3, c.worlds) : c.worlds;
     constexpr double clearance = 0.01;
     const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
     int feasible = 0, reached = 0;
     for (std::uint64_t seed = 1; feasible < wanted && seed <= 40; ++seed)
     {
         ForestParams params;
-        params.density = GetParam().density;
+        params.density = c.density;
         params.seed = seed;
         const Scenario scenario = generateForest(params);
         ASSERT_NEAR(scenario.robot.footprint.area(), 0.24, 1e-12) << "the generator's robot is the 0.6 x 0.4 m box";
         const CollisionChecker checker(scenario.world, grown);
-        if (!LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance).found)
+        const LatticePath optimum = LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance);
+        if (!optimum.found)
             continue;
         ++feasible;
         Navigation nav(scenario);
+        nav.planner->setGoalSelection(c.selection);
         const auto status = nav.solve(120.0);
         const PathCheck check = nav.check();
         EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
@@ -172,19 +190,83 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
             ++reached;
             EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
                       scenario.goalTolerance + 1e-9);
+            EXPECT_LE(check.length, c.maxOverOptimal * optimum.length) << "seed " << seed;
         }
     }
     EXPECT_EQ(feasible, wanted);
-    EXPECT_GE(reached, std::min(GetParam().required, wanted)) << reached << " of " << feasible << " reached";
+    EXPECT_GE(reached, std::max(0, c.required - (c.worlds - wanted))) << reached << " of " << feasible << " reached";
 }
 
-INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
-                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 10}),
-                         [](const ::testing::TestParamInfo<ForestCase> &info) {
-                             return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    FRTree, FRTreeForest,
+    ::testing::Values(ForestCase{0.4, "global", 10, 10, 1.6}, ForestCase{0.7, "global", 10, 10, 3.0},
+                      ForestCase{1.0, "global", 10, 10, 6.0}, ForestCase{1.0, "paper", 10, 10, 16.0},
+                      ForestCase{1.2, "global", 5, 4, 8.0}, ForestCase{1.5, "global", 5, 3, 8.0}),
+    [](const ::testing::TestParamInfo<ForestCase> &info)
+    {
+        return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") + "Density" +
+               std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
+    });
 
-TEST(FRTree, EnclosedGoalEndsWithNoSolution)
+TEST(FRTree, SimpleSetupAcceptsAnyStartAndGoalHeading)
+{
+    // FRTree in a SimpleSetup as a user writes it (demos/SimpleSetupDemo.cpp), the start and goal states set with
+    // a raw yaw of +-pi or beyond OMPL's [-pi, pi). Used to end with "no valid start state", "the goal is outside
+    // the state space bounds", or an abort in SO2StateSpace::distance. About 0.15 s of CPU per run, 14 runs.
+    Scenario scenario = loadScenario(yawScenarioFile());
+    auto world = std::make_shared<const World>(scenario.world);
+    auto checker = std::make_shared<CollisionChecker>(*world, scenario.robot.footprint);
+    for (const RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+        for (double yaw : awkwardYaws())
+        {
+            std::ostringstream what;
+            what << (model == RobotModel::Unicycle ? "unicycle" : "omnidirectional") << " start yaw "
+                 << std::setprecision(17) << yaw;
+            og::SimpleSetup ss(makeSE2StateSpace(world->bounds()));
+            ss.setStateValidityChecker([checker](const ob::State *s) { return !checker->inCollision(stateToPose(s)); });
+            ob::ScopedState<ob::SE2StateSpace> start(ss.getStateSpace()), goal(ss.getStateSpace());
+            const Pose2 from = yawCaseStart(yaw);
+            start->setXY(from.x, from.y);
+            start->setYaw(yaw);
+            goal->setXY(yawCaseGoal().x(), yawCaseGoal().y());
+            goal->setYaw(yaw);
+            ss.setStartAndGoalStates(start, goal, scenario.goalTolerance);
+            auto planner = std::make_shared<FRTree>(ss.getSpaceInformation());
+            scenario.robot.model = model;
+            planner->setRobot(scenario.robot);
+            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, kSensorSeed));
+            ss.setPlanner(planner);
+            ASSERT_EQ(ss.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << what.str();
+            const og::PathGeometric &path = ss.getSolutionPath();
+            ASSERT_GE(path.getStateCount(), 2u) << what.str();
+            bool inRange = true;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                inRange = inRange && ss.getStateSpace()->satisfiesBounds(path.getState(i));
+            EXPECT_TRUE(inRange) << what.str();
+            EXPECT_GT(path.length(), 13.5) << what.str();  // SO2StateSpace::distance asserts on every state
+            const std::vector<Pose2> &driven = planner->getExecutedPath();
+            EXPECT_EQ(driven.front().yaw, wrapAngle(yaw)) << what.str();
+            EXPECT_TRUE(std::all_of(driven.begin(), driven.end(), [](const Pose2 &p) { return inSo2Range(p.yaw); }))
+                << what.str();
+            const PathCheck check = checkPath(*checker, driven);
+            EXPECT_TRUE(check.collisionFree) << what.str();
+            EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << what.str();  // no full turn hidden in a wrap
+            EXPECT_LE((driven.back().position() - yawCaseGoal()).norm(), scenario.goalTolerance + 1e-9) << what.str();
+        }
+}
+
+TEST(FRTree, SmallestAcceptedFootprintNavigates)
+{
+    // A footprint of Footprint::kMinimumArea (a 1 mm square) is a valid robot: it is driven through the shipped
+    // sparse forest like the real one, with no exception or abort from inside the planner. About 0.3 s of CPU.
+    Scenario s = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_sparse.yaml");
+    s.robot.footprint = Footprint::box(1e-3, 1e-3);
+    ASSERT_GE(s.robot.footprint.area(), Footprint::kMinimumArea);
+    Navigation nav(s);
+    expectReachedSafely(nav, nav.solve(60.0), "1 mm robot");
+}
+
+TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
 {
     Scenario s = openWorld();
     // A closed box of walls around the goal.
@@ -194,10 +276,84 @@ TEST(FRTree, EnclosedGoalEndsWithNoSolution)
     s.world.setBounds(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(11, 5)));
     Navigation nav(s);
     const auto status = nav.solve(300.0);
-    EXPECT_EQ(status, ob::PlannerStatus::ABORT);  // the tree ran out, long before the time limit
+    // The tree ran out, long before the time limit: the path driven so far, with the distance left.
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(nav.planner->getStats().exhausted);
-    EXPECT_FALSE(nav.pdef->hasSolution());
+    EXPECT_FALSE(nav.planner->getStats().reached);
+    ASSERT_TRUE(nav.pdef->hasApproximateSolution());
+    const auto *path = nav.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    EXPECT_EQ(path->getStateCount(), nav.planner->getExecutedPath().size());
+    const double left = (nav.planner->getExecutedPath().back().position() - s.goal).norm();
+    EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
+    EXPECT_GT(left, 0.9);  // outside the walls, 1 m from the goal at best
     EXPECT_TRUE(nav.check().collisionFree);
+}
+
+TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
+{
+    // Nothing FRTree decides may depend on the machine's load: Ipopt is bounded by iterations alone. The same
+    // navigation alone, then while busy threads keep every core loaded, drives the identical path.
+    const Scenario scenario = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_moderate.yaml");
+    auto drive = [&scenario]
+    {
+        Navigation nav(scenario);
+        EXPECT_EQ(nav.solve(600.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return nav.planner->getExecutedPath();
+    };
+    const std::vector<Pose2> alone = drive();
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> load;
+    for (unsigned k = 0; k < std::max(2u, 2 * std::thread::hardware_concurrency()); ++k)
+        load.emplace_back(
+            [&stop]
+            {
+                volatile double x = 1.0;
+                while (!stop.load(std::memory_order_relaxed))
+                    x = x * 1.0000001 + 1e-9;
+            });
+    const std::vector<Pose2> loaded = drive();
+    stop = true;
+    for (std::thread &t : load)
+        t.join();
+    ASSERT_EQ(alone.size(), loaded.size());
+    for (std::size_t i = 0; i < alone.size(); ++i)
+    {
+        ASSERT_EQ(alone[i].x, loaded[i].x) << "pose " << i;
+        ASSERT_EQ(alone[i].y, loaded[i].y) << "pose " << i;
+        ASSERT_EQ(alone[i].yaw, loaded[i].yaw) << "pose " << i;
+    }
+}
+
+TEST(FRTree, GoalSelectionParameters)
+{
+    Navigation nav(openWorld());
+    EXPECT_EQ(nav.planner->getGoalSelection(), "global");
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "paper"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Paper);
+    try
+    {
+        nav.planner->params().setParam("goal_selection", "greedy");
+        ADD_FAILURE() << "goal_selection greedy accepted";
+    }
+    catch (const std::exception &e)
+    {
+        EXPECT_STREQ(e.what(), "FRTree: parameter goal_selection must be 'global', 'hybrid' or 'paper', got 'greedy'");
+    }
+    EXPECT_THROW(nav.planner->setBranchSwitchCost(-1.0), ompl::Exception);
+    EXPECT_THROW(nav.planner->setCostToGoWeight(0.5), ompl::Exception);
+    EXPECT_TRUE(nav.planner->params().setParam("branch_switch_cost", "2.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getBranchSwitchCost(), 2.5);
+    EXPECT_TRUE(nav.planner->params().setParam("cost_to_go_weight", "1.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getCostToGoWeight(), 1.5);
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "hybrid"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Hybrid);
+    // Every choice reaches the goal of the open world.
+    for (const char *mode : {"paper", "hybrid", "global"})
+    {
+        Navigation run(openWorld());
+        run.planner->setGoalSelection(mode);
+        expectReachedSafely(run, run.solve(60.0), mode);
+    }
 }
 
 TEST(FRTree, RejectsANonSE2Space)
