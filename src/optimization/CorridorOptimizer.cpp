@@ -33,10 +33,24 @@ namespace ompl_frtree
         class IpoptAdapter : public Ipopt::TNLP
         {
         public:
-            IpoptAdapter(const CorridorNlp &nlp, std::vector<double> initial, const Duals *duals)
-                : nlp_(nlp), initial_(std::move(initial)), startDuals_(duals)
+            IpoptAdapter(const CorridorNlp &nlp, std::vector<double> initial, const Duals *duals,
+                         const std::function<bool()> &stop)
+                : nlp_(nlp), initial_(std::move(initial)), startDuals_(duals), stop_(stop)
             {
             }
+
+            /** \brief False (Ipopt stops with User_Requested_Stop) once the stop request fires. */
+            bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Index, const Ipopt::IpoptData *,
+                                       Ipopt::IpoptCalculatedQuantities *) override
+            {
+                stopped_ = stop_ && stop_();
+                return !stopped_;
+            }
+
+            /** \brief Whether the stop request ended the solve. */
+            bool stopped() const { return stopped_; }
 
             bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnzJac, Ipopt::Index &nnzHess,
                               IndexStyleEnum &style) override
@@ -140,6 +154,8 @@ namespace ompl_frtree
             const CorridorNlp &nlp_;
             std::vector<double> initial_;
             const Duals *startDuals_;
+            const std::function<bool()> &stop_;
+            bool stopped_{false};
             std::vector<double> solution_;
             Duals duals_;
         };
@@ -286,6 +302,7 @@ namespace ompl_frtree
         double maxYawRate;
         OptimizerParams params;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+        std::function<bool()> stop;
 
         Impl(const Footprint &f, RobotModel m, double v, double w, const OptimizerParams &p)
             : footprint(f), model(m), maxSpeed(v), maxYawRate(w), params(p)
@@ -487,7 +504,7 @@ namespace ompl_frtree
                                             : warm   ? params.warmStartMu
                                                      : params.coldStartMu);
         options->SetStringValue("warm_start_init_point", useDuals ? "yes" : "no");
-        Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z, useDuals ? &duals : nullptr);
+        Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z, useDuals ? &duals : nullptr, stop);
         const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
         ++result.solves;
         if (Ipopt::IsValid(app->Statistics()))
@@ -496,6 +513,11 @@ namespace ompl_frtree
         {
             z = adapter->solution();
             duals = adapter->duals();
+        }
+        if (adapter->stopped())
+        {
+            result.message = "stopped";
+            return false;
         }
         if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level)
         {
@@ -574,6 +596,11 @@ namespace ompl_frtree
         ContainmentDuals kept;
         for (int attempt = 0; attempt <= params.maxRetries; ++attempt)
         {
+            if (stop && stop())
+            {
+                result.message = "stopped";
+                return result;
+            }
             setup.containment.clear();
             for (const auto &[k, r, j, i] : selected)
                 setup.containment.push_back({k, problem.corridor[r].halfPlanes()[j], i});
@@ -699,5 +726,10 @@ namespace ompl_frtree
     const OptimizerParams &CorridorOptimizer::params() const
     {
         return impl_->params;
+    }
+
+    void CorridorOptimizer::setStopRequest(std::function<bool()> stop)
+    {
+        impl_->stop = std::move(stop);
     }
 }  // namespace ompl_frtree

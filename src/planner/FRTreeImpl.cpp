@@ -220,7 +220,7 @@ namespace ompl_frtree
             std::size_t last = full;
             CorridorProblem problem;
             OptimizationResult result;
-            for (std::size_t k = 0; k < attempts.size() && !result.success; ++k)
+            for (std::size_t k = 0; k < attempts.size() && !result.success && result.message != "stopped"; ++k)
             {
                 if (k > 0 && attempts[k].first == attempts[k - 1].first && attempts[k].second == attempts[k - 1].second)
                     continue;
@@ -228,7 +228,7 @@ namespace ompl_frtree
                 problem = windowProblem(corridor, first, last, attempts[k].second);
                 result = m.optimizer.solve(problem);
             }
-            if (!result.success)
+            if (!result.success && result.message != "stopped")
                 result = m.patientOptimizer.solve(problem);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             const bool final = last + 1 == corridor.size();
@@ -416,6 +416,10 @@ namespace ompl_frtree
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
                   CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
+        // The termination condition also ends an optimization under way (between Ipopt iterations), so solve()
+        // returns soon after it fires, whatever the length of the corridor being driven.
+        m.optimizer.setStopRequest([&ptc] { return ptc(); });
+        m.patientOptimizer.setStopRequest([&ptc] { return ptc(); });
         tree = std::make_unique<FreeRegionTree>(start.position());
         if (goalSelection != GoalSelectionMode::Paper)
             startGlobalChoice(bounds);
@@ -501,7 +505,7 @@ namespace ompl_frtree
                 const std::size_t pathBefore = path.size();
                 NodeId lastNode = FreeRegionTree::NO_NODE;
                 bool arrived = false;
-                for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore; ++k)
+                for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore && !ptc; ++k)
                 {
                     std::vector<CorridorRegion> &corridor = corridors[k];
                     if (corridor.empty())
@@ -514,6 +518,8 @@ namespace ompl_frtree
                 rec.optimizationSucceeded = arrived;
                 if (arrived)
                     current = choice.node;
+                else if (ptc)  // stopped on the way (the node is not to blame): the next cycle returns
+                    break;
                 else
                 {
                     ++stats.optimizationFailures;

@@ -285,6 +285,38 @@ TEST(Optimization, LCorridorWithoutRoomToTurnFails)
     EXPECT_FALSE(result.message.empty());
 }
 
+TEST(Optimization, StopRequestEndsTheSolve)
+{
+    // A stop request that fires at once ends the solve at Ipopt's first iteration; one that never fires changes
+    // nothing; one that fires after three requests ends it within the iterations asked so far.
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate);
+    const CorridorProblem p = problem(Pose2(0.4, 0.3, 0.0), lCorridor(true), {1.7, 1.7});
+    const OptimizationResult free = optimizer.solve(p);
+    ASSERT_TRUE(free.success) << free.message;
+    ASSERT_GT(free.iterations, 3);
+
+    optimizer.setStopRequest([] { return true; });
+    OptimizationResult stopped = optimizer.solve(p);
+    EXPECT_FALSE(stopped.success);
+    EXPECT_EQ(stopped.message, "stopped");
+    EXPECT_TRUE(stopped.trajectory.empty());
+    EXPECT_LE(stopped.iterations, 0);
+
+    int asked = 0;
+    optimizer.setStopRequest([&asked] { return ++asked > 3; });
+    stopped = optimizer.solve(p);
+    EXPECT_EQ(stopped.message, "stopped");
+    EXPECT_EQ(asked, 4);
+    EXPECT_LT(stopped.iterations, free.iterations);
+
+    optimizer.setStopRequest([] { return false; });
+    const OptimizationResult again = optimizer.solve(p);
+    EXPECT_TRUE(again.success) << again.message;
+    EXPECT_EQ(again.iterations, free.iterations);
+    optimizer.setStopRequest(nullptr);
+    EXPECT_EQ(optimizer.solve(p).iterations, free.iterations);
+}
+
 TEST(Optimization, GapNarrowerThanLengthPassesWithSuitableHeading)
 {
     const double gap = 0.5;

@@ -2,6 +2,7 @@
 #define OMPL_FRTREE_OPTIMIZATION_CORRIDOR_OPTIMIZER_
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -188,6 +189,11 @@ namespace ompl_frtree
         /** \brief Optimize a trajectory for \e problem; start from \e warmStart (a previous solution, shifted in
             time to the knot nearest the new start) when given, else from the corridor reference. */
         OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart = nullptr);
+
+        /** \brief A stop request (e.g. a planner termination condition), asked at every Ipopt iteration and
+            before every re-solve: once it returns true, solve() ends with success false and the message
+            "stopped". Ipopt is otherwise bounded by iterations alone. None by default. */
+        void setStopRequest(std::function<bool()> stop);
 
         /** \brief The reason \e problem cannot be solved as posed (empty when it is well formed). */
         std::string validate(const CorridorProblem &problem) const;
