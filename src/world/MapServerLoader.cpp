@@ -138,7 +138,8 @@ namespace ompl_frtree
             m.resolution = r.positive(resolution, "resolution");
             // Finer cells would vanish beside the origin's coordinates (1e-300 m at x = 4 gives a map of no extent).
             if (m.resolution < ScenarioLimits::minMapResolution)
-                r.fail(resolution, "resolution", "must be at least 0.001 m per cell, got '" + resolution.Scalar() + "'");
+                r.fail(resolution, "resolution",
+                       "must be at least 0.001 m per cell, got '" + resolution.Scalar() + "'");
             const YAML::Node origin = r.required(root, "", "origin");
             const auto o = r.numbers(origin, "origin", 3, "[x, y, yaw]");
             if (o[2] != 0.0)

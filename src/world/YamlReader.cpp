@@ -189,8 +189,7 @@ namespace ompl_frtree
         if (!node.IsSequence())
             fail(node, field, "expected a sequence of points [[x, y], ...], got " + describe(node));
         if (node.size() > maxCount)
-            fail(node, field,
-                 "at most " + std::to_string(maxCount) + " vertices, got " + std::to_string(node.size()));
+            fail(node, field, "at most " + std::to_string(maxCount) + " vertices, got " + std::to_string(node.size()));
         std::vector<Eigen::Vector2d> result;
         for (std::size_t i = 0; i < node.size(); ++i)
             result.push_back(point(node[i], index(field, i)));

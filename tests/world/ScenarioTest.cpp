@@ -576,8 +576,8 @@ TEST(Scenario, ObstaclesOverlappingTheStartAreNamed)
 
 TEST(Scenario, GoalOnTheBoundsLoads)
 {
-    const Scenario s = loadScenario(write(tempDir() / "corner.yaml",
-                                          "bounds: {min: [0, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [15, 5]\n"));
+    const Scenario s = loadScenario(write(
+        tempDir() / "corner.yaml", "bounds: {min: [0, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [15, 5]\n"));
     EXPECT_EQ(s.goal, Eigen::Vector2d(15, 5));
     expectMessage("bounds: {min: [0, 0], max: [15, 5]}\nstart: [0.5, 2.5, 0.0]\ngoal: [15.000001, 5]\n", 3,
                   "goal: lies outside the bounds");
@@ -585,12 +585,11 @@ TEST(Scenario, GoalOnTheBoundsLoads)
 
 TEST(Scenario, DuplicatedAndCollinearVerticesAreDropped)
 {
-    const Scenario s = loadScenario(write(tempDir() / "vertices.yaml",
-                                          kHead +
-                                              "robot:\n  footprint: [[0.3, 0.2], [0.3, 0.2], [-0.3, 0.2], [-0.3, "
-                                              "-0.2], [0, -0.2], [0.3, -0.2]]\n"
-                                              "obstacles:\n  - {polygon: [[3, 1], [3, 1], [3.5, 1], [4, 1], [4, 2], "
-                                              "[3, 2], [3, 1]]}\n"));
+    const Scenario s = loadScenario(write(
+        tempDir() / "vertices.yaml", kHead + "robot:\n  footprint: [[0.3, 0.2], [0.3, 0.2], [-0.3, 0.2], [-0.3, "
+                                             "-0.2], [0, -0.2], [0.3, -0.2]]\n"
+                                             "obstacles:\n  - {polygon: [[3, 1], [3, 1], [3.5, 1], [4, 1], [4, 2], "
+                                             "[3, 2], [3, 1]]}\n"));
     const std::vector<Eigen::Vector2d> square{{3, 1}, {4, 1}, {4, 2}, {3, 2}};
     EXPECT_EQ(std::get<PolygonObstacle>(s.world.obstacles()[0]).polygon.vertices(), square);
     EXPECT_EQ(s.robot.footprint.vertices().size(), 4u);
@@ -628,7 +627,8 @@ TEST(Scenario, LimitsAreErrorsNotAllocations)
     expectMessage(many + "]\n", 4, "obstacles: at most 100000 obstacles, got 100001");
     std::string polygon = kHead + "obstacles:\n  - {polygon: [";
     for (std::size_t i = 0; i <= ScenarioLimits::maxPolygonVertices; ++i)
-        polygon += (i ? ", [" : "[") + std::to_string(std::cos(i * 0.006)) + ", " + std::to_string(std::sin(i * 0.006)) + "]";
+        polygon +=
+            (i ? ", [" : "[") + std::to_string(std::cos(i * 0.006)) + ", " + std::to_string(std::sin(i * 0.006)) + "]";
     expectMessage(polygon + "]}\n", 5, "obstacles[0].polygon: at most 1000 vertices, got 1001");
     std::string footprint = kHead + "robot:\n  footprint: [";
     for (std::size_t i = 0; i <= ScenarioLimits::maxFootprintVertices; ++i)
@@ -636,7 +636,8 @@ TEST(Scenario, LimitsAreErrorsNotAllocations)
     expectMessage(footprint + "]\n", 5, "robot.footprint: at most 100 vertices, got 101");
 
     const fs::path dir = tempDir();
-    const std::string big = write(dir / "big.yaml", kHead + "# " + std::string(ScenarioLimits::maxFileBytes, 'x') + "\n");
+    const std::string big =
+        write(dir / "big.yaml", kHead + "# " + std::string(ScenarioLimits::maxFileBytes, 'x') + "\n");
     try
     {
         loadScenario(big);
@@ -666,15 +667,15 @@ TEST(Scenario, MapLimitsAreErrorsNotAllocations)
     const std::string yaml = "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
     EXPECT_EQ(mapMessage("image: map.pgm\nresolution: 0.0001\norigin: [0, 0, 0]\n"),
               ":2: resolution: must be at least 0.001 m per cell, got '0.0001'");
-    EXPECT_EQ(mapMessage(yaml, "P5\n10000 10000\n255\n"),
-              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
-                  "': truncated pixel data (0 of 100000000 bytes)");
-    EXPECT_EQ(mapMessage(yaml, "P2\n100 100\n255\n0 0 0\n"),
-              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
-                  "': truncated pixel data (6 of 19999 or more bytes)");
-    EXPECT_EQ(mapMessage(yaml, "P5\n10001 10000\n255\n"),
-              ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
-                  "': image too large (more than 100000000 pixels)");
+    EXPECT_EQ(mapMessage(yaml, "P5\n10000 10000\n255\n"), ":1: image: cannot read image '" +
+                                                              (tempDir() / "map.pgm").string() +
+                                                              "': truncated pixel data (0 of 100000000 bytes)");
+    EXPECT_EQ(mapMessage(yaml, "P2\n100 100\n255\n0 0 0\n"), ":1: image: cannot read image '" +
+                                                                 (tempDir() / "map.pgm").string() +
+                                                                 "': truncated pixel data (6 of 19999 or more bytes)");
+    EXPECT_EQ(mapMessage(yaml, "P5\n10001 10000\n255\n"), ":1: image: cannot read image '" +
+                                                              (tempDir() / "map.pgm").string() +
+                                                              "': image too large (more than 100000000 pixels)");
     EXPECT_EQ(mapMessage(yaml, "P2\n00000000000000002 2\n255\n0 0 0 0\n"),
               ":1: image: cannot read image '" + (tempDir() / "map.pgm").string() +
                   "': a PGM header or data token longer than 16 characters");
