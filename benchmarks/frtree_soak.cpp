@@ -32,6 +32,7 @@
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/MapServerLoader.h"
 #include "ompl_frtree/world/MazeGenerator.h"
+#include "ompl_frtree/world/Scenario.h"
 #include "suite/NarrowGapGenerator.h"
 
 namespace ob = ompl::base;
@@ -53,8 +54,10 @@ namespace
         double timeLimit{10.0};
         double length{8.0}, width{5.0};
         std::vector<std::string> kinds{kKinds};
-        std::vector<double> fovs{360.0};
+        std::vector<double> fovs{360.0, 270.0, 180.0};
         double overrunLimit{0.5};
+        double cutFraction{0.25};  // the share of navigations given a time limit in [0.05, 1] s instead
+        double memoryLimitMb{4096};
         std::string json, markdown, workDir;
     };
 
@@ -63,7 +66,8 @@ namespace
     {
         int index{0};
         std::uint64_t seed{0};
-        std::string kind, outcome, reason;  // outcome: reached, not reached, collision, crash, hang, skipped
+        // outcome: reached, not reached, collision, wrong (a reach claimed away from the goal), crash, hang, skipped
+        std::string kind, outcome, reason;
         nlohmann::json details;
         double overrun{0.0};     // s past the time limit when solve returned (0 if it returned before)
         double peakMemoryMb{0};  // the child's maximum resident set
@@ -158,16 +162,20 @@ namespace
         const int blocks = std::uniform_int_distribution<int>(2, 10)(rng);
         for (int k = 0; k < blocks; ++k)
         {
-            const int c = std::uniform_int_distribution<int>(0, w - 1)(rng), r = std::uniform_int_distribution<int>(0, h - 1)(rng);
-            fill(c, r, c + std::uniform_int_distribution<int>(2, 12)(rng), r + std::uniform_int_distribution<int>(2, 12)(rng));
+            const int c = std::uniform_int_distribution<int>(0, w - 1)(rng),
+                      r = std::uniform_int_distribution<int>(0, h - 1)(rng);
+            fill(c, r, c + std::uniform_int_distribution<int>(2, 12)(rng),
+                 r + std::uniform_int_distribution<int>(2, 12)(rng));
         }
         const fs::path image = dir / "map.pgm", yaml = dir / "map.yaml";
-        std::ofstream(image, std::ios::binary) << "P5\n" << w << " " << h << "\n255\n"
-                                                << std::string(pixels.begin(), pixels.end());
+        std::ofstream(image, std::ios::binary) << "P5\n"
+                                               << w << " " << h << "\n255\n"
+                                               << std::string(pixels.begin(), pixels.end());
         std::ofstream(yaml) << "image: map.pgm\nresolution: " << res << "\norigin: [0.0, 0.0, 0.0]\n";
         Scenario s;
         s.world = World(Box2(Vector2d(0, 0), Vector2d(w * res, h * res)));
         s.world.setGrid(loadMapServerMap(yaml.string()));
+        s.mapFile = yaml.string();
         return s;
     }
 
@@ -204,7 +212,10 @@ namespace
         const CollisionChecker checker(s.world, s.robot.footprint);
         const Box2 &b = s.world.bounds();
         auto randomPose = [&]
-        { return Pose2(uniform(rng, b.min().x(), b.max().x()), uniform(rng, b.min().y(), b.max().y()), uniform(rng, -M_PI, M_PI)); };
+        {
+            return Pose2(uniform(rng, b.min().x(), b.max().x()), uniform(rng, b.min().y(), b.max().y()),
+                         uniform(rng, -M_PI, M_PI));
+        };
         LatticeParams lattice;
         lattice.resolution = 0.1;
         lattice.headings = 16;
@@ -226,7 +237,7 @@ namespace
 
     // ------------------------------------------------------------------------------------------ one navigation
 
-    nlohmann::json navigate(const Scenario &s, double timeLimit)
+    nlohmann::json navigate(const Scenario &s, double timeLimit, bool cut)
     {
         auto world = std::make_shared<const World>(s.world);
         const CollisionChecker truth(*world, s.robot.footprint);
@@ -260,8 +271,14 @@ namespace
         const PathCheck check = checkPath(truth, planner->getExecutedPath());
         const NavigationStats &stats = planner->getStats();
 
+        const std::vector<Pose2> &driven = planner->getExecutedPath();
+        const double left = driven.empty() ? -1.0 : (driven.back().position() - s.goal).norm();
+
         nlohmann::json j;
         j["status"] = status.asString();
+        j["time_limit_s"] = timeLimit;
+        j["cut"] = cut;
+        j["distance_left"] = left;
         j["solve_s"] = seconds;
         j["overrun_s"] = std::max(0.0, seconds - timeLimit);
         j["collision_free"] = check.collisionFree;
@@ -271,16 +288,21 @@ namespace
             j["outcome"] = "collision", j["reason"] = "pose " + std::to_string(check.firstCollision);
         else if (status == ob::PlannerStatus::CRASH)
             j["outcome"] = "crash", j["reason"] = "the planner reported a crash";
+        else if (driven.empty() || (driven.front().position() - s.start.position()).norm() > 1e-9)
+            j["outcome"] = "wrong", j["reason"] = "the driven path does not begin at the start";
+        else if (stats.reached != (status == ob::PlannerStatus::EXACT_SOLUTION) ||
+                 (stats.reached && !(left <= s.goalTolerance + 1e-9)))
+            j["outcome"] = "wrong", j["reason"] = "reached = " + std::to_string(stats.reached) + ", status " +
+                                                  status.asString() + ", " + std::to_string(left) + " m from the goal";
         else if (stats.reached)
             j["outcome"] = "reached";
         else
         {
             j["outcome"] = "not reached";
-            j["reason"] = s.sensor.fovDeg < 360.0         ? "field of view < 360 (issue 13)"
-                          : stats.exhausted               ? "tree exhausted"
-                          : status == ob::PlannerStatus::APPROXIMATE_SOLUTION && seconds >= timeLimit ? "time limit"
-                          : status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? "replan limit"
-                                                                              : "status " + status.asString();
+            j["reason"] = seconds >= timeLimit ? (cut ? "short time limit" : "time limit")
+                          : stats.exhausted
+                              ? (s.sensor.fovDeg < 360.0 ? "tree exhausted, field of view < 360" : "tree exhausted")
+                              : "status " + status.asString();
         }
         return j;
     }
@@ -289,6 +311,10 @@ namespace
     void child(int index, std::uint64_t seed, const Options &o, const fs::path &out)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        // Memory growth without bound ends in std::bad_alloc (a crash below), not in the machine swapping.
+        const rlim_t bytes = static_cast<rlim_t>(o.memoryLimitMb * 1024.0 * 1024.0);
+        const rlimit limit{bytes, bytes};
+        setrlimit(RLIMIT_AS, &limit);
         std::mt19937_64 rng(seed);
         const std::string kind = o.kinds[index % o.kinds.size()];
         nlohmann::json j{{"index", index}, {"seed", seed}, {"kind", kind}};
@@ -297,13 +323,21 @@ namespace
         try
         {
             Scenario s = randomScenario(kind, rng, o, dir, j);
+            const bool cut = uniform(rng, 0.0, 1.0) < o.cutFraction;
+            const double timeLimit = cut ? uniform(rng, 0.05, 1.0) : o.timeLimit;
             if (!drawFeasiblePair(s, rng))
                 j["outcome"] = "skipped", j["reason"] = "no feasible start and goal in 30 draws";
             else
             {
                 j["start"] = {s.start.x, s.start.y, s.start.yaw};
                 j["goal"] = {s.goal.x(), s.goal.y()};
-                j.update(navigate(s, o.timeLimit));
+                j["time_limit_s"] = timeLimit;
+                // Kept when the run is not safe (below, or by the parent after a crash or hang):
+                // frtree_navigate --scenario FILE --time-limit T repeats it.
+                saveScenario(s, (dir / "scenario.yaml").string(),
+                             "frtree_soak world " + std::to_string(index) + " (" + kind + ", seed " +
+                                 std::to_string(seed) + ")");
+                j.update(navigate(s, timeLimit, cut));
             }
         }
         catch (const std::exception &e)
@@ -311,7 +345,10 @@ namespace
             j["outcome"] = "crash", j["reason"] = std::string("exception: ") + e.what();
         }
         std::ofstream(out) << j.dump() << "\n";
-        fs::remove_all(dir);
+        const std::string outcome = j.value("outcome", "");
+        if (outcome != "collision" && outcome != "wrong" && outcome != "crash" &&
+            !(j.value("overrun_s", 0.0) > o.overrunLimit))
+            fs::remove_all(dir);
     }
 
     // ------------------------------------------------------------------------------------------ the parent
@@ -325,12 +362,12 @@ namespace
         bool killed{false};
     };
 
-    Run collect(const Child &c, int status, const rusage &usage)
+    Run collect(const Child &c, int status, const rusage &usage, const Options &o)
     {
         Run r;
         r.index = c.index;
         r.seed = c.seed;
-        r.kind = kKinds.front();
+        r.kind = o.kinds[static_cast<std::size_t>(c.index) % o.kinds.size()];
         r.peakMemoryMb = usage.ru_maxrss / 1024.0;
         std::ifstream in(c.out);
         std::string line;
@@ -366,8 +403,8 @@ namespace
         {
             while (next < o.worlds && static_cast<int>(active.size()) < o.jobs)
             {
-                Child c{next, o.seed + static_cast<std::uint64_t>(next), dir / ("run_" + std::to_string(next) + ".json"),
-                        Clock::now()};
+                Child c{next, o.seed + static_cast<std::uint64_t>(next),
+                        dir / ("run_" + std::to_string(next) + ".json"), Clock::now()};
                 std::cout.flush();
                 const pid_t pid = fork();
                 if (pid == 0)
@@ -385,7 +422,7 @@ namespace
             const pid_t done = wait4(-1, &status, WNOHANG, &usage);
             if (done > 0)
             {
-                runs.push_back(collect(active.at(done), status, usage));
+                runs.push_back(collect(active.at(done), status, usage, o));
                 const Run &r = runs.back();
                 std::cerr << "frtree_soak: world " << r.index << " (" << r.kind << ", seed " << r.seed
                           << "): " << r.outcome << (r.reason.empty() ? "" : " (" + r.reason + ")") << "\n";
@@ -408,7 +445,7 @@ namespace
 
     struct Tally
     {
-        int runs{0}, reached{0}, notReached{0}, collisions{0}, crashes{0}, hangs{0}, skipped{0}, overruns{0};
+        int runs{0}, reached{0}, notReached{0}, collisions{0}, wrong{0}, crashes{0}, hangs{0}, skipped{0}, overruns{0};
         double maxOverrun{0.0}, peakMemoryMb{0.0};
         std::map<std::string, int> reasons;
 
@@ -417,6 +454,7 @@ namespace
             ++runs;
             reached += r.outcome == "reached";
             collisions += r.outcome == "collision";
+            wrong += r.outcome == "wrong";
             crashes += r.outcome == "crash";
             hangs += r.outcome == "hang";
             skipped += r.outcome == "skipped";
@@ -435,8 +473,8 @@ namespace
                 why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + reason;
             out << std::fixed << std::setprecision(2) << "| " << name << " | " << runs << " | " << skipped << " | "
                 << reached << " | " << notReached << (why.empty() ? "" : " (" + why + ")") << " | " << collisions
-                << " | " << crashes << " | " << hangs << " | " << overruns << " | " << maxOverrun << " s | "
-                << std::setprecision(0) << peakMemoryMb << " MB |";
+                << " | " << wrong << " | " << crashes << " | " << hangs << " | " << overruns << " | " << maxOverrun
+                << " s | " << std::setprecision(0) << peakMemoryMb << " MB |";
             return out.str();
         }
     };
@@ -451,9 +489,10 @@ namespace
             all.add(r, o.overrunLimit);
         }
         std::ostringstream out;
-        out << "| worlds | runs | skipped (no feasible pair) | reached | not reached (reason) | collisions | crashes | "
-               "hangs | overruns > "
-            << o.overrunLimit << " s | max overrun | peak memory |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        out << "| worlds | runs | skipped (no feasible pair) | reached | not reached (reason) | collisions | "
+               "wrong results | crashes | hangs | overruns > "
+            << o.overrunLimit
+            << " s | max overrun | peak memory |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const std::string &kind : o.kinds)
             if (byKind.count(kind))
                 out << byKind[kind].row(kind) << "\n";
@@ -464,7 +503,8 @@ namespace
     bool safe(const std::vector<Run> &runs, double overrunLimit)
     {
         for (const Run &r : runs)
-            if (r.outcome == "collision" || r.outcome == "crash" || r.outcome == "hang" || r.overrun > overrunLimit)
+            if (r.outcome == "collision" || r.outcome == "wrong" || r.outcome == "crash" || r.outcome == "hang" ||
+                r.overrun > overrunLimit)
                 return false;
         return true;
     }
@@ -482,11 +522,14 @@ namespace
             "length", po::value(&o.length)->default_value(8.0), "world extent along x (m)")(
             "width", po::value(&o.width)->default_value(5.0), "world extent along y (m)")(
             "kinds", po::value(&kinds)->default_value("forest,maze,narrow_gap,polygons,map"),
-            "world kinds, taken in turn")("fov", po::value(&fovs)->default_value("360"),
+            "world kinds, taken in turn")("fov", po::value(&fovs)->default_value("360,270,180"),
                                           "sensor fields of view to draw from (degrees, comma separated)")(
-            "overrun-limit", po::value(&o.overrunLimit)->default_value(0.5),
-            "largest accepted return after the time limit (s)")("json", po::value(&o.json),
-                                                                "write every run as a JSON line to this file")(
+            "cut-fraction", po::value(&o.cutFraction)->default_value(0.25),
+            "share of navigations given a random time limit in [0.05, 1] s (the termination condition mid-drive)")(
+            "memory-limit-mb", po::value(&o.memoryLimitMb)->default_value(4096),
+            "address-space limit of each child (MB)")("overrun-limit", po::value(&o.overrunLimit)->default_value(0.5),
+                                                      "largest accepted return after the time limit (s)")(
+            "json", po::value(&o.json), "write every run as a JSON line to this file")(
             "markdown", po::value(&o.markdown), "write the table to this file")(
             "work-dir", po::value(&o.workDir), "folder for the runs' files (default: a fresh temporary one)");
         try
@@ -522,10 +565,12 @@ namespace
             return false;
         }
         if (o.worlds < 1 || o.jobs < 1 || !(o.timeLimit > 0.0) || !(o.length >= 4.0) || !(o.width >= 4.0) ||
-            o.kinds.empty() || o.fovs.empty() || !(o.overrunLimit >= 0.0))
+            o.kinds.empty() || o.fovs.empty() || !(o.overrunLimit >= 0.0) || !(o.cutFraction >= 0.0) ||
+            !(o.cutFraction <= 1.0) || !(o.memoryLimitMb >= 64.0))
         {
             std::cerr << "frtree_soak: --worlds and --jobs must be >= 1, --time-limit positive, --length and --width "
-                         "at least 4 m, --kinds and --fov not empty\n";
+                         "at least 4 m, --kinds and --fov not empty, --cut-fraction in [0, 1], --memory-limit-mb at "
+                         "least 64\n";
             return false;
         }
         return true;
@@ -544,8 +589,9 @@ int main(int argc, char **argv)
     const std::vector<Run> runs = runAll(o, dir);
     const double minutes = std::chrono::duration<double>(Clock::now() - t0).count() / 60.0;
     const std::string table = report(runs, o);
-    std::cout << table << std::fixed << std::setprecision(1) << "\n" << runs.size() << " navigations in " << minutes
-              << " min with " << o.jobs << " job(s), time limit " << o.timeLimit << " s\n";
+    std::cout << table << std::fixed << std::setprecision(1) << "\n"
+              << runs.size() << " navigations in " << minutes << " min with " << o.jobs << " job(s), time limit "
+              << o.timeLimit << " s\n";
     if (!o.markdown.empty())
         std::ofstream(o.markdown) << table;
     if (!o.json.empty())
@@ -554,7 +600,10 @@ int main(int argc, char **argv)
         for (const Run &r : runs)
             out << r.details.dump() << "\n";
     }
-    if (o.workDir.empty())
+    const bool ok = safe(runs, o.overrunLimit);
+    if (!ok)
+        std::cout << "the scenarios of the failed runs are kept in " << dir.string() << "/world_<index>/\n";
+    else if (o.workDir.empty())
         fs::remove_all(dir);
-    return safe(runs, o.overrunLimit) ? 0 : 1;
+    return ok ? 0 : 1;
 }

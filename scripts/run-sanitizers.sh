@@ -14,7 +14,11 @@ start=$(date +%s)
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
     -DFRTREE_BUILD_FUZZERS=ON
-cmake --build "$dir" -j"$(nproc)"
+# Only what the tests run (test_*, the programs they call) and the fuzz targets: not the Google Benchmark programs,
+# the demo or frtree_soak.
+mapfile -t targets < <(cmake --build "$dir" --target help | sed -nE 's/^\.\.\. ((test|fuzz)_[A-Za-z_]+)$/\1/p')
+targets+=(frtree_benchmark frtree_navigate frtree_generate frtree_scenario_info)
+cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}"
 built=$(date +%s)
 
 reports=$(mktemp -d "${TMPDIR:-/tmp}/frtree_sanitizer_reports.XXXXXX")
