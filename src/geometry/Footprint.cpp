@@ -89,6 +89,14 @@ namespace ompl_frtree
     {
         if (!(length > 0.0) || !(width > 0.0) || !std::isfinite(length) || !std::isfinite(width))
             throw std::invalid_argument("box footprint needs a positive finite length and width");
+        // A box too small for the planner's tolerances is 'too small' whatever its sides, also below the distance
+        // at which isValidShape merges its corners into fewer than 3 vertices (one message for every such box).
+        if (length * width < kMinimumArea)
+        {
+            std::ostringstream message;
+            message << "footprint is too small: area below " << kMinimumArea << " m^2";
+            throw std::invalid_argument(message.str());
+        }
         const double l = 0.5 * length, w = 0.5 * width;
         return Footprint({{-l, -w}, {l, -w}, {l, w}, {-l, w}});
     }

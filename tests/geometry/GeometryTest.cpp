@@ -274,6 +274,16 @@ TEST(Geometry, FootprintRejectsBadShapes)
     {
         EXPECT_EQ(std::string(e.what()), tooSmall);
     }
+    // Also a box with a side below the distance at which corners are one vertex (its shape would be degenerate).
+    try
+    {
+        Footprint::box(1e-13, 0.4);
+        ADD_FAILURE() << "a 1e-13 m wide box accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()), tooSmall);
+    }
     EXPECT_THROW(Footprint({{0, 0}, {1e-4, 0}, {0, 1e-4}}), std::invalid_argument);
     EXPECT_NO_THROW(Footprint::box(0.01, 0.01));
     EXPECT_TRUE(Footprint::isValidShape({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));  // clockwise is fine
