@@ -81,8 +81,12 @@ namespace ompl_frtree
 
     SeenObstacleMap::Key SeenObstacleMap::key(std::int64_t ix, std::int64_t iy) const
     {
-        // 32 bits per axis: cells of 1 cm still cover +-21000 km.
-        return (ix << 32) ^ (iy & 0xffffffffLL);
+        // 32 bits per axis: cells of 1 cm still cover +-21000 km. Shifted as unsigned (a negative index shifted
+        // left is undefined behaviour in C++17; UBSan, in frtree_benchmark's receding-horizon planners), the same
+        // bits as before.
+        const std::uint64_t x = static_cast<std::uint64_t>(ix) << 32;
+        const std::uint64_t y = static_cast<std::uint64_t>(iy) & 0xffffffffULL;
+        return static_cast<Key>(x ^ y);
     }
 
     std::int64_t SeenObstacleMap::cellIndex(double v) const
