@@ -3,7 +3,9 @@
 # UndefinedBehaviorSanitizer (RelWithDebInfo, -fno-sanitize-recover=all) in its own build directory (build-asan),
 # with the libFuzzer targets of fuzz/ beside it. Any sanitizer report fails it, also one from a program a test runs
 # (the reports go to files, whatever the program's exit code). Tests labelled "slow" run their short seed lists
-# (FRTREE_SHORT_SEEDS=1); the doxygen check (label "docs") is not compiled code and is left out.
+# (FRTREE_SHORT_SEEDS=1); those labelled "timed" (tests/Labels.cmake: their expected end needs more speed than
+# this build has within their time limits), the doxygen check (label "docs", not compiled code) and the package
+# test (label "package": it installs the library, which this build does not link) are left out.
 # Usage: scripts/run-sanitizers.sh [extra ctest arguments, e.g. -R Scenario]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +29,7 @@ export ASAN_OPTIONS="detect_leaks=1:strict_init_order=1:check_initialization_ord
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
 export FRTREE_SHORT_SEEDS=1
 status=0
-ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" -LE docs "$@" || status=$?
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" -LE "docs|package|timed" "$@" || status=$?
 end=$(date +%s)
 
 if compgen -G "$reports/*" > /dev/null; then

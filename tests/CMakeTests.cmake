@@ -2,7 +2,9 @@
 add_test(NAME Package.OutsideProjectBuildsAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/outside_project -P ${CMAKE_CURRENT_SOURCE_DIR}/package/OutsideProject.cmake)
-set_tests_properties(Package.OutsideProjectBuildsAndRuns PROPERTIES TIMEOUT 600)
+# Label package: it installs the library and builds an outside project against it without sanitizers, so the
+# sanitizer pass (which builds only the tests and the programs they run) leaves it out.
+set_tests_properties(Package.OutsideProjectBuildsAndRuns PROPERTIES TIMEOUT 600 LABELS package)
 
 # The API docs build without a single doxygen warning (skipped where doxygen is not installed).
 find_program(FRTREE_DOXYGEN doxygen)
