@@ -538,7 +538,7 @@ TEST(FRTree, SensorWithOneBeamEndsCleanly)
         s.sensor.beams = 1;
         s.sensor.fovDeg = fov;
         Navigation nav(s);
-        expectCleanEnd(nav, ob::PlannerStatus::ABORT, "one beam, fov " + std::to_string(fov));
+        expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "one beam, fov " + std::to_string(fov));
         EXPECT_TRUE(nav.planner->getStats().exhausted);
     }
 }
@@ -561,7 +561,7 @@ TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
 {
     Navigation nav(openWorld());
     nav.planner->setSensor(std::make_shared<ZeroRangeSensor>());
-    expectCleanEnd(nav, ob::PlannerStatus::ABORT, "all zero");
+    expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "all zero");
     EXPECT_TRUE(nav.planner->getStats().exhausted);
     ASSERT_EQ(nav.planner->getExecutedPath().size(), 1u);
     EXPECT_EQ(nav.planner->getExecutedPath().front().position(), nav.scenario.start.position());
@@ -570,40 +570,53 @@ TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
 TEST(FRTree, GoalOnTheBoundsEndsCleanly)
 {
     // On the far wall of a 5 x 3 m world, within reach of a 0.4 m tolerance (the robot's centre can come within
-    // 0.3 m, half its length, plus FRTree's 2.5 cm), and in the corner, where it cannot come within 0.36 m. FRTree
-    // reaches neither: a goal on the wall lies in no free region, so the robot only ever aims at replanning
-    // points, explores everything and gives up.
-    for (const Eigen::Vector2d &goal : {Eigen::Vector2d(5.0, 1.5), Eigen::Vector2d(5.0, 3.0)})
+    // 0.3 m, half its length, plus FRTree's 2.5 cm): reached. In the corner, where it cannot come within 0.36 m
+    // plus the margins: the goal lies in no free region, so the robot only ever aims at replanning points,
+    // explores everything and gives up with the driven path.
+    const std::vector<std::pair<Eigen::Vector2d, ob::PlannerStatus::StatusType>> cases{
+        {Eigen::Vector2d(5.0, 1.5), ob::PlannerStatus::EXACT_SOLUTION},
+        {Eigen::Vector2d(5.0, 3.0), ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+    for (const auto &[goal, status] : cases)
     {
         Scenario s = smallWorld();
         s.goal = goal;
         s.goalTolerance = 0.4;
         Navigation nav(s);
-        expectCleanEnd(nav, ob::PlannerStatus::ABORT, "goal on the bounds");
-        EXPECT_TRUE(nav.planner->getStats().exhausted);
+        std::ostringstream what;
+        what << "goal on the bounds at (" << goal.x() << ", " << goal.y() << ")";
+        expectCleanEnd(nav, status, what.str());
+        EXPECT_EQ(nav.planner->getStats().exhausted, status != ob::PlannerStatus::EXACT_SOLUTION) << what.str();
     }
 }
 
 TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
 {
-    // In a 5 x 3 m world every end of every range ends cleanly, collision-free; these do not reach the goal 3 m
-    // away (measured; each is a limit of the planner, not of the test): one replan ends before it gets there;
-    // a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's last trajectory towards
-    // the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with a 0.1 rad backward angle,
-    // a 0.2 m safety margin or only the paper's directions (sampled_directions 0) the tree runs out in this box.
+    // In a 5 x 3 m world every end of every range (every value of a choice) ends cleanly, collision-free; these
+    // do not reach the goal 3 m away (measured; each is a limit of the planner, not of the test): one replan ends
+    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's
+    // last trajectory towards the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with
+    // only the paper's directions (sampled_directions 0) the tree runs out in this box. Each that does not reach
+    // ends with the driven path as an approximate solution.
     const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
         {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"sensor_range = 0.5", ob::PlannerStatus::ABORT},
-        {"goal_tolerance = 0.01", ob::PlannerStatus::ABORT},
-        {"backward_angle = 0.1", ob::PlannerStatus::ABORT},
-        {"safety_margin = 0.2", ob::PlannerStatus::ABORT},
-        {"sampled_directions = 0", ob::PlannerStatus::ABORT}};
+        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"goal_tolerance = 0.01", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sampled_directions = 0", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
     const Navigation probe(smallWorld());
     for (const auto &[name, param] : probe.planner->params().getParams())
     {
+        // "lo:hi" or "lo:step:hi": both ends; "a,b,c" (a choice): every value.
         const std::string range = param->getRangeSuggestion();
-        const std::string lo = range.substr(0, range.find(':')), hi = range.substr(range.rfind(':') + 1);
-        for (const std::string &value : {lo, hi})
+        std::vector<std::string> values;
+        if (range.find(',') != std::string::npos)
+        {
+            std::istringstream list(range);
+            for (std::string item; std::getline(list, item, ',');)
+                values.push_back(item);
+        }
+        else
+            values = {range.substr(0, range.find(':')), range.substr(range.rfind(':') + 1)};
+        for (const std::string &value : values)
         {
             Navigation nav(smallWorld());
             ASSERT_TRUE(nav.planner->params().setParam(name, value)) << name << " = " << value;
