@@ -11,7 +11,6 @@ set(frtree_slow_tests
     FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity10
     FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/PaperDensity10
     FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity12
-    FRTree/FRTreeForest.ReachesSeededForestsCollisionFree/GlobalDensity15
     Benchmark.LogLoadsIntoTheDatabaseWithPlannersAndRunColumns
     Benchmark.InfeasibleWorldsAreDetectedAndLeftOutOfTheRates)
 set(frtree_timed_tests
