@@ -27,6 +27,8 @@ reports=$(mktemp -d "${TMPDIR:-/tmp}/frtree_sanitizer_reports.XXXXXX")
 export ASAN_OPTIONS="detect_leaks=1:strict_init_order=1:check_initialization_order=1:log_path=$reports/asan"
 [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ] && export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
+# Leaks inside system libraries (fontconfig) are not ours: scripts/lsan-suppressions.txt.
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
 export FRTREE_SHORT_SEEDS=1
 status=0
 ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" -LE "docs|package|timed" "$@" || status=$?
