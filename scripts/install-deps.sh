@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages.
+# Installs every build, test and tool dependency of ompl_frtree from Debian 12 packages (clang, its sanitizer and
+# libFuzzer runtimes and llvm-symbolizer for scripts/run-sanitizers.sh and scripts/run-fuzz.sh).
 # Idempotent; works as root or through sudo.
 # "install-deps.sh slurm" also installs Slurm and munge for scripts/test-slurm.sh (not by default: on a machine with
 # systemd, installing them enables their system services).
@@ -14,6 +15,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     python3 python3-matplotlib python3-numpy sqlite3
     doxygen graphviz
+    clang libclang-rt-14-dev llvm-14
 )
 for group in "$@"; do
     case "$group" in

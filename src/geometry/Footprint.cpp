@@ -7,6 +7,12 @@
 
 namespace ompl_frtree
 {
+    namespace
+    {
+        // Vertices closer than this are the same vertex (m).
+        constexpr double kSameVertex = 1e-12;
+    }  // namespace
+
     bool Footprint::isValidShape(const std::vector<Eigen::Vector2d> &vertices, std::string *why)
     {
         auto fail = [why](const std::string &message)
@@ -20,14 +26,24 @@ namespace ompl_frtree
         for (const auto &v : vertices)
             if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
                 return fail("footprint vertices must be finite numbers");
+        // A vertex repeated in a row (or the first repeated at the end) is one vertex: a zero-length edge has no
+        // direction, and its turn would be lost from the total below.
+        std::vector<Eigen::Vector2d> distinct;
+        for (const auto &v : vertices)
+            if (distinct.empty() || (v - distinct.back()).norm() > kSameVertex)
+                distinct.push_back(v);
+        while (distinct.size() > 1 && (distinct.front() - distinct.back()).norm() <= kSameVertex)
+            distinct.pop_back();
+        if (distinct.size() < 3)
+            return fail("footprint is degenerate (zero area)");
         // Convex iff every turn has the same sign (collinear turns allowed), and the polygon is simple.
         int sign = 0;
         double turning = 0.0;
-        const std::size_t n = vertices.size();
+        const std::size_t n = distinct.size();
         for (std::size_t i = 0; i < n; ++i)
         {
-            const Eigen::Vector2d e1 = vertices[(i + 1) % n] - vertices[i];
-            const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
+            const Eigen::Vector2d e1 = distinct[(i + 1) % n] - distinct[i];
+            const Eigen::Vector2d e2 = distinct[(i + 2) % n] - distinct[(i + 1) % n];
             const double c = e1.x() * e2.y() - e1.y() * e2.x();
             turning += std::atan2(c, e1.dot(e2));
             if (std::abs(c) <= 1e-12 * e1.norm() * e2.norm())  // collinear, whatever the size of the shape
@@ -73,6 +89,14 @@ namespace ompl_frtree
     {
         if (!(length > 0.0) || !(width > 0.0) || !std::isfinite(length) || !std::isfinite(width))
             throw std::invalid_argument("box footprint needs a positive finite length and width");
+        // A box too small for the planner's tolerances is 'too small' whatever its sides, also below the distance
+        // at which isValidShape merges its corners into fewer than 3 vertices (one message for every such box).
+        if (length * width < kMinimumArea)
+        {
+            std::ostringstream message;
+            message << "footprint is too small: area below " << kMinimumArea << " m^2";
+            throw std::invalid_argument(message.str());
+        }
         const double l = 0.5 * length, w = 0.5 * width;
         return Footprint({{-l, -w}, {l, -w}, {l, w}, {-l, w}});
     }

@@ -1,6 +1,9 @@
 // FRTree: the OMPL planner, its errors, and navigation outcomes on seeded worlds checked against ground truth.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <map>
+
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -162,9 +165,13 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so worlds passable
     // only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
     // here it would cost more than the navigations.
+    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
+    // as many reach as the full list's count implies.
     const ForestCase &c = GetParam();
+    const std::size_t wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::size_t{3} : c.seeds.size();
+    const std::vector<std::uint64_t> seeds(c.seeds.begin(), c.seeds.begin() + std::min(wanted, c.seeds.size()));
     int reached = 0;
-    for (const std::uint64_t seed : c.seeds)
+    for (const std::uint64_t seed : seeds)
     {
         ForestParams params;
         params.density = c.density;
@@ -186,7 +193,8 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
             EXPECT_LE(check.length, c.maxLengthScale * straight) << "seed " << seed;
         }
     }
-    EXPECT_GE(reached, c.required) << reached << " of " << c.seeds.size() << " reached";
+    const int skipped = static_cast<int>(c.seeds.size() - seeds.size());
+    EXPECT_GE(reached, std::max(0, c.required - skipped)) << reached << " of " << seeds.size() << " reached";
 }
 
 // Measured with frtree_navigate (docs/benchmarks.md, "Dense forests"; outcomes do not depend on machine load): the
@@ -708,4 +716,144 @@ TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
     EXPECT_EQ(stopped.planner->getStats().replans, 0);
     EXPECT_TRUE(stopped.planner->getStats().scanMs.empty());
     EXPECT_EQ(stopped.planner->getExecutedPath().size(), 1u);
+}
+
+namespace
+{
+    // A sensor that sees a wall at zero range in every direction (a robot blinded, or pressed against a wall).
+    class ZeroRangeSensor : public Sensor
+    {
+    public:
+        Scan scan(const Pose2 &pose) override
+        {
+            Scan s;
+            s.pose = pose;
+            s.maxRange = 5.0;
+            for (int i = 0; i < 360; ++i)
+            {
+                s.angles.push_back(-M_PI + i * M_PI / 180.0);
+                s.ranges.push_back(0.0);
+            }
+            return s;
+        }
+        double range() const override { return 5.0; }
+    };
+
+    // 5 x 3 m, empty: start and goal 3 m apart, in one scan of the default 5 m lidar.
+    Scenario smallWorld()
+    {
+        Scenario s = openWorld();
+        s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 3)));
+        s.start = Pose2(1.0, 1.5, 0.0);
+        s.goal = Eigen::Vector2d(4.0, 1.5);
+        return s;
+    }
+
+    // A navigation that ends within its time limit, collision-free against the true world, with status `status`.
+    void expectCleanEnd(Navigation &nav, ob::PlannerStatus::StatusType status, const std::string &what)
+    {
+        const ob::PlannerStatus result = nav.solve(60.0);
+        EXPECT_EQ(result, status) << what << ": " << result.asString();
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << what << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << what;
+        EXPECT_EQ(nav.planner->getStats().reached, status == ob::PlannerStatus::EXACT_SOLUTION) << what;
+    }
+}  // namespace
+
+TEST(FRTree, SensorWithOneBeamEndsCleanly)
+{
+    for (double fov : {360.0, 90.0})
+    {
+        Scenario s = openWorld();
+        s.sensor.beams = 1;
+        s.sensor.fovDeg = fov;
+        Navigation nav(s);
+        expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "one beam, fov " + std::to_string(fov));
+        EXPECT_TRUE(nav.planner->getStats().exhausted);
+    }
+}
+
+TEST(FRTree, ScansOfAllMissesLeadToTheGoal)
+{
+    // 2 m of range in the middle of a 30 x 30 m world: the first scans see nothing at all.
+    Scenario s = openWorld();
+    s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(30, 30)));
+    s.start = Pose2(10.0, 15.0, 0.0);
+    s.goal = Eigen::Vector2d(20.0, 15.0);
+    s.sensor.range = 2.0;
+    Navigation nav(s);
+    const Scan first = LidarSensor(nav.world, s.sensor).scan(s.start);
+    EXPECT_TRUE(std::all_of(first.ranges.begin(), first.ranges.end(), [](double r) { return std::isinf(r); }));
+    expectCleanEnd(nav, ob::PlannerStatus::EXACT_SOLUTION, "all misses");
+}
+
+TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
+{
+    Navigation nav(openWorld());
+    nav.planner->setSensor(std::make_shared<ZeroRangeSensor>());
+    expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "all zero");
+    EXPECT_TRUE(nav.planner->getStats().exhausted);
+    ASSERT_EQ(nav.planner->getExecutedPath().size(), 1u);
+    EXPECT_EQ(nav.planner->getExecutedPath().front().position(), nav.scenario.start.position());
+}
+
+TEST(FRTree, GoalOnTheBoundsEndsCleanly)
+{
+    // On the far wall of a 5 x 3 m world, within reach of a 0.4 m tolerance (the robot's centre can come within
+    // 0.3 m, half its length, plus FRTree's 2.5 cm): reached. In the corner, where it cannot come within 0.36 m
+    // plus the margins: the goal lies in no free region, so the robot only ever aims at replanning points,
+    // explores everything and gives up with the driven path.
+    const std::vector<std::pair<Eigen::Vector2d, ob::PlannerStatus::StatusType>> cases{
+        {Eigen::Vector2d(5.0, 1.5), ob::PlannerStatus::EXACT_SOLUTION},
+        {Eigen::Vector2d(5.0, 3.0), ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+    for (const auto &[goal, status] : cases)
+    {
+        Scenario s = smallWorld();
+        s.goal = goal;
+        s.goalTolerance = 0.4;
+        Navigation nav(s);
+        std::ostringstream what;
+        what << "goal on the bounds at (" << goal.x() << ", " << goal.y() << ")";
+        expectCleanEnd(nav, status, what.str());
+        EXPECT_EQ(nav.planner->getStats().exhausted, status != ob::PlannerStatus::EXACT_SOLUTION) << what.str();
+    }
+}
+
+TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
+{
+    // In a 5 x 3 m world every end of every range (every value of a choice) ends cleanly, collision-free; these
+    // do not reach the goal 3 m away (measured; each is a limit of the planner, not of the test): one replan ends
+    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's
+    // last trajectory towards the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with
+    // only the paper's directions (sampled_directions 0) the tree runs out in this box. Each that does not reach
+    // ends with the driven path as an approximate solution.
+    const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
+        {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"goal_tolerance = 0.01", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sampled_directions = 0", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+    const Navigation probe(smallWorld());
+    for (const auto &[name, param] : probe.planner->params().getParams())
+    {
+        // "lo:hi" or "lo:step:hi": both ends; "a,b,c" (a choice): every value.
+        const std::string range = param->getRangeSuggestion();
+        std::vector<std::string> values;
+        if (range.find(',') != std::string::npos)
+        {
+            std::istringstream list(range);
+            for (std::string item; std::getline(list, item, ',');)
+                values.push_back(item);
+        }
+        else
+            values = {range.substr(0, range.find(':')), range.substr(range.rfind(':') + 1)};
+        for (const std::string &value : values)
+        {
+            Navigation nav(smallWorld());
+            ASSERT_TRUE(nav.planner->params().setParam(name, value)) << name << " = " << value;
+            const auto it = notReached.find(name + " = " + value);
+            expectCleanEnd(nav, it == notReached.end() ? ob::PlannerStatus::EXACT_SOLUTION : it->second,
+                           name + " = " + value);
+        }
+    }
 }
