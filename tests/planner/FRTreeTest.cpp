@@ -354,6 +354,9 @@ INSTANTIATE_TEST_SUITE_P(
         UntunedCase{"OmniDensity4", 0.4, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
         UntunedCase{"OmniDensity7", 0.7, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
         UntunedCase{"OmniDensity10", 1.0, RobotModel::Omnidirectional, 0.0, 0.0, 101, 106, 3},
+        // Measured at 1.2: 2 of 6 (102, 103); seed 104 has no path keeping 1 cm from the trunks, the tree runs out
+        // on 101, 105 and 106 (the dense-clutter limit, docs/benchmarks.md "Dense forests").
+        UntunedCase{"OmniDensity12", 1.2, RobotModel::Omnidirectional, 0.0, 0.0, 101, 106, 2},
         // A unicycle (no sideways motion) through the sparse and moderate forests. Measured: 4 of 4 at 0.4; 3 of 4
         // at 0.7, where the tree runs out for seed 104 after 4 replans (the omnidirectional robot reaches it).
         UntunedCase{"UnicycleDensity4", 0.4, RobotModel::Unicycle, 0.0, 0.0, 101, 104, 3},
