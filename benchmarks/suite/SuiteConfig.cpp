@@ -295,9 +295,8 @@ namespace ompl_frtree
 
         const std::vector<std::string> &plannerTypes()
         {
-            static const std::vector<std::string> types{"frtree",        "frtree_paper", "rrtstar",
-                                                        "rrtxstatic",    "rrtconnect",   "rh_rrtstar",
-                                                        "rh_rrtxstatic", "rh_rrtconnect"};
+            static const std::vector<std::string> types{"frtree",     "frtree_paper", "rrtstar",       "rrtxstatic",
+                                                        "rrtconnect", "rh_rrtstar",   "rh_rrtxstatic", "rh_rrtconnect"};
             return types;
         }
 

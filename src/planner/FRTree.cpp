@@ -87,8 +87,9 @@ namespace ompl_frtree
                 throw ompl::Exception("FRTree", std::string("parameter ") + name + " must be a positive number");
         }
 
-        const std::pair<const char *, GoalSelectionMode> kGoalSelectionModes[] = {
-            {"global", GoalSelectionMode::Global}, {"hybrid", GoalSelectionMode::Hybrid}, {"paper", GoalSelectionMode::Paper}};
+        const std::pair<const char *, GoalSelectionMode> kGoalSelectionModes[] = {{"global", GoalSelectionMode::Global},
+                                                                                  {"hybrid", GoalSelectionMode::Hybrid},
+                                                                                  {"paper", GoalSelectionMode::Paper}};
     }  // namespace
 
     void FRTree::setSensorRange(double range)
@@ -200,8 +201,8 @@ namespace ompl_frtree
                 impl_->goalSelection = value;
                 return;
             }
-        throw ompl::Exception("FRTree", "parameter goal_selection must be 'global', 'hybrid' or 'paper', got '" +
-                                            mode + "'");
+        throw ompl::Exception("FRTree",
+                              "parameter goal_selection must be 'global', 'hybrid' or 'paper', got '" + mode + "'");
     }
     std::string FRTree::getGoalSelection() const
     {

@@ -143,9 +143,9 @@ namespace ompl_frtree
         GlobalGoalCosts costs;  // the drive from the robot through the graph, the cost-to-go around seen obstacles
         costs.driveLength = [this](NodeId id)
         {
-            return id < passageEnd.size() && passageEnd[id] != RegionGraph::NO_REGION ?
-                       graph->distanceTo(passageEnd[id], tree->node(id).replanPoint) :
-                       std::numeric_limits<double>::infinity();
+            return id < passageEnd.size() && passageEnd[id] != RegionGraph::NO_REGION
+                       ? graph->distanceTo(passageEnd[id], tree->node(id).replanPoint)
+                       : std::numeric_limits<double>::infinity();
         };
         costs.costToGo = [this](const Eigen::Vector2d &p) { return field->costToGo(p); };
         costs.branchSwitchCost = branchSwitchCost;
@@ -405,8 +405,8 @@ namespace ompl_frtree
     }
 
     FRTree::Impl::Outcome FRTree::Impl::navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal,
-                                                 const Box2 &bounds, const ob::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
-                                                 std::atomic<int> &nodes)
+                                                 const Box2 &bounds, const ob::PlannerTerminationCondition &ptc,
+                                                 std::atomic<int> &replans, std::atomic<int> &nodes)
     {
         // The global choice tests V and D where a node leads (TreeParams::historyAtFurthestRegion).
         TreeParams treeRules = treeParams;
@@ -534,11 +534,11 @@ namespace ompl_frtree
                     if (moved && lastNode != FreeRegionTree::NO_NODE)
                     {
                         // Through the graph the last region may belong to any node: its own or its parent's.
-                        const NodeId fallback = goalSelection != GoalSelectionMode::Paper ?
-                                                    tree->node(lastNode).parent :
-                                                    tree->node(choice.node).parent;
-                        current = tree->node(lastNode).expanded || fallback == FreeRegionTree::NO_NODE ? lastNode :
-                                                                                                          fallback;
+                        const NodeId fallback = goalSelection != GoalSelectionMode::Paper
+                                                    ? tree->node(lastNode).parent
+                                                    : tree->node(choice.node).parent;
+                        current =
+                            tree->node(lastNode).expanded || fallback == FreeRegionTree::NO_NODE ? lastNode : fallback;
                     }
                 }
             }

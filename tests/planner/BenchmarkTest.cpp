@@ -261,7 +261,8 @@ TEST(Benchmark, ConfigurationLimitsAreErrors)
     };
     const fs::path nul = write(dir / "nul.cfg", std::string("[problem]\ngenerator = forest\nname = a") + '\0' + "b\n");
     EXPECT_EQ(message(nul.string()), "frtree_benchmark: " + nul.string() + ":3: contains a NUL byte (not a text file)");
-    const fs::path seeds = write(dir / "seeds.cfg", "[problem]\ngenerator = forest\nseeds = 1-60000 70000-110000\n[planner]\nfrtree =\n");
+    const fs::path seeds =
+        write(dir / "seeds.cfg", "[problem]\ngenerator = forest\nseeds = 1-60000 70000-110000\n[planner]\nfrtree =\n");
     EXPECT_EQ(message(seeds.string()), "frtree_benchmark: " + seeds.string() + ":3: seeds: at most 100000 seeds");
     const fs::path big = write(dir / "big.cfg", "# " + std::string(1u << 20, 'x') + "\n");
     EXPECT_EQ(message(big.string()),

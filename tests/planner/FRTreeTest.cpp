@@ -201,18 +201,17 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 // global choice reached 10 / 10 / 8 of 10 at 0.4 / 0.7 / 1.0 with a worst length scale of 1.10 / 2.10 / 2.53, and
 // 3 of 5 at 1.2 (worst 3.34); Algorithm 2 (paper) 10 of 10 at 1.0, worst 15.9 (one world explored end to end).
 // The counts are the measured ones, the length bounds about 20% above the measured worst.
-INSTANTIATE_TEST_SUITE_P(
-    FRTree, FRTreeForest,
-    ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
-                      ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 2.5},
-                      ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 8, 3.0},
-                      ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 10, 19.0},
-                      ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 3, 4.0}),
-    [](const ::testing::TestParamInfo<ForestCase> &info)
-    {
-        return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") + "Density" +
-               std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
-    });
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
+                         ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
+                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 2.5},
+                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 8, 3.0},
+                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 10, 19.0},
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 3, 4.0}),
+                         [](const ::testing::TestParamInfo<ForestCase> &info)
+                         {
+                             return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
+                                    "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
+                         });
 
 // A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,
 // the seeds, and how many of them must be reached (set from measurement, see each instantiation).

@@ -50,7 +50,7 @@ namespace ompl_frtree
     /** \brief How FRTree chooses the next intermediate goal. */
     enum class GoalSelectionMode
     {
-        Paper,  ///< Algorithm 2: among the nodes below the current one, backtracking up the tree when none is left
+        Paper,   ///< Algorithm 2: among the nodes below the current one, backtracking up the tree when none is left
         Global,  ///< over every open node: drive through the seen free regions + cost-to-go around seen obstacles
         Hybrid   ///< Algorithm 2's candidates and backtracking, ranked and driven to as the global choice does
     };

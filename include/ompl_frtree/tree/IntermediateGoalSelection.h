@@ -98,10 +98,10 @@ namespace ompl_frtree
                                    const GlobalGoalCosts *costs = nullptr) const;
 
         /** \brief The global choice: over every feasible open node of the tree (not only those below the current
-            node), the one with the least drive length from the robot plus cost-to-go from its TreeNode::furthestPoint(), both
-            from \e costs (plus the branch switch cost where it applies). Marks the choice visited like select();
-            the result's path is the route through the tree (a fallback corridor), from is \e current, and
-            backtracked says whether the choice lies outside the current node's subtree. */
+            node), the one with the least drive length from the robot plus cost-to-go from its
+           TreeNode::furthestPoint(), both from \e costs (plus the branch switch cost where it applies). Marks the
+           choice visited like select(); the result's path is the route through the tree (a fallback corridor), from is
+           \e current, and backtracked says whether the choice lies outside the current node's subtree. */
         GoalSelectionResult selectGlobal(FreeRegionTree &tree, NodeId current, const Eigen::Vector2d &goal,
                                          const GlobalGoalCosts &costs) const;
 
