@@ -15,6 +15,17 @@ namespace ompl_frtree
         {
         public:
             ConfigError(const std::string &file, int line, const std::string &key, const std::string &message);
+            /** \brief The file the problem is in. */
+            const std::string &file() const { return file_; }
+            /** \brief The 1-based line of the problem, 0 when it has none. */
+            int line() const { return line_; }
+            /** \brief The key at fault (empty when the problem is the line's or the file's). */
+            const std::string &key() const { return key_; }
+
+        private:
+            std::string file_;
+            int line_;
+            std::string key_;
         };
 
         /** \brief One "key = value" line. */
@@ -42,8 +53,9 @@ namespace ompl_frtree
         class IniFile
         {
         public:
-            /** \brief Reads \e path. Throws ConfigError for an unreadable file, a line outside any section, a line
-                without '=', an empty key, or a key repeated within a section. */
+            /** \brief Reads \e path. Throws ConfigError for an unreadable file, one that is not a regular file or
+                is over 1 MiB, a line outside any section, a line without '=', an empty key, a key repeated within a
+                section, or a NUL byte. */
             static IniFile load(const std::string &path);
 
             /** \brief Parses \e text as if read from \e file. Same errors as load. */

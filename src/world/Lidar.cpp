@@ -32,6 +32,8 @@ namespace ompl_frtree
                 throw std::invalid_argument("LidarParams::noiseStddev must be finite and >= 0");
             if (!p.offset.isFinite())
                 throw std::invalid_argument("LidarParams::offset must be finite");
+            if (!(p.dropoutProbability >= 0.0) || !(p.dropoutProbability < 1.0))
+                throw std::invalid_argument("LidarParams::dropoutProbability must be in [0, 1)");
         }
 
         // Ray parameter of the exit from the closed box around o (o inside), 0 if o is outside.
@@ -198,10 +200,10 @@ namespace ompl_frtree
     {
         if (!pose.isFinite())
             throw std::invalid_argument("Lidar::scan: pose must be finite");
-        if (params_.noiseStddev > 0.0 && rng == nullptr)
+        if ((params_.noiseStddev > 0.0 || params_.dropoutProbability > 0.0) && rng == nullptr)
             throw std::invalid_argument("Lidar::scan: noise needs a random generator");
         Scan scan;
-        scan.pose = pose;
+        scan.pose = Pose2(pose.x, pose.y, wrapAngle(pose.yaw));  // the scan's heading in OMPL's [-pi, pi)
         scan.maxRange = params_.range;
         scan.angles = beamAngles();
         const std::size_t n = scan.angles.size();
@@ -210,7 +212,7 @@ namespace ompl_frtree
         scan.ranges.resize(n);
         for (std::size_t k = 0; k < n; ++k)
         {
-            directions[k] = unitVector(pose.yaw + scan.angles[k]);
+            directions[k] = unitVector(scan.pose.yaw + scan.angles[k]);
             scan.ranges[k] = castStatic(o, directions[k], params_.range);
         }
         // Each obstacle in range is tested only against the beams within its angular extent (plus one beam of
@@ -232,7 +234,8 @@ namespace ompl_frtree
                 continue;
             }
             const double halfWidth = std::asin(shape.bound.radius / dist) + step;
-            const double centre = std::fmod(std::atan2(rel.y(), rel.x()) - pose.yaw - first + 4.0 * M_PI, 2.0 * M_PI);
+            const double centre =
+                std::fmod(std::atan2(rel.y(), rel.x()) - scan.pose.yaw - first + 4.0 * M_PI, 2.0 * M_PI);
             for (double shift : {-2.0 * M_PI, 0.0, 2.0 * M_PI})
             {
                 const double lo = std::ceil((centre - halfWidth + shift) / step);
@@ -242,9 +245,15 @@ namespace ompl_frtree
             }
         }
         std::normal_distribution<double> noise(0.0, params_.noiseStddev);
+        std::bernoulli_distribution dropped(params_.dropoutProbability);
         for (auto &r : scan.ranges)
         {
             if (!(r <= params_.range))
+            {
+                r = kInf;
+                continue;
+            }
+            if (params_.dropoutProbability > 0.0 && dropped(*rng))
             {
                 r = kInf;
                 continue;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "YamlReader.h"
 #include "ompl_frtree/world/CollisionChecker.h"
@@ -19,8 +20,7 @@ namespace ompl_frtree
         namespace fs = std::filesystem;
 
         constexpr double kDegToRad = M_PI / 180.0;
-        // Largest beam count accepted (a 0.01 degree lidar); more is surely a typo.
-        constexpr long kMaxBeams = 36000;
+        using Limits = ScenarioLimits;
 
         std::string formatMessage(const std::string &file, int line, const std::string &field,
                                   const std::string &message)
@@ -65,12 +65,20 @@ namespace ompl_frtree
             if (box)
             {
                 r.expectMap(box, "robot.box", {"length", "width"});
-                return Footprint::box(r.positive(r.required(box, "robot.box", "length"), "robot.box.length"),
-                                      r.positive(r.required(box, "robot.box", "width"), "robot.box.width"));
+                const double length = r.positive(r.required(box, "robot.box", "length"), "robot.box.length");
+                const double width = r.positive(r.required(box, "robot.box", "width"), "robot.box.width");
+                try
+                {
+                    return Footprint::box(length, width);
+                }
+                catch (const std::invalid_argument &e)  // too small
+                {
+                    r.fail(box, "robot.box", e.what());
+                }
             }
             if (footprint)
             {
-                const auto vertices = r.points(footprint, "robot.footprint");
+                const auto vertices = r.points(footprint, "robot.footprint", Limits::maxFootprintVertices);
                 requireConvex(r, footprint, "robot.footprint", vertices, "footprint");
                 return Footprint(vertices);
             }
@@ -114,8 +122,8 @@ namespace ompl_frtree
             if (node["beams"])
             {
                 const long beams = r.integer(node["beams"], "sensor.beams");
-                if (beams < 1 || beams > kMaxBeams)
-                    r.fail(node["beams"], "sensor.beams", "must be between 1 and " + std::to_string(kMaxBeams));
+                if (beams < 1 || beams > Limits::maxBeams)
+                    r.fail(node["beams"], "sensor.beams", "must be between 1 and " + std::to_string(Limits::maxBeams));
                 sensor.beams = static_cast<int>(beams);
             }
             if (node["offset"])
@@ -154,7 +162,7 @@ namespace ompl_frtree
             }
             const std::string f = YamlReader::join(field, "polygon");
             const YAML::Node p = node["polygon"];
-            const auto vertices = r.points(p, f);
+            const auto vertices = r.points(p, f, Limits::maxPolygonVertices);
             requireConvex(r, p, f, vertices, "polygon");
             return PolygonObstacle{ConvexPolygon::fromPoints(vertices)};
         }
@@ -203,7 +211,7 @@ namespace ompl_frtree
             }
             const YAML::Node start = r.required(root, "", "start");
             const auto pose = r.numbers(start, "start", 3, "[x, y, yaw]");
-            s.start = Pose2(pose[0], pose[1], pose[2]);
+            s.start = Pose2(pose[0], pose[1], wrapAngle(pose[2]));  // any heading, kept in OMPL's [-pi, pi)
             const YAML::Node goal = r.required(root, "", "goal");
             s.goal = r.point(goal, "goal");
             if (root["goal_tolerance"])
@@ -213,6 +221,10 @@ namespace ompl_frtree
             {
                 if (!obstacles.IsSequence() && !obstacles.IsNull())
                     r.fail(obstacles, "obstacles", "expected a sequence of obstacles");
+                if (obstacles.size() > Limits::maxObstacles)
+                    r.fail(obstacles, "obstacles",
+                           "at most " + std::to_string(Limits::maxObstacles) + " obstacles, got " +
+                               std::to_string(obstacles.size()));
                 for (std::size_t i = 0; obstacles.IsSequence() && i < obstacles.size(); ++i)
                 {
                     s.world.addObstacle(readObstacle(r, obstacles[i], YamlReader::index("obstacles", i)));

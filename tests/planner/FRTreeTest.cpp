@@ -1,23 +1,38 @@
 // FRTree: the OMPL planner, its errors, and navigation outcomes on seeded worlds checked against ground truth.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <map>
+
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LatticeSearch.h"
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
+#include <atomic>
+#include <thread>
+
 #include "../support/NavigationFixture.h"
+#include "../support/YawCases.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using namespace ompl_frtree;
 using namespace ompl_frtree::testing;
 
@@ -107,6 +122,9 @@ TEST(FRTree, ReachesTheGoalInAnOpenWorld)
 TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 {
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/maze.yaml"));
+    // Algorithm 2's goal choice, set explicitly: it is the one that backtracks. The global choice (the default)
+    // compares every open node at once and drives the long way round with no backtracking to see.
+    nav.planner->setGoalSelection("paper");
     const auto status = nav.solve(240.0);
     expectReachedSafely(nav, status, "maze");
     // The tempting short route ends at an impassable gap: the robot must have backtracked through the tree at
@@ -122,12 +140,17 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
     EXPECT_GT(backtracks, 0);
 }
 
-// A forest density and how many of its first ten traversable seeds FRTree must reach: all of them. Every run,
-// reached or not, must be collision-free against the true world.
+// A forest density, the intermediate-goal choice, the seeds navigated, and what FRTree must achieve on them: at
+// least `required` reached, each reached one with a path at most `maxLengthScale` times the straight line (so at
+// most that many times the known-map optimum, which is longer). Every run, reached or not, must be
+// collision-free against the true world.
 struct ForestCase
 {
     double density;
+    const char *selection;
+    std::vector<std::uint64_t> seeds;
     int required;
+    double maxLengthScale;
 };
 
 class FRTreeForest : public ::testing::TestWithParam<ForestCase>
@@ -136,28 +159,27 @@ class FRTreeForest : public ::testing::TestWithParam<ForestCase>
 
 TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
-    // The first ten seeds whose forest has a path that keeps 1 cm from every obstacle (an SE(2) lattice search on
-    // the known map, for the footprint grown by 1 cm, decides). A random forest at 1.0 / m^2 is not always
-    // traversable for a 0.6 x 0.4 m robot, and a few are only with less clearance: seed 9 at 1.0 has a path for
-    // the exact box but none for the grown one. FRTree keeps 2.5 cm from everything it saw (regions 2 cm from the
-    // scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so such worlds are not
-    // passable for it by design. Measured with the paper's directions alone (sampled_directions 0): 7 of the ten
-    // at 1.0.
-    constexpr double clearance = 0.01;
-    const Footprint grown = Footprint::box(0.6 + 2.0 * clearance, 0.4 + 2.0 * clearance);
-    int feasible = 0, reached = 0;
-    for (std::uint64_t seed = 1; feasible < 10 && seed <= 40; ++seed)
+    // The seeds are the first ones whose forest has a path keeping 1 cm from every obstacle: `frtree_scenario_info
+    // --reference --clearance 0.01` (an SE(2) lattice search on the known map for the footprint grown by 1 cm)
+    // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 2.5 cm from everything it saw (regions 2 cm
+    // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so worlds passable
+    // only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
+    // here it would cost more than the navigations.
+    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
+    // as many reach as the full list's count implies.
+    const ForestCase &c = GetParam();
+    const std::size_t wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::size_t{3} : c.seeds.size();
+    const std::vector<std::uint64_t> seeds(c.seeds.begin(), c.seeds.begin() + std::min(wanted, c.seeds.size()));
+    int reached = 0;
+    for (const std::uint64_t seed : seeds)
     {
         ForestParams params;
-        params.density = GetParam().density;
+        params.density = c.density;
         params.seed = seed;
         const Scenario scenario = generateForest(params);
         ASSERT_NEAR(scenario.robot.footprint.area(), 0.24, 1e-12) << "the generator's robot is the 0.6 x 0.4 m box";
-        const CollisionChecker checker(scenario.world, grown);
-        if (!LatticeSearch(checker).search(scenario.start, scenario.goal, scenario.goalTolerance).found)
-            continue;
-        ++feasible;
         Navigation nav(scenario);
+        nav.planner->setGoalSelection(c.selection);
         const auto status = nav.solve(120.0);
         const PathCheck check = nav.check();
         EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
@@ -167,19 +189,281 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
             ++reached;
             EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
                       scenario.goalTolerance + 1e-9);
+            const double straight = (scenario.goal - scenario.start.position()).norm();
+            EXPECT_LE(check.length, c.maxLengthScale * straight) << "seed " << seed;
         }
     }
-    EXPECT_EQ(feasible, 10);
-    EXPECT_GE(reached, GetParam().required) << reached << " of " << feasible << " reached";
+    const int skipped = static_cast<int>(c.seeds.size() - seeds.size());
+    EXPECT_GE(reached, std::max(0, c.required - skipped)) << reached << " of " << seeds.size() << " reached";
 }
 
+// Measured with frtree_navigate (docs/benchmarks.md, "Dense forests"; outcomes do not depend on machine load): the
+// global choice reached 10 / 10 / 8 of 10 at 0.4 / 0.7 / 1.0 with a worst length scale of 1.10 / 2.10 / 2.53, and
+// 3 of 5 at 1.2 (worst 3.34); Algorithm 2 (paper) 10 of 10 at 1.0, worst 15.9 (one world explored end to end).
+// The counts are the measured ones, the length bounds about 20% above the measured worst.
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
-                         ::testing::Values(ForestCase{0.4, 10}, ForestCase{0.7, 10}, ForestCase{1.0, 10}),
-                         [](const ::testing::TestParamInfo<ForestCase> &info) {
-                             return "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
+                         ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
+                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 2.5},
+                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 8, 3.0},
+                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 10, 19.0},
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 3, 4.0}),
+                         [](const ::testing::TestParamInfo<ForestCase> &info)
+                         {
+                             return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
+                                    "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
 
-TEST(FRTree, EnclosedGoalEndsWithNoSolution)
+// A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,
+// the seeds, and how many of them must be reached (set from measurement, see each instantiation).
+struct UntunedCase
+{
+    const char *name;
+    double density;
+    RobotModel model;
+    double noiseStddev;         ///< lidar range noise (m)
+    double dropoutProbability;  ///< lidar dropped beams
+    std::uint64_t firstSeed, lastSeed;
+    int required;  ///< reached at least
+};
+
+namespace
+{
+    // How far one step of a unicycle's driven path (at most 2 cm and 2 degrees) may move across the heading: the
+    // trajectory between its samples is not exactly a unicycle's arc. Measured on the unicycle cases below: at most
+    // 1.7 mm, 0.2 mm on average; the omnidirectional robot's paths in the same forests slide up to 10 mm a step,
+    // 4-6 mm on average, so a unicycle driven as an omnidirectional robot fails this bound.
+    constexpr double kMaxUnicycleSideways = 3e-3;
+
+    // The largest displacement across the heading (the mean of the step's two yaws) over the steps of \e path.
+    double maxSidewaysStep(const std::vector<Pose2> &path)
+    {
+        double worst = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            const double yaw = path[i - 1].yaw + 0.5 * wrapAngle(path[i].yaw - path[i - 1].yaw);
+            const Eigen::Vector2d d = path[i].position() - path[i - 1].position();
+            worst = std::max(worst, std::abs(-std::sin(yaw) * d.x() + std::cos(yaw) * d.y()));
+        }
+        return worst;
+    }
+
+    // The scenario's lidar really is noisy: its first scan (seeded as the navigation's) drops returns the exact
+    // lidar has and moves the others.
+    void expectNoisyScans(const Scenario &scenario, std::uint64_t seed)
+    {
+        auto world = std::make_shared<const World>(scenario.world);
+        LidarParams exactParams = scenario.sensor;
+        exactParams.noiseStddev = 0.0;
+        exactParams.dropoutProbability = 0.0;
+        const Scan noisy = LidarSensor(world, scenario.sensor, kSensorSeed).scan(scenario.start);
+        const Scan exact = Lidar(*world, exactParams).scan(scenario.start);
+        int dropped = 0, moved = 0;
+        for (std::size_t k = 0; k < exact.size(); ++k)
+            if (exact.hit(k))
+            {
+                dropped += noisy.hit(k) ? 0 : 1;
+                moved += noisy.hit(k) && noisy.ranges[k] != exact.ranges[k] ? 1 : 0;
+            }
+        EXPECT_GT(dropped, 0) << "seed " << seed;
+        EXPECT_GT(moved, 0) << "seed " << seed;
+    }
+}  // namespace
+
+void PrintTo(const UntunedCase &c, std::ostream *os)
+{
+    *os << c.name;
+}
+
+class FRTreeUntuned : public ::testing::TestWithParam<UntunedCase>
+{
+};
+
+TEST_P(FRTreeUntuned, NavigatesCollisionFree)
+{
+    // Every seed is navigated (no lattice filter: an untraversable seed would count as not reached, and the bound
+    // was measured with it included); every run, reached or not, is re-checked against the true world with the
+    // exact footprint, position and yaw steps included. The lidar's noise is seeded (kSensorSeed), and FRTree
+    // decides nothing by the clock, so the outcome is the same on any machine; the time limit is far above the
+    // measured CPU time and is never what stops a run.
+    const UntunedCase &c = GetParam();
+    int reached = 0;
+    double maxSideways = 0.0;
+    std::ostringstream outcomes;
+    for (std::uint64_t seed = c.firstSeed; seed <= c.lastSeed; ++seed)
+    {
+        ForestParams params;
+        params.density = c.density;
+        params.seed = seed;
+        Scenario scenario = generateForest(params);
+        scenario.robot.model = c.model;
+        scenario.sensor.noiseStddev = c.noiseStddev;
+        scenario.sensor.dropoutProbability = c.dropoutProbability;
+        Navigation nav(scenario);
+        nav.planner->setGoalSelection("global");
+        if (c.noiseStddev > 0.0 || c.dropoutProbability > 0.0)
+            expectNoisyScans(scenario, seed);
+        const auto status = nav.solve(600.0);
+        const PathCheck check = nav.check();
+        if (c.model == RobotModel::Unicycle)
+        {
+            // No sideways motion: each step of the driven path goes along the heading (at its mid-step value), up
+            // to the turn within the step. An omnidirectional drive slides sideways by up to a whole step.
+            const double worst = maxSidewaysStep(nav.planner->getExecutedPath());
+            EXPECT_LE(worst, kMaxUnicycleSideways) << "seed " << seed;
+            maxSideways = std::max(maxSideways, worst);
+        }
+        EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << "seed " << seed;
+        EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << "seed " << seed;
+        const bool ok = status == ob::PlannerStatus::EXACT_SOLUTION;
+        if (ok)
+        {
+            ++reached;
+            EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
+                      scenario.goalTolerance + 1e-9)
+                << "seed " << seed;
+        }
+        const NavigationStats &stats = nav.planner->getStats();
+        // Not stopped by the clock: reached, exhausted, or out of replans (all independent of the machine).
+        EXPECT_TRUE(ok || stats.exhausted || stats.replans >= static_cast<int>(nav.planner->getMaxReplans()))
+            << "seed " << seed << " stopped by the time limit after " << stats.replans << " replans";
+        outcomes << " " << seed
+                 << (ok                ? ":reached"
+                     : stats.exhausted ? ":exhausted"
+                                       : ":stopped")
+                 << "(" << stats.replans << " replans)";
+    }
+    RecordProperty("outcomes", outcomes.str());
+    RecordProperty("max_sideways_step_um", static_cast<int>(std::lround(maxSideways * 1e6)));
+    EXPECT_GE(reached, c.required) << reached << " reached of seeds " << c.firstSeed << "-" << c.lastSeed << ":"
+                                   << outcomes.str();
+}
+
+// Seeds from 101 on: outside every range used to tune or measure the defaults (1-20 in the benchmark, 1-12 in the
+// README, 1-50 at density 1.0). The required counts come from what was measured on this branch (issue 20, with
+// goal_selection=global, all deterministic): where the README reports every world reached (omnidirectional at 0.4
+// and 0.7) the bound is the measured count; elsewhere it is one below it, as a margin for changes of the defaults.
+// CPU in Release, measured: about 1, 1.5, 22, 2.6, 18 and 1.6 s.
+INSTANTIATE_TEST_SUITE_P(
+    FRTree, FRTreeUntuned,
+    ::testing::Values(
+        // Omnidirectional robot, exact lidar. Measured: 4 of 4 at 0.4 and at 0.7; 4 of 6 at 1.0, where seed 104
+        // has no path keeping 1 cm from the trunks (lattice search) and seed 101 has one (1.12 x the straight
+        // line) that FRTree misses: its tree runs out after 206 replans.
+        UntunedCase{"OmniDensity4", 0.4, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
+        UntunedCase{"OmniDensity7", 0.7, RobotModel::Omnidirectional, 0.0, 0.0, 101, 104, 4},
+        UntunedCase{"OmniDensity10", 1.0, RobotModel::Omnidirectional, 0.0, 0.0, 101, 106, 3},
+        // Measured at 1.2: 2 of 6 (102, 103); seed 104 has no path keeping 1 cm from the trunks, the tree runs out
+        // on 101, 105 and 106 (the dense-clutter limit, docs/benchmarks.md "Dense forests").
+        UntunedCase{"OmniDensity12", 1.2, RobotModel::Omnidirectional, 0.0, 0.0, 101, 106, 2},
+        // A unicycle (no sideways motion) through the sparse and moderate forests. Measured: 4 of 4 at 0.4; 3 of 4
+        // at 0.7, where the tree runs out for seed 104 after 4 replans (the omnidirectional robot reaches it).
+        UntunedCase{"UnicycleDensity4", 0.4, RobotModel::Unicycle, 0.0, 0.0, 101, 104, 3},
+        UntunedCase{"UnicycleDensity7", 0.7, RobotModel::Unicycle, 0.0, 0.0, 101, 104, 2},
+        // A noisy lidar in the moderate forest: 2 cm range noise and 5 % of the returns dropped, seeded.
+        // Measured: 4 of 4.
+        UntunedCase{"NoisyLidarDensity7", 0.7, RobotModel::Omnidirectional, 0.02, 0.05, 101, 104, 3}),
+    [](const ::testing::TestParamInfo<UntunedCase> &info) { return std::string(info.param.name); });
+
+namespace
+{
+    // The scenarios shipped in scenarios/ (not the map_server files in scenarios/maps/), by file stem.
+    std::vector<std::string> shippedScenarios()
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : std::filesystem::directory_iterator(FRTREE_SOURCE_DIR "/scenarios"))
+            if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+                names.push_back(entry.path().stem().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+}  // namespace
+
+class FRTreeShippedScenario : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(FRTreeShippedScenario, IsReachedCollisionFree)
+{
+    // Each scenario shipped in scenarios/ (found on disk, so a new one is covered without editing this file) is
+    // navigated end to end as frtree_navigate does it, the office's map_server grid included, and the path is
+    // re-checked against the true world with the exact footprint.
+    const std::string file = FRTREE_SOURCE_DIR "/scenarios/" + GetParam() + ".yaml";
+    Navigation nav(loadScenario(file));
+    nav.planner->setGoalSelection("global");
+    expectReachedSafely(nav, nav.solve(600.0), file);
+}
+
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeShippedScenario, ::testing::ValuesIn(shippedScenarios()),
+                         [](const ::testing::TestParamInfo<std::string> &info) { return info.param; });
+
+TEST(FRTree, ShipsTheDocumentedScenarios)
+{
+    // The list the test above iterates over is not empty or partial: the README's scenarios are all there.
+    const std::vector<std::string> names = shippedScenarios();
+    for (const char *name : {"forest_dense", "forest_moderate", "forest_sparse", "maze", "narrow_gap", "office"})
+        EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+}
+
+TEST(FRTree, SimpleSetupAcceptsAnyStartAndGoalHeading)
+{
+    // FRTree in a SimpleSetup as a user writes it (demos/SimpleSetupDemo.cpp), the start and goal states set with
+    // a raw yaw of +-pi or beyond OMPL's [-pi, pi). Used to end with "no valid start state", "the goal is outside
+    // the state space bounds", or an abort in SO2StateSpace::distance. About 0.15 s of CPU per run, 14 runs.
+    Scenario scenario = loadScenario(yawScenarioFile());
+    auto world = std::make_shared<const World>(scenario.world);
+    auto checker = std::make_shared<CollisionChecker>(*world, scenario.robot.footprint);
+    for (const RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+        for (double yaw : awkwardYaws())
+        {
+            std::ostringstream what;
+            what << (model == RobotModel::Unicycle ? "unicycle" : "omnidirectional") << " start yaw "
+                 << std::setprecision(17) << yaw;
+            og::SimpleSetup ss(makeSE2StateSpace(world->bounds()));
+            ss.setStateValidityChecker([checker](const ob::State *s) { return !checker->inCollision(stateToPose(s)); });
+            ob::ScopedState<ob::SE2StateSpace> start(ss.getStateSpace()), goal(ss.getStateSpace());
+            const Pose2 from = yawCaseStart(yaw);
+            start->setXY(from.x, from.y);
+            start->setYaw(yaw);
+            goal->setXY(yawCaseGoal().x(), yawCaseGoal().y());
+            goal->setYaw(yaw);
+            ss.setStartAndGoalStates(start, goal, scenario.goalTolerance);
+            auto planner = std::make_shared<FRTree>(ss.getSpaceInformation());
+            scenario.robot.model = model;
+            planner->setRobot(scenario.robot);
+            planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, kSensorSeed));
+            ss.setPlanner(planner);
+            ASSERT_EQ(ss.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << what.str();
+            const og::PathGeometric &path = ss.getSolutionPath();
+            ASSERT_GE(path.getStateCount(), 2u) << what.str();
+            bool inRange = true;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                inRange = inRange && ss.getStateSpace()->satisfiesBounds(path.getState(i));
+            EXPECT_TRUE(inRange) << what.str();
+            EXPECT_GT(path.length(), 13.5) << what.str();  // SO2StateSpace::distance asserts on every state
+            const std::vector<Pose2> &driven = planner->getExecutedPath();
+            EXPECT_EQ(driven.front().yaw, wrapAngle(yaw)) << what.str();
+            EXPECT_TRUE(std::all_of(driven.begin(), driven.end(), [](const Pose2 &p) { return inSo2Range(p.yaw); }))
+                << what.str();
+            const PathCheck check = checkPath(*checker, driven);
+            EXPECT_TRUE(check.collisionFree) << what.str();
+            EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << what.str();  // no full turn hidden in a wrap
+            EXPECT_LE((driven.back().position() - yawCaseGoal()).norm(), scenario.goalTolerance + 1e-9) << what.str();
+        }
+}
+
+TEST(FRTree, SmallestAcceptedFootprintNavigates)
+{
+    // A footprint of Footprint::kMinimumArea (a 1 mm square) is a valid robot: it is driven through the shipped
+    // sparse forest like the real one, with no exception or abort from inside the planner. About 0.3 s of CPU.
+    Scenario s = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_sparse.yaml");
+    s.robot.footprint = Footprint::box(1e-3, 1e-3);
+    ASSERT_GE(s.robot.footprint.area(), Footprint::kMinimumArea);
+    Navigation nav(s);
+    expectReachedSafely(nav, nav.solve(60.0), "1 mm robot");
+}
+
+TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
 {
     Scenario s = openWorld();
     // A closed box of walls around the goal.
@@ -189,10 +473,84 @@ TEST(FRTree, EnclosedGoalEndsWithNoSolution)
     s.world.setBounds(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(11, 5)));
     Navigation nav(s);
     const auto status = nav.solve(300.0);
-    EXPECT_EQ(status, ob::PlannerStatus::ABORT);  // the tree ran out, long before the time limit
+    // The tree ran out, long before the time limit: the path driven so far, with the distance left.
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(nav.planner->getStats().exhausted);
-    EXPECT_FALSE(nav.pdef->hasSolution());
+    EXPECT_FALSE(nav.planner->getStats().reached);
+    ASSERT_TRUE(nav.pdef->hasApproximateSolution());
+    const auto *path = nav.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    EXPECT_EQ(path->getStateCount(), nav.planner->getExecutedPath().size());
+    const double left = (nav.planner->getExecutedPath().back().position() - s.goal).norm();
+    EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
+    EXPECT_GT(left, 0.9);  // outside the walls, 1 m from the goal at best
     EXPECT_TRUE(nav.check().collisionFree);
+}
+
+TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
+{
+    // Nothing FRTree decides may depend on the machine's load: Ipopt is bounded by iterations alone. The same
+    // navigation alone, then while busy threads keep every core loaded, drives the identical path.
+    const Scenario scenario = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_moderate.yaml");
+    auto drive = [&scenario]
+    {
+        Navigation nav(scenario);
+        EXPECT_EQ(nav.solve(600.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return nav.planner->getExecutedPath();
+    };
+    const std::vector<Pose2> alone = drive();
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> load;
+    for (unsigned k = 0; k < std::max(2u, 2 * std::thread::hardware_concurrency()); ++k)
+        load.emplace_back(
+            [&stop]
+            {
+                volatile double x = 1.0;
+                while (!stop.load(std::memory_order_relaxed))
+                    x = x * 1.0000001 + 1e-9;
+            });
+    const std::vector<Pose2> loaded = drive();
+    stop = true;
+    for (std::thread &t : load)
+        t.join();
+    ASSERT_EQ(alone.size(), loaded.size());
+    for (std::size_t i = 0; i < alone.size(); ++i)
+    {
+        ASSERT_EQ(alone[i].x, loaded[i].x) << "pose " << i;
+        ASSERT_EQ(alone[i].y, loaded[i].y) << "pose " << i;
+        ASSERT_EQ(alone[i].yaw, loaded[i].yaw) << "pose " << i;
+    }
+}
+
+TEST(FRTree, GoalSelectionParameters)
+{
+    Navigation nav(openWorld());
+    EXPECT_EQ(nav.planner->getGoalSelection(), "global");
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "paper"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Paper);
+    try
+    {
+        nav.planner->params().setParam("goal_selection", "greedy");
+        ADD_FAILURE() << "goal_selection greedy accepted";
+    }
+    catch (const std::exception &e)
+    {
+        EXPECT_STREQ(e.what(), "FRTree: parameter goal_selection must be 'global', 'hybrid' or 'paper', got 'greedy'");
+    }
+    EXPECT_THROW(nav.planner->setBranchSwitchCost(-1.0), ompl::Exception);
+    EXPECT_THROW(nav.planner->setCostToGoWeight(0.5), ompl::Exception);
+    EXPECT_TRUE(nav.planner->params().setParam("branch_switch_cost", "2.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getBranchSwitchCost(), 2.5);
+    EXPECT_TRUE(nav.planner->params().setParam("cost_to_go_weight", "1.5"));
+    EXPECT_DOUBLE_EQ(nav.planner->getCostToGoWeight(), 1.5);
+    EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "hybrid"));
+    EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Hybrid);
+    // Every choice reaches the goal of the open world.
+    for (const char *mode : {"paper", "hybrid", "global"})
+    {
+        Navigation run(openWorld());
+        run.planner->setGoalSelection(mode);
+        expectReachedSafely(run, run.solve(60.0), mode);
+    }
 }
 
 TEST(FRTree, RejectsANonSE2Space)
@@ -311,17 +669,193 @@ TEST(FRTree, RejectsBadParameters)
 
 TEST(FRTree, ReportsPlannerDataAndHonoursATinyTimeLimit)
 {
+    // The limit is a termination condition that fires once two replanning cycles are done, and records how many
+    // cycles had been done when it was first seen true: solve must return without starting another one (a
+    // planner that ignores its condition drives on to the goal). No clock is involved, so the bound holds on any
+    // machine under any load; the wall-clock side is the soak's and the benchmark's to check.
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_dense.yaml"));
-    const auto status = nav.solve(0.05);
-    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(nav.check().collisionFree);
+    nav.planner->setGoalSelection("global");
+    const FRTree &planner = *nav.planner;
+    int firedAt = -1;
+    const ob::PlannerTerminationCondition limit(
+        [&planner, &firedAt]
+        {
+            const bool fire = planner.getStats().replans >= 2;
+            if (fire && firedAt < 0)
+                firedAt = planner.getStats().replans;
+            return fire;
+        });
+    const auto status = nav.planner->solve(limit);
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(firedAt, 2);
+    EXPECT_EQ(nav.planner->getStats().replans, 2);  // none started after the condition was observed
+    EXPECT_FALSE(nav.planner->getStats().reached);
+    EXPECT_FALSE(nav.planner->getStats().exhausted);
+    EXPECT_EQ(nav.planner->getReplanHistory().size(), 2u);
+    ASSERT_TRUE(nav.pdef->hasApproximateSolution());
+    const double left = (nav.planner->getExecutedPath().back().position() - nav.scenario.goal).norm();
+    EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
+    EXPECT_GT(left, 5.0);  // two cycles of a 5 m sensor do not cross the 15 m forest
+    const PathCheck check = nav.check();
+    EXPECT_TRUE(check.collisionFree);
+    EXPECT_LE(check.maxStep, 0.02 + 1e-9);
+    EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9);
     ob::PlannerData data(nav.si);
     nav.planner->getPlannerData(data);
     for (const char *p : {"replans INTEGER", "tree nodes INTEGER", "dead nodes INTEGER", "tree construction time REAL",
                           "goal selection time REAL", "trajectory optimization time REAL", "scan time REAL"})
         EXPECT_EQ(data.properties.count(p), 1u) << p;
+    EXPECT_EQ(data.properties["replans INTEGER"], "2");
     EXPECT_GT(std::stod(data.properties["scan time REAL"]), 0.0);  // at least the first scan
     EXPECT_EQ(std::stoi(data.properties["tree nodes INTEGER"]), static_cast<int>(nav.planner->getTree().size()));
     EXPECT_GE(data.numVertices(), 1u);
     EXPECT_EQ(data.numEdges() + 1, data.numVertices());  // a tree
+
+    // A condition already true: no cycle, not even a scan; the solution is the start alone.
+    Navigation stopped(loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_dense.yaml"));
+    EXPECT_EQ(stopped.planner->solve(ob::PlannerTerminationCondition([] { return true; })),
+              ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(stopped.planner->getStats().replans, 0);
+    EXPECT_TRUE(stopped.planner->getStats().scanMs.empty());
+    EXPECT_EQ(stopped.planner->getExecutedPath().size(), 1u);
+}
+
+namespace
+{
+    // A sensor that sees a wall at zero range in every direction (a robot blinded, or pressed against a wall).
+    class ZeroRangeSensor : public Sensor
+    {
+    public:
+        Scan scan(const Pose2 &pose) override
+        {
+            Scan s;
+            s.pose = pose;
+            s.maxRange = 5.0;
+            for (int i = 0; i < 360; ++i)
+            {
+                s.angles.push_back(-M_PI + i * M_PI / 180.0);
+                s.ranges.push_back(0.0);
+            }
+            return s;
+        }
+        double range() const override { return 5.0; }
+    };
+
+    // 5 x 3 m, empty: start and goal 3 m apart, in one scan of the default 5 m lidar.
+    Scenario smallWorld()
+    {
+        Scenario s = openWorld();
+        s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 3)));
+        s.start = Pose2(1.0, 1.5, 0.0);
+        s.goal = Eigen::Vector2d(4.0, 1.5);
+        return s;
+    }
+
+    // A navigation that ends within its time limit, collision-free against the true world, with status `status`.
+    void expectCleanEnd(Navigation &nav, ob::PlannerStatus::StatusType status, const std::string &what)
+    {
+        const ob::PlannerStatus result = nav.solve(60.0);
+        EXPECT_EQ(result, status) << what << ": " << result.asString();
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << what << ": collision at pose " << check.firstCollision;
+        EXPECT_LE(check.maxStep, 0.02 + 1e-9) << what;
+        EXPECT_EQ(nav.planner->getStats().reached, status == ob::PlannerStatus::EXACT_SOLUTION) << what;
+    }
+}  // namespace
+
+TEST(FRTree, SensorWithOneBeamEndsCleanly)
+{
+    for (double fov : {360.0, 90.0})
+    {
+        Scenario s = openWorld();
+        s.sensor.beams = 1;
+        s.sensor.fovDeg = fov;
+        Navigation nav(s);
+        expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "one beam, fov " + std::to_string(fov));
+        EXPECT_TRUE(nav.planner->getStats().exhausted);
+    }
+}
+
+TEST(FRTree, ScansOfAllMissesLeadToTheGoal)
+{
+    // 2 m of range in the middle of a 30 x 30 m world: the first scans see nothing at all.
+    Scenario s = openWorld();
+    s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(30, 30)));
+    s.start = Pose2(10.0, 15.0, 0.0);
+    s.goal = Eigen::Vector2d(20.0, 15.0);
+    s.sensor.range = 2.0;
+    Navigation nav(s);
+    const Scan first = LidarSensor(nav.world, s.sensor).scan(s.start);
+    EXPECT_TRUE(std::all_of(first.ranges.begin(), first.ranges.end(), [](double r) { return std::isinf(r); }));
+    expectCleanEnd(nav, ob::PlannerStatus::EXACT_SOLUTION, "all misses");
+}
+
+TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
+{
+    Navigation nav(openWorld());
+    nav.planner->setSensor(std::make_shared<ZeroRangeSensor>());
+    expectCleanEnd(nav, ob::PlannerStatus::APPROXIMATE_SOLUTION, "all zero");
+    EXPECT_TRUE(nav.planner->getStats().exhausted);
+    ASSERT_EQ(nav.planner->getExecutedPath().size(), 1u);
+    EXPECT_EQ(nav.planner->getExecutedPath().front().position(), nav.scenario.start.position());
+}
+
+TEST(FRTree, GoalOnTheBoundsEndsCleanly)
+{
+    // On the far wall of a 5 x 3 m world, within reach of a 0.4 m tolerance (the robot's centre can come within
+    // 0.3 m, half its length, plus FRTree's 2.5 cm): reached. In the corner, where it cannot come within 0.36 m
+    // plus the margins: the goal lies in no free region, so the robot only ever aims at replanning points,
+    // explores everything and gives up with the driven path.
+    const std::vector<std::pair<Eigen::Vector2d, ob::PlannerStatus::StatusType>> cases{
+        {Eigen::Vector2d(5.0, 1.5), ob::PlannerStatus::EXACT_SOLUTION},
+        {Eigen::Vector2d(5.0, 3.0), ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+    for (const auto &[goal, status] : cases)
+    {
+        Scenario s = smallWorld();
+        s.goal = goal;
+        s.goalTolerance = 0.4;
+        Navigation nav(s);
+        std::ostringstream what;
+        what << "goal on the bounds at (" << goal.x() << ", " << goal.y() << ")";
+        expectCleanEnd(nav, status, what.str());
+        EXPECT_EQ(nav.planner->getStats().exhausted, status != ob::PlannerStatus::EXACT_SOLUTION) << what.str();
+    }
+}
+
+TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
+{
+    // In a 5 x 3 m world every end of every range (every value of a choice) ends cleanly, collision-free; these
+    // do not reach the goal 3 m away (measured; each is a limit of the planner, not of the test): one replan ends
+    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's
+    // last trajectory towards the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with
+    // only the paper's directions (sampled_directions 0) the tree runs out in this box. Each that does not reach
+    // ends with the driven path as an approximate solution.
+    const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
+        {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"goal_tolerance = 0.01", ob::PlannerStatus::APPROXIMATE_SOLUTION},
+        {"sampled_directions = 0", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+    const Navigation probe(smallWorld());
+    for (const auto &[name, param] : probe.planner->params().getParams())
+    {
+        // "lo:hi" or "lo:step:hi": both ends; "a,b,c" (a choice): every value.
+        const std::string range = param->getRangeSuggestion();
+        std::vector<std::string> values;
+        if (range.find(',') != std::string::npos)
+        {
+            std::istringstream list(range);
+            for (std::string item; std::getline(list, item, ',');)
+                values.push_back(item);
+        }
+        else
+            values = {range.substr(0, range.find(':')), range.substr(range.rfind(':') + 1)};
+        for (const std::string &value : values)
+        {
+            Navigation nav(smallWorld());
+            ASSERT_TRUE(nav.planner->params().setParam(name, value)) << name << " = " << value;
+            const auto it = notReached.find(name + " = " + value);
+            expectCleanEnd(nav, it == notReached.end() ? ob::PlannerStatus::EXACT_SOLUTION : it->second,
+                           name + " = " + value);
+        }
+    }
 }

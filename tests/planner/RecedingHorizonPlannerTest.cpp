@@ -2,7 +2,12 @@
 // honours the termination condition. Outcomes are checked against the true world with the exact footprint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -14,6 +19,8 @@
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/WorldValidityChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
+
+#include "../support/YawCases.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -44,9 +51,13 @@ namespace
         return w;
     }
 
+    // The inner planner's budget in the tests: evaluations of its termination condition (one per iteration of
+    // RRT*, RRTConnect and RRTX), not seconds, so what the tests assert does not move with the machine's load.
+    constexpr unsigned int kInnerIterations = 500;
+
     struct Problem
     {
-        Problem(const World &w, const ob::PlannerAllocator &inner, double innerTime = 0.2)
+        Problem(const World &w, const ob::PlannerAllocator &inner, unsigned int innerIterations = kInnerIterations)
         {
             static const bool seeded = (ompl::RNG::setSeed(7), true);  // once per process: OMPL allows no reseed
             (void)seeded;
@@ -65,7 +76,7 @@ namespace
             planner = std::make_shared<RecedingHorizonPlanner>(si, inner);
             planner->setSensor(std::make_shared<LidarSensor>(world, LidarParams{3.0, 360.0, 360, 0.0}));
             planner->setFootprint(kBox);
-            planner->setInnerTime(innerTime);
+            planner->setInnerIterations(innerIterations);
             planner->setProblemDefinition(pdef);
             planner->setup();
         }
@@ -96,6 +107,7 @@ TEST(RecedingHorizonPlanner, ReachesTheGoalThroughTreesCollisionFree)
     EXPECT_LE(check.maxStep, 0.01 + 1e-9);
     EXPECT_LE(check.maxYawStep, 0.0174533 + 1e-9);
     EXPECT_GE(check.length, 10.0 - 0.3);
+    RecordProperty("driven_poses", static_cast<int>(path.size()));  // the same on every run: no clock decides
     // More than one scan-plan-drive cycle: the 3 m sensor cannot see the goal from the start.
     EXPECT_GT(p.planner->getStats().cycles, 1);
     EXPECT_TRUE(p.planner->getStats().reached);
@@ -139,6 +151,86 @@ TEST(RecedingHorizonPlanner, HonoursTheTerminationCondition)
     EXPECT_FALSE(p.planner->getStats().reached);
 }
 
+TEST(RecedingHorizonPlanner, AcceptsAnyStartAndGoalHeading)
+{
+    // Start and goal states set with a raw yaw of +-pi or beyond OMPL's [-pi, pi) (used to be "no valid start",
+    // or an abort in SO2StateSpace::distance when the goal's distance was measured). Two cycles each (stopped by
+    // a replan count, not a clock): the driven path starts at the wrapped heading and stays inside the range.
+    for (double yaw : ompl_frtree::testing::awkwardYaws())
+    {
+        Problem p(forestStrip(),
+                  [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTConnect>(si); });
+        ob::ScopedState<ob::SE2StateSpace> start(p.si), goal(p.si);
+        start->setXY(1.0, 2.0);
+        start->setYaw(yaw);
+        goal->setXY(11.0, 2.0);
+        goal->setYaw(yaw);
+        p.pdef->clearStartStates();
+        p.pdef->addStartState(start);
+        p.pdef->setGoalState(goal, 0.3);
+        p.planner->clear();
+        const RecedingHorizonPlanner &rh = *p.planner;
+        const ob::PlannerStatus status =
+            p.planner->solve(ob::PlannerTerminationCondition([&rh] { return rh.getStats().replans >= 2; }));
+        EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << yaw;
+        const auto &path = p.planner->getExecutedPath();
+        ASSERT_GE(path.size(), 2u) << yaw;
+        EXPECT_EQ(path.front().yaw, wrapAngle(yaw)) << yaw;
+        EXPECT_TRUE(std::all_of(path.begin(), path.end(),
+                                [](const Pose2 &q) { return ompl_frtree::testing::inSo2Range(q.yaw); }))
+            << yaw;
+        EXPECT_GT(p.pdef->getSolutionPath()->length(), 0.5) << yaw;  // SO2StateSpace::distance asserts on each state
+        EXPECT_TRUE(checkPath(p.truth->checker(), path).collisionFree) << yaw;
+    }
+}
+
+namespace
+{
+    // An inner planner that never finds a path and records how many times it evaluated its termination condition
+    // before that fired: the budget it was given.
+    class CountingPlanner : public ob::Planner
+    {
+    public:
+        CountingPlanner(const ob::SpaceInformationPtr &si, std::vector<long> *budgets)
+            : ob::Planner(si, "Counting"), budgets_(budgets)
+        {
+        }
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+        {
+            long evaluations = 0;  // those that let it go on
+            while (!ptc)
+            {
+                ++evaluations;
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));  // slower than the inner time allows
+            }
+            budgets_->push_back(evaluations);
+            return ob::PlannerStatus::TIMEOUT;
+        }
+
+    private:
+        std::vector<long> *budgets_;
+    };
+}  // namespace
+
+TEST(RecedingHorizonPlanner, InnerIterationsAreADeterministicBudget)
+{
+    // With inner_iterations set, each inner query gets exactly that many evaluations of its termination condition
+    // that let it go on (the next one stops it), doubled after each failed cycle up to maxInnerTimeFactor (8) times,
+    // whatever the clock says: the inner time is not used at all. The counting planner takes at least 1 ms per
+    // evaluation, so 60 evaluations outlast the 50 ms inner time (and so on for each doubling): a time budget would cut
+    // them short. About 1.4 s of sleeping, no CPU to speak of.
+    std::vector<long> budgets;
+    Problem p(forestStrip(), [&budgets](const ob::SpaceInformationPtr &si)
+              { return std::make_shared<CountingPlanner>(si, &budgets); });
+    p.planner->setInnerTime(0.05);
+    EXPECT_TRUE(p.planner->params().setParam("inner_iterations", "60"));
+    EXPECT_EQ(p.planner->getInnerIterations(), 60u);
+    EXPECT_EQ(p.planner->solve(ob::timedPlannerTerminationCondition(600.0)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(budgets, (std::vector<long>{60, 120, 240, 480, 480}));  // maxFailures 5 cycles without progress
+    EXPECT_EQ(p.planner->getStats().replans, 5);
+    EXPECT_EQ(p.planner->getStats().failures, 5);
+}
+
 TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)
 {
     Problem p(forestStrip(), [](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTXstatic>(si); });
@@ -148,6 +240,9 @@ TEST(RecedingHorizonPlanner, NameAndParametersComeFromTheInnerPlanner)
     EXPECT_DOUBLE_EQ(p.planner->getInnerTime(), 0.3);
     EXPECT_TRUE(params.setParam("inner.range", "0.75"));
     EXPECT_DOUBLE_EQ(std::static_pointer_cast<og::RRTXstatic>(p.planner->getInnerPlanner())->getRange(), 0.75);
+    EXPECT_TRUE(params.hasParam("inner_iterations"));
+    EXPECT_TRUE(params.setParam("inner_iterations", "0"));
+    EXPECT_EQ(p.planner->getInnerIterations(), 0u);
     EXPECT_TRUE(params.hasParam("horizon"));
     EXPECT_TRUE(params.hasParam("margin"));
     EXPECT_THROW(p.planner->setInnerTime(0.0), std::invalid_argument);
