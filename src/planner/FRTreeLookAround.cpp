@@ -7,6 +7,7 @@
 
 #include "FRTreeImpl.h"
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
+#include "ompl_frtree/geometry/Segment.h"
 
 namespace ompl_frtree
 {
@@ -79,10 +80,21 @@ namespace ompl_frtree
         for (const Eigen::Vector2d &p : points)
             if (std::all_of(rows.begin(), rows.end(), [&p](const HalfPlane &h) { return h.slack(p) > kOnEdge; }))
                 rest.push_back(p);
+        // The seed segment stops where the footprint would no longer fit about it (an obstacle seen within
+        // lookReach): a segment ending at seen points grows a thin region that does not hold the robot.
         const double back = 0.5 * robot.footprint.circumscribedRadius();
-        const ConvexPolygon region =
-            decomposition.decompose(pose.position() - back * unitVector(pose.yaw),
-                                    pose.position() + (back + lookReach) * unitVector(sensorCentre()), rest);
+        const Eigen::Vector2d from = pose.position() - back * unitVector(pose.yaw);
+        const Eigen::Vector2d ahead = unitVector(sensorCentre());
+        const double clearance = 0.5 * robot.footprint.minimumWidth() + margin;
+        double reach = back + lookReach;
+        auto blocked = [&](double r)
+        {
+            return std::any_of(rest.begin(), rest.end(), [&](const Eigen::Vector2d &p)
+                               { return pointSegmentDistance(p, from, pose.position() + r * ahead) <= clearance; });
+        };
+        while (reach > back && blocked(reach))
+            reach = std::max(back, reach - lookStep);
+        const ConvexPolygon region = decomposition.decompose(from, pose.position() + reach * ahead, rest);
         for (HalfPlane &h : rows)
             h.offset -= margin;
         return region.intersection(ConvexPolygon::fromHalfPlanes(rows, region.boundingBox()));
