@@ -542,6 +542,8 @@ namespace ompl_frtree
                     OMPL_DEBUG("FRTree: the tree is exhausted; %zu pruned children reopened", reopened);
                     if (reopened > 0)
                         continue;
+                    if (returnToLook(m, sensor, current, rec, robotArea))
+                        break;  // back at a node with bearings not yet seen: the next cycle looks around there
                 }
                 if (!choice.selected())
                 {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "FRTreeImpl.h"
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
@@ -12,6 +13,7 @@
 namespace ompl_frtree
 {
     using frtree_detail::Clock;
+    using frtree_detail::CorridorRegion;
     using frtree_detail::msSince;
 
     namespace
@@ -234,15 +236,6 @@ namespace ompl_frtree
                                                                       -optimizerParams.margin);
                 if (straight || handOverSlack(anchors[node], region) >= optimizerParams.margin)
                 {
-                    if (std::getenv("FRTREE_DUMP")) {
-                        FILE *f = std::fopen(("/tmp/h13/dump_" + std::to_string(node) + ".txt").c_str(), "w");
-                        std::fprintf(f, "spot %f %f\n", c.x(), c.y());
-                        for (const auto &q : boundary) std::fprintf(f, "b %f %f\n", q.x(), q.y());
-                        for (const auto &r : recentScans) { std::fprintf(f, "s %f %f %f\n", r.scan.pose.x, r.scan.pose.y, r.scan.pose.yaw);
-                           for (const auto &q : visibleBoundaryPoints(r.scan, treeParams.boundarySpacing, r.place)) std::fprintf(f, "p %f %f\n", q.x(), q.y()); }
-                        for (const auto &q : region.vertices()) std::fprintf(f, "r %f %f\n", q.x(), q.y());
-                        std::fclose(f);
-                    }
                     look.spot = c;
                     look.spotPath = {std::move(region)};
                     return true;
@@ -275,7 +268,8 @@ namespace ompl_frtree
             return false;
         CorridorProblem problem;
         problem.start = pose;
-        if ((pose.position() - *look.spot).norm() > kAtSpot)
+        const bool away = (pose.position() - *look.spot).norm() > kAtSpot;
+        if (away)
         {
             problem.corridor.push_back(anchors[node]);
             problem.corridor.insert(problem.corridor.end(), look.spotPath.begin(), look.spotPath.end());
@@ -284,32 +278,56 @@ namespace ompl_frtree
             problem.corridor.push_back(look.spotPath.back());
         problem.target = *look.spot;
         problem.goal = Pose2(*look.spot, pose.yaw + wrapAngle(sensorHeading - sensorCentre()));
-        auto t0 = Clock::now();
-        OptimizationResult result = m.optimizer.solve(problem);
-        if (!result.success)
-            result = m.patientOptimizer.solve(problem);
-        stats.trajectoryOptimizationMs.back() += msSince(t0);
-        if (!result.success)
+        // To the spot and round in one go; else (a unicycle cannot always do both in one trajectory) to the spot
+        // with the heading kept, then round on the spot.
+        std::vector<CorridorProblem> legs{problem};
+        if (away)
         {
-            OMPL_DEBUG("FRTree: cannot turn to look at node %zu: %s", node, result.message.c_str());
-            look.noSpot = true;
-            return false;
+            CorridorProblem there = problem, round = problem;
+            there.goal.reset();  // toward the spot: it ends where the optimizer can stop
+            round.corridor = {look.spotPath.back()};
+            legs.push_back(std::move(there));
+            legs.push_back(std::move(round));
         }
-        rec.corridor.insert(rec.corridor.end(), problem.corridor.begin(), problem.corridor.end());
-        double scanMs = 0.0;
-        const bool completed = execute(sensor, result.trajectory, scanMs);
-        stats.scanMs.push_back(scanMs);
-        velocity.setZero();  // it stops to look
-        for (const ConvexPolygon &region : problem.corridor)
-            if (region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
-                robotArea = region;
-        if (!completed)
+        for (std::size_t leg = 0; leg < legs.size(); ++leg)
         {
-            look.noSpot = true;  // something newly seen is in the way
-            return false;
+            CorridorProblem &step = legs[leg];
+            step.start = pose;
+            if (leg == 2)
+                step.goal->x = pose.x, step.goal->y = pose.y;  // round where the first leg stopped
+            auto t0 = Clock::now();
+            OptimizationResult result = m.optimizer.solve(step);
+            if (!result.success)
+                result = m.patientOptimizer.solve(step);
+            stats.trajectoryOptimizationMs.back() += msSince(t0);
+            if (!result.success && leg == 0 && legs.size() > 1)
+                continue;  // try the two legs
+            if (!result.success)
+            {
+                OMPL_DEBUG("FRTree: cannot turn to look at node %zu from (%.2f, %.2f) at (%.2f, %.2f) (leg %zu of %zu): %s",
+                           node, pose.x, pose.y, look.spot->x(), look.spot->y(), leg + 1, legs.size(),
+                           result.message.c_str());
+                look.noSpot = true;
+                return false;
+            }
+            rec.corridor.insert(rec.corridor.end(), step.corridor.begin(), step.corridor.end());
+            double scanMs = 0.0;
+            const bool completed = execute(sensor, result.trajectory, scanMs);
+            stats.scanMs.push_back(scanMs);
+            velocity.setZero();  // it stops to look
+            for (const ConvexPolygon &region : step.corridor)
+                if (region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
+                    robotArea = region;
+            if (!completed)
+            {
+                look.noSpot = true;  // something newly seen is in the way
+                return false;
+            }
+            if (leg == 0)
+                break;  // there and round in one go
         }
         ++stats.looks;
-        t0 = Clock::now();
+        auto t0 = Clock::now();
         scan = scanAt(sensor, pose);
         stats.scanMs.push_back(msSince(t0));
         t0 = Clock::now();
@@ -359,6 +377,60 @@ namespace ompl_frtree
             looks[node].pending = false;
             m.update.settle(*tree, node, boundary);
         }
+    }
+
+    bool FRTree::Impl::returnToLook(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &rec,
+                                    ConvexPolygon &robotArea)
+    {
+        // The tree is exhausted, but a node left while it still had open children may hide a way on in the
+        // bearings its views never showed: drive back to the nearest such node (once each) and look around there.
+        if (fullView)
+            return false;
+        looks.resize(tree->size());
+        NodeId best = FreeRegionTree::NO_NODE;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (NodeId n = 0; n < looks.size() && n < anchors.size(); ++n)
+        {
+            const NodeLook &look = looks[n];
+            const TreeNode &node = tree->node(n);
+            const long unseen = std::count(look.seen.begin(), look.seen.end(), false);
+            if (!node.expanded || node.status == NodeStatus::Dead || look.revisited || look.noSpot ||
+                unseen < kMinNewSectors || anchors[n].isEmpty())
+                continue;
+            const double d = (node.replanPoint - pose.position()).norm();
+            if (d < bestDistance)
+            {
+                best = n;
+                bestDistance = d;
+            }
+        }
+        if (best == FreeRegionTree::NO_NODE)
+            return false;
+        looks[best].revisited = true;
+        OMPL_DEBUG("FRTree: the tree is exhausted; back to node %zu to look around there", best);
+        if (atNodePlace(best))
+        {
+            current = best;
+            return true;
+        }
+        std::vector<std::vector<CorridorRegion>> corridors;
+        if (goalSelection != GoalSelectionMode::Paper)
+            corridors.push_back(graphCorridor(best));
+        corridors.push_back(buildCorridor(tree->path(current, best), robotArea));
+        const std::size_t pathBefore = path.size();
+        NodeId lastNode = FreeRegionTree::NO_NODE;
+        bool arrived = false;
+        for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore; ++k)
+            if (!corridors[k].empty())
+            {
+                // The walk ends in the node's anchor, which holds its place.
+                corridors[k].push_back({anchors[best], best});
+                arrived = drive(m, sensor, std::move(corridors[k]), tree->node(best).replanPoint, rec, robotArea,
+                                lastNode);
+            }
+        if (arrived)
+            current = best;
+        return arrived;
     }
 
     bool FRTree::Impl::faceTarget(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &target,

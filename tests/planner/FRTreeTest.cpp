@@ -859,3 +859,94 @@ TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
         }
     }
 }
+
+namespace
+{
+    // A pocket 3 m deep and 2 m wide, open to the left (x < 3), whose closed end (x = 6) lies between the robot and
+    // the goal: facing that end, a narrow field of view sees only walls, and the way out is behind the robot. The
+    // robot starts 1.7 m from the end, so that even a 90 degree view shows a place to turn in (the disc it sweeps
+    // turning must lie in what it saw or stands on).
+    Scenario deadEndPocket(double fovDeg)
+    {
+        Scenario s;
+        s.name = "dead end pocket";
+        s.world = World(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(12, 6)));
+        s.world.addObstacle(BoxObstacle{Eigen::Vector2d(4.6, 1.9), Eigen::Vector2d(3.2, 0.2), 0.0});
+        s.world.addObstacle(BoxObstacle{Eigen::Vector2d(4.6, 4.1), Eigen::Vector2d(3.2, 0.2), 0.0});
+        s.world.addObstacle(BoxObstacle{Eigen::Vector2d(6.1, 3.0), Eigen::Vector2d(0.2, 2.4), 0.0});
+        s.start = Pose2(4.3, 3.0, 0.0);
+        s.goal = Eigen::Vector2d(10.0, 3.0);
+        s.sensor.fovDeg = fovDeg;
+        return s;
+    }
+}  // namespace
+
+/** A limited field of view: 270, 180 and 90 degrees for the omnidirectional robot, 270 for the unicycle. (The
+    unicycle at 180 and 90 degrees still fails to turn round in the cases below: the straight drive to the place to
+    turn in is infeasible for its optimizer; an open issue.) */
+class FRTreeFieldOfView : public ::testing::TestWithParam<std::tuple<double, RobotModel>>
+{
+};
+
+INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeFieldOfView,
+                         ::testing::Values(std::make_tuple(270.0, RobotModel::Omnidirectional),
+                                           std::make_tuple(180.0, RobotModel::Omnidirectional),
+                                           std::make_tuple(90.0, RobotModel::Omnidirectional),
+                                           std::make_tuple(270.0, RobotModel::Unicycle)),
+                         [](const auto &info)
+                         {
+                             const bool omni = std::get<1>(info.param) == RobotModel::Omnidirectional;
+                             return "Fov" + std::to_string(static_cast<int>(std::get<0>(info.param))) +
+                                    (omni ? "Omnidirectional" : "Unicycle");
+                         });
+
+TEST_P(FRTreeFieldOfView, TurnsToTheGoalBehindItsStartingHeading)
+{
+    // Facing away from the goal, the robot sees nothing of the way there; it turns to look before anything is
+    // declared dead or unreachable.
+    Scenario s = openWorld();
+    s.start = Pose2(2.0, 2.5, M_PI);
+    s.sensor.fovDeg = std::get<0>(GetParam());
+    s.robot.model = std::get<1>(GetParam());
+    Navigation nav(s);
+    nav.planner->setGoalSelection("global");
+    expectReachedSafely(nav, nav.solve(120.0), "goal behind, fov " + std::to_string(s.sensor.fovDeg));
+    if (s.sensor.fovDeg <= 180.0)  // the goal and all of the way there lie outside the view: it must turn
+        EXPECT_GT(nav.planner->getStats().looks, 0);
+}
+
+TEST_P(FRTreeFieldOfView, RecognisesADeadEndOnlyAfterTurningRound)
+{
+    // In the pocket's closed end the view ahead shows walls only: the robot must turn round to find the way out,
+    // and drive out and round the pocket to the goal.
+    Scenario s = deadEndPocket(std::get<0>(GetParam()));
+    s.robot.model = std::get<1>(GetParam());
+    Navigation nav(s);
+    nav.planner->setGoalSelection("global");
+    expectReachedSafely(nav, nav.solve(300.0), "dead end, fov " + std::to_string(s.sensor.fovDeg));
+    EXPECT_GT(nav.planner->getStats().looks, 0);
+    // The robot left the pocket through its open side: it went left of the pocket's mouth (x < 3).
+    const auto &path = nav.planner->getExecutedPath();
+    EXPECT_TRUE(std::any_of(path.begin(), path.end(), [](const Pose2 &p) { return p.x < 3.0; }));
+}
+
+TEST(FRTree, NavigatesTheModerateForestWithAnyFieldOfView)
+{
+    // The shipped moderate forest at 270, 180 and 90 degrees (measured: all reached, driven 17.6-22.0 m for a
+    // 14.0 m straight line), within 2 x the straight line.
+    for (const double fov : {270.0, 180.0, 90.0})
+    {
+        Scenario s = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_moderate.yaml");
+        s.sensor.fovDeg = fov;
+        Navigation nav(s);
+        nav.planner->setGoalSelection("global");
+        expectReachedSafely(nav, nav.solve(300.0), "forest_moderate, fov " + std::to_string(fov));
+        const double straight = (s.goal - s.start.position()).norm();
+        const auto &path = nav.planner->getExecutedPath();
+        double driven = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            driven += (path[i].position() - path[i - 1].position()).norm();
+        EXPECT_LT(driven, 2.0 * straight) << fov;
+        EXPECT_GT(nav.planner->getStats().looks, 0) << fov;
+    }
+}

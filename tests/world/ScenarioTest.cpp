@@ -682,3 +682,22 @@ TEST(Scenario, MapLimitsAreErrorsNotAllocations)
     EXPECT_EQ(mapMessage("image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\n"),
               ":1: image: cannot read image '/dev/zero': not a regular file");
 }
+
+TEST(Scenario, SensorOffsetIsTheMountingPoseOnTheRobot)
+{
+    const Scenario s = loadScenario(
+        write(tempDir() / "offset.yaml", kHead + "sensor: {fov_deg: 270, offset: [0.1, -0.05, 0.2]}\n"));
+    EXPECT_DOUBLE_EQ(s.sensor.offset.x, 0.1);
+    EXPECT_DOUBLE_EQ(s.sensor.offset.y, -0.05);
+    EXPECT_DOUBLE_EQ(s.sensor.offset.yaw, 0.2);
+    // Saved and loaded again, the mounting survives; a centred sensor writes no offset.
+    const std::string copy = (tempDir() / "copy.yaml").string();
+    saveScenario(s, copy);
+    EXPECT_DOUBLE_EQ(loadScenario(copy).sensor.offset.x, 0.1);
+    EXPECT_DOUBLE_EQ(loadScenario(copy).sensor.offset.yaw, 0.2);
+    EXPECT_EQ(loadScenario(write(tempDir() / "centred.yaml", kHead)).sensor.offset.position().norm(), 0.0);
+    // The planner takes the robot's own place as free around the sensor: a sensor off the robot is an error.
+    expectMessage(kHead + "sensor: {offset: [0.5, 0, 0]}\n", 4,
+                  "sensor.offset: the sensor must lie inside the robot's footprint");
+    expectMessage(kHead + "sensor: {offset: [0.1, 0]}\n", 4, "sensor.offset: expected [x, y, yaw], got a sequence of 2");
+}
