@@ -97,8 +97,7 @@ namespace ompl_frtree
         while (reach > back && blocked(reach))
             reach = std::max(back, reach - lookStep);
         const ConvexPolygon region = decomposition.decompose(from, pose.position() + reach * ahead, rest);
-        for (HalfPlane &h : rows)
-            h.offset -= margin;
+        // The own place is free by assumption, not seen: its edges need no margin against sensor noise.
         return region.intersection(ConvexPolygon::fromHalfPlanes(rows, region.boundingBox()));
     }
 
@@ -124,7 +123,10 @@ namespace ompl_frtree
         for (std::size_t i = 0; i < recentScans.size(); ++i)
         {
             const SeenPlace &own = recentScans[i];
-            for (const Eigen::Vector2d &p : visibleBoundaryPoints(own.scan, treeParams.boundarySpacing, own.place))
+            // Closed a margin beyond the own place, so that regions (which keep the margin from every point) reach
+            // its edges: the robot can move where it stands with the optimizer's margin.
+            for (const Eigen::Vector2d &p :
+                 visibleBoundaryPoints(own.scan, treeParams.boundarySpacing, own.place.inflated(margin)))
             {
                 bool inner = false;
                 for (std::size_t j = 0; j < recentScans.size() && !inner; ++j)
@@ -365,8 +367,8 @@ namespace ompl_frtree
             std::optional<double> bearing;
             if (!looks[node].seen[static_cast<std::size_t>(sectorOf(goalBearing))])
                 bearing = goalBearing;
-            else if (DynamicTreeUpdate::isAlive(*tree, node))
-                break;
+            else if (DynamicTreeUpdate::isAlive(*tree, node) && !looks[node].revisited)
+                break;  // come back to look (returnToLook): its visited children led nowhere
             const std::optional<double> heading = nextLookHeading(node, bearing);
             if (!heading || !turnAndLook(m, sensor, node, *heading, goal, rec, robotArea))
                 break;
