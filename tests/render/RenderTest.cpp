@@ -443,3 +443,49 @@ TEST(Render, ErrorsNameTheFileOrField)
     t.scenario.world.setGrid(grid);
     EXPECT_EQ(messageOf([&] { imageFrame(t.scene); }), "world grid: occupied must hold width*height cells");
 }
+
+TEST(Render, ALimitedFieldOfViewIsDrawnAsItsSector)
+{
+    // An empty 10 x 6 m world, the robot at (5, 3) heading +x with a 2 m sensor mounted 0.2 m ahead: with 360
+    // degrees the range circle is drawn about the sensor; with 90 degrees only the sector it spans.
+    auto draw = [](double fov)
+    {
+        Scenario s;
+        s.name = "fov";
+        s.world = World(Box2(Point(0.0, 0.0), Point(10.0, 6.0)));
+        s.start = Pose2(1.0, 1.0, 0.0);
+        s.goal = {9.0, 5.0};
+        s.sensor.range = 2.0;
+        s.sensor.fovDeg = fov;
+        s.sensor.offset = Pose2(0.2, 0.0, 0.0);
+        RenderScene scene;
+        scene.scenario = &s;
+        scene.robot = Pose2(5.0, 3.0, 0.0);
+        RenderOptions options;
+        options.pixelsPerMetre = 50.0;
+        const std::filesystem::path file = tempDir("fov") / ("fov" + std::to_string(int(fov)) + ".png");
+        renderPng(scene, file.string(), options);
+        return std::make_pair(Image(file.string()), imageFrame(scene, options));
+    };
+    const RenderColour floor = RenderOptions().palette.worldFloor;
+    // True iff some pixel within 1 pixel of the world point differs from the floor.
+    auto drawnAt = [&floor](const std::pair<Image, ImageFrame> &picture, const Point &world)
+    {
+        const Point q = picture.second.toImage(world);
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                if (!picture.first.near(q + Point(dx, dy), floor, 1))
+                    return true;
+        return false;
+    };
+    const auto full = draw(360.0), sector = draw(90.0);
+    const Point sensor(5.2, 3.0);
+    const Point behind = sensor + Point(-2.0, 0.0), ahead = sensor + Point(2.0, 0.0);
+    const Point edge = sensor + 1.0 * unitVector(M_PI / 4);  // half way along the sector's left edge
+    EXPECT_TRUE(drawnAt(full, behind));
+    EXPECT_TRUE(drawnAt(full, ahead));
+    EXPECT_FALSE(drawnAt(full, edge));
+    EXPECT_FALSE(drawnAt(sector, behind));
+    EXPECT_TRUE(drawnAt(sector, ahead));
+    EXPECT_TRUE(drawnAt(sector, edge));
+}
