@@ -535,3 +535,45 @@ TEST(VisibleBoundary, RegionsAvoidTheWorldSeenByItsLidar)
         }
     }
 }
+
+TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
+{
+    // A 90 degree view heading +x, nothing in range; the robot's own place a 0.6 x 0.4 m box about the sensor.
+    Scene s;
+    const Scan scan = castScan(s, Pose2(0.0, 0.0, 0.0), 3.0, 181, M_PI / 2);
+    ASSERT_FALSE(coversFullCircle(scan));
+    const ConvexPolygon place = ConvexPolygon::fromBox(Box2(Eigen::Vector2d(-0.3, -0.2), Eigen::Vector2d(0.3, 0.2)));
+    const double spacing = 0.05;
+    auto inView = [](const Eigen::Vector2d &p) { return std::abs(std::atan2(p.y(), p.x())) <= M_PI / 4 + 1e-9; };
+    // Outside the view, every point lies on the known free place's boundary, and its back edge is closed.
+    const auto along = visibleBoundaryPoints(scan, spacing, place);
+    int behind = 0;
+    for (const Eigen::Vector2d &p : along)
+    {
+        if (inView(p))
+            continue;
+        EXPECT_NEAR(place.slack(p), 0.0, 1e-9) << p.transpose();
+        behind += p.x() < -0.3 + 1e-9;
+    }
+    EXPECT_GE(behind, static_cast<int>(0.4 / spacing));
+    // Without it, the unseen side is closed on the circle of radius spacing about the sensor.
+    for (const Eigen::Vector2d &p : visibleBoundaryPoints(scan, spacing))
+        if (!inView(p))
+            EXPECT_NEAR(p.norm(), spacing, 1e-9) << p.transpose();
+    // A full circle ignores the known free place.
+    const Scan full = castScan(s, Pose2(0.0, 0.0, 0.0), 3.0, 360);
+    EXPECT_EQ(visibleBoundaryPoints(full, spacing, place), visibleBoundaryPoints(full, spacing));
+}
+
+TEST(VisibleBoundary, SeesAFreeDiscOnlyInsideTheViewAndShortOfEveryReturn)
+{
+    // A 90 degree view heading +x with a wall 3 m ahead (x = 3).
+    Scene s;
+    s.walls.push_back({Eigen::Vector2d(3.0, -20.0), Eigen::Vector2d(3.0, 20.0)});
+    const Scan scan = castScan(s, Pose2(0.0, 0.0, 0.0), 5.0, 181, M_PI / 2);
+    EXPECT_TRUE(seesFreeDisc(scan, Eigen::Vector2d(1.5, 0.0), 0.3));
+    EXPECT_FALSE(seesFreeDisc(scan, Eigen::Vector2d(2.8, 0.0), 0.3));   // reaches past the wall
+    EXPECT_FALSE(seesFreeDisc(scan, Eigen::Vector2d(-1.5, 0.0), 0.3));  // behind the sensor
+    EXPECT_FALSE(seesFreeDisc(scan, Eigen::Vector2d(1.0, 0.9), 0.3));   // across the view's left edge
+    EXPECT_FALSE(seesFreeDisc(scan, Eigen::Vector2d(0.1, 0.0), 0.3));   // holds the sensor
+}

@@ -406,3 +406,21 @@ TEST(Geometry, NearestPointsOnSegmentsAndPolygons)
         EXPECT_STREQ(e.what(), "ConvexPolygon::nearestPoint: the polygon is empty");
     }
 }
+
+TEST(ConvexPolygon, InflatedMovesEveryEdgeOutKeepingCornersSharp)
+{
+    const ConvexPolygon square = ConvexPolygon::fromBox(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));
+    const ConvexPolygon grown = square.inflated(0.1);
+    ASSERT_EQ(grown.vertices().size(), 4u);
+    for (const Eigen::Vector2d &v : grown.vertices())
+        EXPECT_NEAR((v - Eigen::Vector2d(0.5, 0.5)).cwiseAbs().maxCoeff(), 0.6, 1e-9) << v.transpose();
+    EXPECT_NEAR(grown.area(), 1.44, 1e-9);
+    // Every point within the distance is inside; a point beyond it, outside.
+    EXPECT_TRUE(grown.contains(Eigen::Vector2d(0.5, -0.1 + 1e-9)));
+    EXPECT_FALSE(grown.contains(Eigen::Vector2d(0.5, -0.11)));
+    EXPECT_TRUE(grown.contains(Eigen::Vector2d(-0.06, -0.06)));  // beyond the corner, within 0.1 of it
+    // A thin triangle's sharp corner moves far out, and still the polygon holds it.
+    const ConvexPolygon thin = ConvexPolygon::fromPoints({{0, 0}, {10, 0}, {10, 0.2}});
+    EXPECT_GE(thin.inflated(0.05).slack(Eigen::Vector2d(-0.04, 0.0)), 0.0);
+    EXPECT_TRUE(ConvexPolygon().inflated(0.1).isEmpty());
+}
