@@ -407,7 +407,7 @@ TEST(Geometry, NearestPointsOnSegmentsAndPolygons)
     }
 }
 
-TEST(ConvexPolygon, InflatedMovesEveryEdgeOutKeepingCornersSharp)
+TEST(Geometry, InflatedPolygonMovesEveryEdgeOutKeepingCornersSharp)
 {
     const ConvexPolygon square = ConvexPolygon::fromBox(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));
     const ConvexPolygon grown = square.inflated(0.1);
