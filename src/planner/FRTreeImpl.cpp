@@ -1,6 +1,7 @@
 #include "FRTreeImpl.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <optional>
 
@@ -40,21 +41,21 @@ namespace ompl_frtree
     ConvexPolygon FRTree::Impl::robotRegion(const std::vector<Eigen::Vector2d> &points,
                                             const ConvexPolygon &fallback) const
     {
-        // A free region around the robot from this scan, grown along its long axis; if the footprint does not fit
-        // in it (tight spot), the region the last trajectory ended in, which held the footprint and stays free.
+        // A free region around the robot from this scan: with a limited field of view, bounded by the robot's own
+        // place where the sensor does not see it and reaching out along the view (regions grown from the points
+        // alone hug the own place and leave the robot no room to hand over); else grown along its long axis, or
+        // from a disc about it. If the footprint fits in none (tight spot), the region the last trajectory ended
+        // in, which held the footprint and stays free.
         const Footprint &fp = robot.footprint;
         const Eigen::Vector2d axis = 0.5 * fp.circumscribedRadius() * unitVector(pose.yaw);
-        LineSegmentDecomposition decomposition(sequenceParams.decomposition);
-        ConvexPolygon region = decomposition.decompose(pose.position() - axis, pose.position() + axis, points);
-        if (region.containsFootprint(fp, pose, -optimizerParams.margin))
-            return region;
-        region = decomposition.seed(pose.position(), points, 2.0 * fp.circumscribedRadius());
-        if (region.containsFootprint(fp, pose, -optimizerParams.margin))
-            return region;
-        if (!fullView)
+        const LineSegmentDecomposition decomposition(sequenceParams.decomposition);
+        const std::function<ConvexPolygon()> candidates[] = {
+            [&] { return fullView ? ConvexPolygon() : ownPlaceRegion(decomposition, points); },
+            [&] { return decomposition.decompose(pose.position() - axis, pose.position() + axis, points); },
+            [&] { return decomposition.seed(pose.position(), points, 2.0 * fp.circumscribedRadius()); }};
+        for (const auto &candidate : candidates)
         {
-            // A limited field of view: bounded by the robot's own place where the sensor does not see it.
-            region = ownPlaceRegion(decomposition, points);
+            ConvexPolygon region = candidate();
             if (region.containsFootprint(fp, pose, -optimizerParams.margin))
                 return region;
         }

@@ -200,6 +200,8 @@ namespace ompl_frtree
                         ConvexPolygon &robotArea);
         bool returnToLook(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record,
                           ConvexPolygon &robotArea);
+        bool driveBackTo(Modules &m, Sensor &sensor, NodeId current, NodeId node, ReplanRecord &record,
+                         ConvexPolygon &robotArea);
         bool faceTarget(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &target,
                         const Eigen::Vector2d &goal, ReplanRecord &record, ConvexPolygon &robotArea);
         double bearingFromSensor(const Eigen::Vector2d &p) const;

@@ -385,54 +385,56 @@ namespace ompl_frtree
                                     ConvexPolygon &robotArea)
     {
         // The tree is exhausted, but a node left while it still had open children may hide a way on in the
-        // bearings its views never showed: drive back to the nearest such node (once each) and look around there.
+        // bearings its views never showed: drive back to the nearest such node (each once; the next nearest if
+        // the drive fails) and look around there.
         if (fullView)
             return false;
         looks.resize(tree->size());
-        NodeId best = FreeRegionTree::NO_NODE;
-        double bestDistance = std::numeric_limits<double>::infinity();
+        std::vector<std::pair<double, NodeId>> unlooked;
         for (NodeId n = 0; n < looks.size() && n < anchors.size(); ++n)
         {
             const NodeLook &look = looks[n];
             const TreeNode &node = tree->node(n);
             const long unseen = std::count(look.seen.begin(), look.seen.end(), false);
-            if (!node.expanded || node.status == NodeStatus::Dead || look.revisited || look.noSpot ||
-                unseen < kMinNewSectors || anchors[n].isEmpty())
-                continue;
-            const double d = (node.replanPoint - pose.position()).norm();
-            if (d < bestDistance)
+            if (node.expanded && node.status != NodeStatus::Dead && !look.revisited && !look.noSpot &&
+                unseen >= kMinNewSectors && !anchors[n].isEmpty())
+                unlooked.emplace_back((node.replanPoint - pose.position()).norm(), n);
+        }
+        std::sort(unlooked.begin(), unlooked.end());
+        for (const auto &[distance, best] : unlooked)
+        {
+            looks[best].revisited = true;
+            OMPL_DEBUG("FRTree: the tree is exhausted; back to node %zu (%.2f m away) to look around there", best,
+                       distance);
+            if (atNodePlace(best) || driveBackTo(m, sensor, current, best, rec, robotArea))
             {
-                best = n;
-                bestDistance = d;
+                current = best;
+                return true;
             }
         }
-        if (best == FreeRegionTree::NO_NODE)
-            return false;
-        looks[best].revisited = true;
-        OMPL_DEBUG("FRTree: the tree is exhausted; back to node %zu to look around there", best);
-        if (atNodePlace(best))
-        {
-            current = best;
-            return true;
-        }
+        return false;
+    }
+
+    bool FRTree::Impl::driveBackTo(Modules &m, Sensor &sensor, NodeId current, NodeId node, ReplanRecord &rec,
+                                   ConvexPolygon &robotArea)
+    {
+        // Through the graph of known regions (the global choice), else along the tree; the walk ends in the
+        // node's anchor, which holds its place.
         std::vector<std::vector<CorridorRegion>> corridors;
         if (goalSelection != GoalSelectionMode::Paper)
-            corridors.push_back(graphCorridor(best));
-        corridors.push_back(buildCorridor(tree->path(current, best), robotArea));
+            corridors.push_back(graphCorridor(node));
+        corridors.push_back(buildCorridor(tree->path(current, node), robotArea));
         const std::size_t pathBefore = path.size();
         NodeId lastNode = FreeRegionTree::NO_NODE;
-        bool arrived = false;
-        for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore; ++k)
-            if (!corridors[k].empty())
-            {
-                // The walk ends in the node's anchor, which holds its place.
-                corridors[k].push_back({anchors[best], best});
-                arrived = drive(m, sensor, std::move(corridors[k]), tree->node(best).replanPoint, rec, robotArea,
-                                lastNode);
-            }
-        if (arrived)
-            current = best;
-        return arrived;
+        for (std::size_t k = 0; k < corridors.size() && path.size() == pathBefore; ++k)
+        {
+            if (corridors[k].empty())
+                continue;
+            corridors[k].push_back({anchors[node], node});
+            if (drive(m, sensor, std::move(corridors[k]), tree->node(node).replanPoint, rec, robotArea, lastNode))
+                return true;
+        }
+        return false;
     }
 
     bool FRTree::Impl::faceTarget(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &target,
