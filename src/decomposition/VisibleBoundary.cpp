@@ -82,8 +82,7 @@ namespace ompl_frtree
                 if (turn > 0.0 && turn < a1 - a0)
                     corners.emplace_back(turn, v);
             }
-            std::sort(corners.begin(), corners.end(),
-                      [](const auto &a, const auto &b) { return a.first < b.first; });
+            std::sort(corners.begin(), corners.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
             Eigen::Vector2d previous = o + exitDistance(polygon, o, a0) * unitVector(a0);
             out.push_back(previous);
             corners.emplace_back(a1 - a0, o + exitDistance(polygon, o, a1) * unitVector(a1));
@@ -126,11 +125,11 @@ namespace ompl_frtree
         {
             // Angles below the first beam or above the last wrap around.
             if (a - half < scan.angles.front())
-                lo = std::lower_bound(scan.angles.begin(), scan.angles.end(), a - half + kTwoPi) -
-                     scan.angles.begin() - 1 - count;
+                lo = std::lower_bound(scan.angles.begin(), scan.angles.end(), a - half + kTwoPi) - scan.angles.begin() -
+                     1 - count;
             if (a + half > scan.angles.back())
-                hi = std::upper_bound(scan.angles.begin(), scan.angles.end(), a + half - kTwoPi) -
-                     scan.angles.begin() + count;
+                hi = std::upper_bound(scan.angles.begin(), scan.angles.end(), a + half - kTwoPi) - scan.angles.begin() +
+                     count;
         }
         else
         {

@@ -318,11 +318,10 @@ namespace ompl_frtree
         {
             if (fullView)
                 return seenByBeams(scan, true, p, margin);
-            return std::any_of(recentScans.begin(), recentScans.end(), [&](const SeenPlace &s)
-                               {
-                                   return s.place.slack(p) > margin ||
-                                          (s.scan.size() > 0 && seenByBeams(s.scan, false, p, margin));
-                               });
+            return std::any_of(
+                recentScans.begin(), recentScans.end(),
+                [&](const SeenPlace &s)
+                { return s.place.slack(p) > margin || (s.scan.size() > 0 && seenByBeams(s.scan, false, p, margin)); });
         };
         const int samples = 1 + static_cast<int>(std::ceil((b - a).norm() / 0.05));
         for (int k = 0; k <= samples; ++k)

@@ -120,8 +120,8 @@ namespace ompl_frtree
             std::vector<bool> seen;
             std::optional<Eigen::Vector2d> spot;
             std::vector<ConvexPolygon> spotPath;  // from the anchor (excluded) to the region holding the turning disc
-            bool noSpot{false};   // searched, none found: the robot cannot look around here
-            bool pending{false};  // expanded with views still to come: not yet settled (dead or alive)
+            bool noSpot{false};                   // searched, none found: the robot cannot look around here
+            bool pending{false};                  // expanded with views still to come: not yet settled (dead or alive)
             bool revisited{false};  // the robot came back once to look around here (the tree was exhausted)
         };
         std::vector<NodeLook> looks;
@@ -198,8 +198,7 @@ namespace ompl_frtree
                          ReplanRecord &record, ConvexPolygon &robotArea);
         void lookAround(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &goal, ReplanRecord &record,
                         ConvexPolygon &robotArea);
-        bool returnToLook(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record,
-                          ConvexPolygon &robotArea);
+        bool returnToLook(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record, ConvexPolygon &robotArea);
         bool driveBackTo(Modules &m, Sensor &sensor, NodeId current, NodeId node, ReplanRecord &record,
                          ConvexPolygon &robotArea);
         bool faceTarget(Modules &m, Sensor &sensor, NodeId node, const Eigen::Vector2d &target,

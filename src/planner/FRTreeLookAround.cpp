@@ -91,7 +91,8 @@ namespace ompl_frtree
         double reach = back + lookReach;
         auto blocked = [&](double r)
         {
-            return std::any_of(rest.begin(), rest.end(), [&](const Eigen::Vector2d &p)
+            return std::any_of(rest.begin(), rest.end(),
+                               [&](const Eigen::Vector2d &p)
                                { return pointSegmentDistance(p, from, pose.position() + r * ahead) <= clearance; });
         };
         while (reach > back && blocked(reach))
@@ -103,7 +104,8 @@ namespace ompl_frtree
 
     Scan FRTree::Impl::scanAt(Sensor &sensor, const Pose2 &at)
     {
-        recentScans.push_front({limitRange(sensor.scan(at)), robot.footprint.polygonAt(at).inflated(ownPlaceClearance)});
+        recentScans.push_front(
+            {limitRange(sensor.scan(at)), robot.footprint.polygonAt(at).inflated(ownPlaceClearance)});
         if (recentScans.size() > std::max<std::size_t>(unitedScans, 1))
             recentScans.pop_back();
         return recentScans.front().scan;
@@ -130,8 +132,8 @@ namespace ompl_frtree
             {
                 bool inner = false;
                 for (std::size_t j = 0; j < recentScans.size() && !inner; ++j)
-                    inner = j != i && (recentScans[j].place.slack(p) > margin ||
-                                       seesFreeDisc(recentScans[j].scan, p, margin));
+                    inner = j != i &&
+                            (recentScans[j].place.slack(p) > margin || seesFreeDisc(recentScans[j].scan, p, margin));
                 if (!inner)
                     points.push_back(p);
             }
@@ -234,8 +236,8 @@ namespace ompl_frtree
                 if (region.slack(c) < disc)
                     continue;
                 // Straight there with the heading kept (along a strip as wide as the robot), or any hand-over.
-                const bool straight = anchors[node].containsFootprint(robot.footprint, Pose2(c, pose.yaw),
-                                                                      -optimizerParams.margin);
+                const bool straight =
+                    anchors[node].containsFootprint(robot.footprint, Pose2(c, pose.yaw), -optimizerParams.margin);
                 if (straight || handOverSlack(anchors[node], region) >= optimizerParams.margin)
                 {
                     look.spot = c;
@@ -306,9 +308,9 @@ namespace ompl_frtree
                 continue;  // try the two legs
             if (!result.success)
             {
-                OMPL_DEBUG("FRTree: cannot turn to look at node %zu from (%.2f, %.2f) at (%.2f, %.2f) (leg %zu of %zu): %s",
-                           node, pose.x, pose.y, look.spot->x(), look.spot->y(), leg + 1, legs.size(),
-                           result.message.c_str());
+                OMPL_DEBUG(
+                    "FRTree: cannot turn to look at node %zu from (%.2f, %.2f) at (%.2f, %.2f) (leg %zu of %zu): %s",
+                    node, pose.x, pose.y, look.spot->x(), look.spot->y(), leg + 1, legs.size(), result.message.c_str());
                 look.noSpot = true;
                 return false;
             }
@@ -441,7 +443,8 @@ namespace ompl_frtree
                                   const Eigen::Vector2d &goal, ReplanRecord &rec, ConvexPolygon &robotArea)
     {
         // Before driving toward a target outside the field of view, turn to see the way (and add that view).
-        OMPL_DEBUG("FRTree: face target (%.2f, %.2f) from node %zu? full view %d, at its place %d, in view %d", target.x(), target.y(), node, fullView, atNodePlace(node), inView(bearingFromSensor(target), 0.0));
+        OMPL_DEBUG("FRTree: face target (%.2f, %.2f) from node %zu? full view %d, at its place %d, in view %d",
+                   target.x(), target.y(), node, fullView, atNodePlace(node), inView(bearingFromSensor(target), 0.0));
         if (fullView || !atNodePlace(node))
             return false;
         const double bearing = bearingFromSensor(target);

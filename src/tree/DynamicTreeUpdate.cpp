@@ -156,7 +156,8 @@ namespace ompl_frtree
                            });
     }
 
-    bool DynamicTreeUpdate::settle(FreeRegionTree &tree, NodeId nodeId, const std::vector<Eigen::Vector2d> &obstacles) const
+    bool DynamicTreeUpdate::settle(FreeRegionTree &tree, NodeId nodeId,
+                                   const std::vector<Eigen::Vector2d> &obstacles) const
     {
         if (isAlive(tree, nodeId))
             return false;

@@ -685,8 +685,8 @@ TEST(Scenario, MapLimitsAreErrorsNotAllocations)
 
 TEST(Scenario, SensorOffsetIsTheMountingPoseOnTheRobot)
 {
-    const Scenario s = loadScenario(
-        write(tempDir() / "offset.yaml", kHead + "sensor: {fov_deg: 270, offset: [0.1, -0.05, 0.2]}\n"));
+    const Scenario s =
+        loadScenario(write(tempDir() / "offset.yaml", kHead + "sensor: {fov_deg: 270, offset: [0.1, -0.05, 0.2]}\n"));
     EXPECT_DOUBLE_EQ(s.sensor.offset.x, 0.1);
     EXPECT_DOUBLE_EQ(s.sensor.offset.y, -0.05);
     EXPECT_DOUBLE_EQ(s.sensor.offset.yaw, 0.2);
@@ -699,5 +699,6 @@ TEST(Scenario, SensorOffsetIsTheMountingPoseOnTheRobot)
     // The planner takes the robot's own place as free around the sensor: a sensor off the robot is an error.
     expectMessage(kHead + "sensor: {offset: [0.5, 0, 0]}\n", 4,
                   "sensor.offset: the sensor must lie inside the robot's footprint");
-    expectMessage(kHead + "sensor: {offset: [0.1, 0]}\n", 4, "sensor.offset: expected [x, y, yaw], got a sequence of 2");
+    expectMessage(kHead + "sensor: {offset: [0.1, 0]}\n", 4,
+                  "sensor.offset: expected [x, y, yaw], got a sequence of 2");
 }

@@ -34,13 +34,13 @@ namespace ompl_frtree
         /** \brief The further scans of this cycle, each after turning to look (a limited field of view), in
             order. */
         std::vector<LookRecord> looks;
-        std::vector<ConvexPolygon> corridor;      ///< the corridor the trajectory was optimized in
-        Eigen::Vector2d intermediateGoal{0, 0};   ///< replan point of the chosen node
-        int chosenNode{-1};                       ///< id of the chosen node (-1: none)
-        std::size_t treeSize{0};                  ///< number of tree nodes after this replanning
-        std::vector<int> nodeStatus;              ///< status of every node after this replanning (tree order)
-        std::size_t pathEnd{0};                   ///< index in the executed path where this cycle's motion ends
-        bool optimizationSucceeded{false};        ///< false: the node was found impassable and marked dead
+        std::vector<ConvexPolygon> corridor;     ///< the corridor the trajectory was optimized in
+        Eigen::Vector2d intermediateGoal{0, 0};  ///< replan point of the chosen node
+        int chosenNode{-1};                      ///< id of the chosen node (-1: none)
+        std::size_t treeSize{0};                 ///< number of tree nodes after this replanning
+        std::vector<int> nodeStatus;             ///< status of every node after this replanning (tree order)
+        std::size_t pathEnd{0};                  ///< index in the executed path where this cycle's motion ends
+        bool optimizationSucceeded{false};       ///< false: the node was found impassable and marked dead
     };
 
     /** \brief Per-run figures (module times are per replanning cycle, in milliseconds). */
