@@ -40,35 +40,18 @@ frtree_layer(decomposition DEPENDS geometry)
 frtree_layer(tree DEPENDS perception decomposition)
 frtree_layer(optimization DEPENDS decomposition world PUBLIC ompl_frtree::ompl PRIVATE PkgConfig::IPOPT)
 frtree_layer(planner DEPENDS tree optimization world PUBLIC ompl_frtree::ompl)
-frtree_layer(render DEPENDS planner PRIVATE PkgConfig::CAIRO)
+frtree_layer(baselines DEPENDS planner world PUBLIC ompl_frtree::ompl LIBRARY ompl_frtree_baselines)
+frtree_layer(render DEPENDS planner PRIVATE PkgConfig::CAIRO LIBRARY ompl_frtree_render)
 
-# The installed library: every layer's objects in one shared library.
-get_property(layer_targets GLOBAL PROPERTY FRTREE_LAYER_TARGETS)
-get_property(public_libs GLOBAL PROPERTY FRTREE_PUBLIC_LIBS)
-get_property(private_libs GLOBAL PROPERTY FRTREE_PRIVATE_LIBS)
-list(REMOVE_DUPLICATES public_libs)
-list(REMOVE_DUPLICATES private_libs)
-set(library_objects "")
-foreach(t ${layer_targets})
-    list(APPEND library_objects $<TARGET_OBJECTS:${t}>)
-endforeach()
-if(NOT layer_targets)
-    message(FATAL_ERROR "no layer has sources yet")
-endif()
-add_library(ompl_frtree SHARED ${library_objects})
-add_library(ompl_frtree::ompl_frtree ALIAS ompl_frtree)
-set_target_properties(ompl_frtree PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-                                              EXPORT_NAME ompl_frtree)
-target_include_directories(ompl_frtree PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_frtree PUBLIC ompl_frtree::ompl ${public_libs} PRIVATE ${private_libs})
+# The installed libraries. ompl_frtree::ompl_frtree: the FRTree planner and every layer it is built of;
+# ompl_frtree::baselines: the receding-horizon baselines and the known-map checkers of the benchmarks, on top of it
+# (the core never uses them: the include check of frtree_layer and --no-undefined both fail otherwise).
+frtree_library(ompl_frtree EXPORT_NAME ompl_frtree EXPORT ompl_frtreeTargets)
+frtree_library(ompl_frtree_baselines EXPORT_NAME baselines EXPORT ompl_frtree_baselinesTargets DEPENDS ompl_frtree)
+frtree_library(ompl_frtree_render EXPORT_NAME render EXPORT ompl_frtree_renderTargets DEPENDS ompl_frtree)
 
-install(TARGETS ompl_frtree EXPORT ompl_frtreeTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ompl_frtree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_frtree)
-install(EXPORT ompl_frtreeTargets NAMESPACE ompl_frtree:: DESTINATION ${config_dir})
 configure_package_config_file(cmake/ompl_frtreeConfig.cmake.in
     ${PROJECT_BINARY_DIR}/ompl_frtreeConfig.cmake INSTALL_DESTINATION ${config_dir})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/ompl_frtreeConfigVersion.cmake COMPATIBILITY SameMajorVersion)

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/world/Scenario.h"
 
 namespace po = boost::program_options;

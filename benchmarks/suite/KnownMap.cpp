@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/baselines/FootprintMotionValidator.h"
 #include "ompl_frtree/optimization/StatePose.h"
 
 namespace ob = ompl::base;

@@ -5,8 +5,8 @@
 
 #include <ompl/geometric/SimpleSetup.h>
 
-#include "ompl_frtree/planner/PositionGoal.h"
-#include "ompl_frtree/planner/WorldValidityChecker.h"
+#include "ompl_frtree/baselines/PositionGoal.h"
+#include "ompl_frtree/baselines/WorldValidityChecker.h"
 #include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree

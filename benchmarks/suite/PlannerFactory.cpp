@@ -5,7 +5,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/RecedingHorizonPlanner.h"
+#include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

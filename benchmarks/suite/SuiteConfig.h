@@ -8,7 +8,7 @@
 
 #include "IniFile.h"
 #include "NarrowGapGenerator.h"
-#include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/MazeGenerator.h"
 

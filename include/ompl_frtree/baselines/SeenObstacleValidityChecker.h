@@ -1,12 +1,12 @@
-#ifndef OMPL_FRTREE_PLANNER_SEEN_OBSTACLE_VALIDITY_CHECKER_
-#define OMPL_FRTREE_PLANNER_SEEN_OBSTACLE_VALIDITY_CHECKER_
+#ifndef OMPL_FRTREE_BASELINES_SEEN_OBSTACLE_VALIDITY_CHECKER_
+#define OMPL_FRTREE_BASELINES_SEEN_OBSTACLE_VALIDITY_CHECKER_
 
 #include <memory>
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include "ompl_frtree/planner/FreeRadiusProvider.h"
-#include "ompl_frtree/planner/SeenObstacleMap.h"
+#include "ompl_frtree/baselines/FreeRadiusProvider.h"
+#include "ompl_frtree/baselines/SeenObstacleMap.h"
 
 namespace ompl_frtree
 {

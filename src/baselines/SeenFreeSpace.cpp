@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/SeenFreeSpace.h"
+#include "ompl_frtree/baselines/SeenFreeSpace.h"
 
 #include <algorithm>
 #include <cmath>

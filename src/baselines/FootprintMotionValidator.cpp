@@ -1,11 +1,11 @@
-#include "ompl_frtree/planner/FootprintMotionValidator.h"
+#include "ompl_frtree/baselines/FootprintMotionValidator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "ompl_frtree/optimization/StatePose.h"
-#include "ompl_frtree/planner/FreeRadiusProvider.h"
+#include "ompl_frtree/baselines/FreeRadiusProvider.h"
 
 namespace ompl_frtree
 {

@@ -2,7 +2,7 @@
 // feasibility verdicts.
 #include <gtest/gtest.h>
 
-#include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 

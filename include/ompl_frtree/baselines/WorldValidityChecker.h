@@ -1,12 +1,12 @@
-#ifndef OMPL_FRTREE_PLANNER_WORLD_VALIDITY_CHECKER_
-#define OMPL_FRTREE_PLANNER_WORLD_VALIDITY_CHECKER_
+#ifndef OMPL_FRTREE_BASELINES_WORLD_VALIDITY_CHECKER_
+#define OMPL_FRTREE_BASELINES_WORLD_VALIDITY_CHECKER_
 
 #include <memory>
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include "ompl_frtree/planner/FreeRadiusProvider.h"
-#include "ompl_frtree/planner/ObstacleClearance.h"
+#include "ompl_frtree/baselines/FreeRadiusProvider.h"
+#include "ompl_frtree/baselines/ObstacleClearance.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 
 namespace ompl_frtree

@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/WorldValidityChecker.h"
+#include "ompl_frtree/baselines/WorldValidityChecker.h"
 
 #include <algorithm>
 #include <stdexcept>

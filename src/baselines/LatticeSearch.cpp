@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/LatticeSearch.h"
+#include "ompl_frtree/baselines/LatticeSearch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "ompl_frtree/planner/ObstacleClearance.h"
+#include "ompl_frtree/baselines/ObstacleClearance.h"
 
 namespace ompl_frtree
 {

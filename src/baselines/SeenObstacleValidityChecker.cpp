@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/SeenObstacleValidityChecker.h"
+#include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
 
 #include <algorithm>
 #include <cmath>

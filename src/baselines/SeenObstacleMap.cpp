@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/SeenObstacleMap.h"
+#include "ompl_frtree/baselines/SeenObstacleMap.h"
 
 #include <algorithm>
 #include <cmath>

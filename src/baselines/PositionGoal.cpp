@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/PositionGoal.h"
+#include "ompl_frtree/baselines/PositionGoal.h"
 
 #include <cmath>
 #include <stdexcept>

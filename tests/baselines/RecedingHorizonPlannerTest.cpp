@@ -13,11 +13,11 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "ompl_frtree/planner/FootprintMotionValidator.h"
-#include "ompl_frtree/planner/PositionGoal.h"
-#include "ompl_frtree/planner/RecedingHorizonPlanner.h"
+#include "ompl_frtree/baselines/FootprintMotionValidator.h"
+#include "ompl_frtree/baselines/PositionGoal.h"
+#include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 #include "ompl_frtree/optimization/StatePose.h"
-#include "ompl_frtree/planner/WorldValidityChecker.h"
+#include "ompl_frtree/baselines/WorldValidityChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
 #include "../support/YawCases.h"

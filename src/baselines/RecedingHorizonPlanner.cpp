@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/RecedingHorizonPlanner.h"
+#include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +11,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
-#include "ompl_frtree/planner/FootprintMotionValidator.h"
-#include "ompl_frtree/planner/PositionGoal.h"
+#include "ompl_frtree/baselines/FootprintMotionValidator.h"
+#include "ompl_frtree/baselines/PositionGoal.h"
 #include "ompl_frtree/optimization/StatePose.h"
 
 namespace ob = ompl::base;

@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/ObstacleClearance.h"
+#include "ompl_frtree/baselines/ObstacleClearance.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,5 +1,5 @@
-#ifndef OMPL_FRTREE_PLANNER_RECEDING_HORIZON_PLANNER_
-#define OMPL_FRTREE_PLANNER_RECEDING_HORIZON_PLANNER_
+#ifndef OMPL_FRTREE_BASELINES_RECEDING_HORIZON_PLANNER_
+#define OMPL_FRTREE_BASELINES_RECEDING_HORIZON_PLANNER_
 
 #include <atomic>
 #include <memory>
@@ -9,9 +9,9 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include "ompl_frtree/planner/SeenFreeSpace.h"
-#include "ompl_frtree/planner/SeenObstacleMap.h"
-#include "ompl_frtree/planner/SeenObstacleValidityChecker.h"
+#include "ompl_frtree/baselines/SeenFreeSpace.h"
+#include "ompl_frtree/baselines/SeenObstacleMap.h"
+#include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
 #include "ompl_frtree/planner/Sensor.h"
 #include "ompl_frtree/world/Scenario.h"
 
