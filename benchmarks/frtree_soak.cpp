@@ -27,6 +27,7 @@
 
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/Scenario.h"
 

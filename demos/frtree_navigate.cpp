@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/render/NavigationPictures.h"

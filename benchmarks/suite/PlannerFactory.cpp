@@ -5,6 +5,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 
 namespace ob = ompl::base;

@@ -13,7 +13,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree

@@ -13,7 +13,7 @@
 #include "ompl_frtree/baselines/SeenObstacleMap.h"
 #include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
 #include "ompl_frtree/planner/Sensor.h"
-#include "ompl_frtree/world/Scenario.h"
+#include "ompl_frtree/geometry/Robot.h"
 
 namespace ompl_frtree
 {

@@ -6,7 +6,7 @@
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Pose2.h"
-#include "ompl_frtree/world/Scenario.h"
+#include "ompl_frtree/geometry/Robot.h"
 
 namespace ompl_frtree
 {

@@ -13,7 +13,7 @@
 #include "ompl_frtree/geometry/Pose2.h"
 #include "ompl_frtree/optimization/CorridorNlp.h"
 #include "ompl_frtree/optimization/Trajectory.h"
-#include "ompl_frtree/world/Scenario.h"
+#include "ompl_frtree/geometry/Robot.h"
 
 namespace ompl_frtree
 {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/world/Scenario.h"
 #include "ompl_frtree/render/RenderOptions.h"
 
 namespace ompl_frtree

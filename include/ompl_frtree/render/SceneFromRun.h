@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/world/Scenario.h"
 #include "ompl_frtree/render/RenderScene.h"
 
 namespace ompl_frtree

@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 
 namespace ompl_frtree
 {
