@@ -25,10 +25,10 @@
 #include <sstream>
 #include <thread>
 
+#include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
-#include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/MapServerLoader.h"

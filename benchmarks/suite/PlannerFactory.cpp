@@ -4,9 +4,9 @@
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
-#include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

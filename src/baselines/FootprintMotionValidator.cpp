@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/baselines/FreeRadiusProvider.h"
+#include "ompl_frtree/optimization/StatePose.h"
 
 namespace ompl_frtree
 {

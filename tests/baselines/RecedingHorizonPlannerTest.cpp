@@ -16,9 +16,9 @@
 #include "ompl_frtree/baselines/FootprintMotionValidator.h"
 #include "ompl_frtree/baselines/PositionGoal.h"
 #include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
-#include "ompl_frtree/planner/LidarSensor.h"
-#include "ompl_frtree/optimization/StatePose.h"
 #include "ompl_frtree/baselines/WorldValidityChecker.h"
+#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
 #include "../support/YawCases.h"

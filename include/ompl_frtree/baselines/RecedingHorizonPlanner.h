@@ -12,8 +12,8 @@
 #include "ompl_frtree/baselines/SeenFreeSpace.h"
 #include "ompl_frtree/baselines/SeenObstacleMap.h"
 #include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
-#include "ompl_frtree/planner/Sensor.h"
 #include "ompl_frtree/geometry/Robot.h"
+#include "ompl_frtree/planner/Sensor.h"
 
 namespace ompl_frtree
 {

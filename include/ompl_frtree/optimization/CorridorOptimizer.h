@@ -11,9 +11,9 @@
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Pose2.h"
+#include "ompl_frtree/geometry/Robot.h"
 #include "ompl_frtree/optimization/CorridorNlp.h"
 #include "ompl_frtree/optimization/Trajectory.h"
-#include "ompl_frtree/geometry/Robot.h"
 
 namespace ompl_frtree
 {

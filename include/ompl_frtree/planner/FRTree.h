@@ -10,8 +10,8 @@
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Footprint.h"
-#include "ompl_frtree/planner/Sensor.h"
 #include "ompl_frtree/geometry/Robot.h"
+#include "ompl_frtree/planner/Sensor.h"
 
 namespace ompl_frtree
 {

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/world/Scenario.h"
 #include "ompl_frtree/render/RenderOptions.h"
+#include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree
 {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/world/Scenario.h"
 #include "ompl_frtree/render/RenderScene.h"
+#include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree
 {
