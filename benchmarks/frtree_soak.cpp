@@ -26,7 +26,7 @@
 #include <thread>
 
 #include "ompl_frtree/baselines/LatticeSearch.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/ForestGenerator.h"
@@ -244,20 +244,11 @@ namespace
         const CollisionChecker truth(*world, s.robot.footprint);
         const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
         auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [&truth](const ob::State *st)
-            {
-                const auto *se2 = st->as<ob::SE2StateSpace::StateType>();
-                return !truth.inCollision(Pose2(se2->getX(), se2->getY(), se2->getYaw()));
-            });
+        si->setStateValidityChecker([&truth](const ob::State *st) { return !truth.inCollision(stateToPose(st)); });
         si->setup();
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-        start->setXY(s.start.x, s.start.y);
-        start->setYaw(s.start.yaw);
-        goal->setXY(s.goal.x(), s.goal.y());
-        goal->setYaw(0.0);
-        pdef->setStartAndGoalStates(start, goal, s.goalTolerance);
+        pdef->setStartAndGoalStates(poseScopedState(space, s.start), poseScopedState(space, Pose2(s.goal, 0.0)),
+                                    s.goalTolerance);
         auto planner = std::make_shared<FRTree>(si);
         planner->setRobot(s.robot);
         planner->setSensor(std::make_shared<LidarSensor>(world, s.sensor));

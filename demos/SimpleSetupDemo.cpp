@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/CollisionChecker.h"
@@ -40,20 +41,13 @@ int main(int argc, char **argv)
 
     // 2. A validity checker, as in any pipeline (FRTree uses it for the start only: the world is unknown to it).
     auto checker = std::make_shared<ompl_frtree::CollisionChecker>(*world, scenario.robot.footprint);
-    ss.setStateValidityChecker(
-        [checker](const ob::State *s)
-        {
-            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            return !checker->inCollision({se2->getX(), se2->getY(), se2->getYaw()});
-        });
+    ss.setStateValidityChecker([checker](const ob::State *s)
+                               { return !checker->inCollision(ompl_frtree::stateToPose(s)); });
 
     // 3. Start and goal.
-    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-    start->setXY(scenario.start.x, scenario.start.y);
-    start->setYaw(scenario.start.yaw);
-    goal->setXY(scenario.goal.x(), scenario.goal.y());
-    goal->setYaw(0.0);
-    ss.setStartAndGoalStates(start, goal, scenario.goalTolerance);
+    ss.setStartAndGoalStates(ompl_frtree::poseScopedState(space, scenario.start),
+                             ompl_frtree::poseScopedState(space, ompl_frtree::Pose2(scenario.goal, 0.0)),
+                             scenario.goalTolerance);
 
     // 4. The planner, with its sensor and robot.
     auto planner = std::make_shared<ompl_frtree::FRTree>(ss.getSpaceInformation());
@@ -70,8 +64,8 @@ int main(int argc, char **argv)
         std::cout << "driven path: " << path.getStateCount() << " states, " << path.length() << " m\n";
         for (std::size_t i = 0; i < path.getStateCount(); i += 50)
         {
-            const auto *s = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-            std::cout << "  " << s->getX() << " " << s->getY() << " " << s->getYaw() << "\n";
+            const ompl_frtree::Pose2 pose = ompl_frtree::stateToPose(path.getState(i));
+            std::cout << "  " << pose.x << " " << pose.y << " " << pose.yaw << "\n";
         }
     }
     return solved == ob::PlannerStatus::EXACT_SOLUTION ? 0 : 1;

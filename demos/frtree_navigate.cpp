@@ -16,7 +16,7 @@
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/render/NavigationPictures.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
@@ -182,12 +182,7 @@ int main(int argc, char **argv)
     const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
     auto si = std::make_shared<ob::SpaceInformation>(space);
     // FRTree does not see the world; this checker only confirms the start pose, as any OMPL pipeline would.
-    si->setStateValidityChecker(
-        [&truth](const ob::State *s)
-        {
-            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            return !truth.inCollision(Pose2(se2->getX(), se2->getY(), se2->getYaw()));
-        });
+    si->setStateValidityChecker([&truth](const ob::State *s) { return !truth.inCollision(stateToPose(s)); });
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(toState(space, scenario.start), toState(space, Pose2(scenario.goal, 0.0)),

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Every tests/<layer>/<Name>Test.cpp is one executable, linked with that layer and those below it, plus the world
 # (the ground truth every test may check against). Each TEST case is its own CTest entry.
 get_property(all_layers GLOBAL PROPERTY FRTREE_LAYER_TARGETS)
-foreach(layer geometry world perception decomposition tree optimization planner baselines render)
+foreach(layer geometry world perception decomposition tree adapter optimization planner baselines render)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Test.cpp)
     foreach(source ${test_sources})
         get_filename_component(name ${source} NAME_WE)

@@ -11,7 +11,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "KnownMap.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
 namespace ob = ompl::base;

@@ -9,7 +9,7 @@
 
 #include "KnownMap.h"
 #include "PlannerFactory.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
 namespace ob = ompl::base;

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "ompl_frtree/baselines/FreeRadiusProvider.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ompl_frtree
 {

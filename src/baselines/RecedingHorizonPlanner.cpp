@@ -13,7 +13,7 @@
 
 #include "ompl_frtree/baselines/FootprintMotionValidator.h"
 #include "ompl_frtree/baselines/PositionGoal.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

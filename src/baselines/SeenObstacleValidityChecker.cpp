@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ompl_frtree
 {

@@ -12,7 +12,7 @@
 #include "ompl_frtree/optimization/ObstacleSampling.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ompl_frtree
 {

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "FRTreeImpl.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

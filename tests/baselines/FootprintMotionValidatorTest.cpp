@@ -5,7 +5,7 @@
 
 #include "../support/KnownMap.h"
 #include "ompl_frtree/baselines/FootprintMotionValidator.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ob = ompl::base;
 using namespace ompl_frtree;

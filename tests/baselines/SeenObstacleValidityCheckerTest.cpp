@@ -6,7 +6,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 using namespace ompl_frtree;
 

@@ -12,6 +12,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/optimization/CorridorPathOptimizer.h"
 #include "ompl_frtree/optimization/ObstacleSampling.h"
 #include "ompl_frtree/optimization/RegionContainmentValidityChecker.h"
@@ -35,11 +36,7 @@ namespace
             : ob::StateValidityChecker(si), checker_(world, kRobot)
         {
         }
-        bool isValid(const ob::State *state) const override
-        {
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            return !checker_.inCollision(Pose2(s->getX(), s->getY(), s->getYaw()));
-        }
+        bool isValid(const ob::State *state) const override { return !checker_.inCollision(stateToPose(state)); }
 
     private:
         CollisionChecker checker_;
@@ -47,33 +44,17 @@ namespace
 
     ob::SpaceInformationPtr se2Space(const Box2 &bounds)
     {
-        auto space = std::make_shared<ob::SE2StateSpace>();
-        ob::RealVectorBounds b(2);
-        b.setLow(0, bounds.min().x());
-        b.setLow(1, bounds.min().y());
-        b.setHigh(0, bounds.max().x());
-        b.setHigh(1, bounds.max().y());
-        space->setBounds(b);
-        return std::make_shared<ob::SpaceInformation>(space);
+        return std::make_shared<ob::SpaceInformation>(makeSE2StateSpace(bounds));
     }
 
     ob::ScopedState<ob::SE2StateSpace> stateAt(const ob::SpaceInformationPtr &si, const Pose2 &pose)
     {
-        ob::ScopedState<ob::SE2StateSpace> s(si);
-        s->setXY(pose.x, pose.y);
-        s->setYaw(pose.yaw);
-        return s;
+        return poseScopedState(si->getStateSpace(), pose);
     }
 
     std::vector<Pose2> posesOf(const og::PathGeometric &path)
     {
-        std::vector<Pose2> poses;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            const auto *s = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-            poses.emplace_back(s->getX(), s->getY(), s->getYaw());
-        }
-        return poses;
+        return pathPoses(path);
     }
 
     // A 7 x 3 m forest of seeded random trunks, kept clear of the start and goal areas.

@@ -10,6 +10,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/optimization/RegionContainmentValidityChecker.h"
 
 using namespace ompl_frtree;
@@ -43,9 +44,7 @@ namespace
         ~Fixture() { si->freeState(state); }
         const ob::State *at(double x, double y, double yaw)
         {
-            auto *s = state->as<ob::SE2StateSpace::StateType>();
-            s->setXY(x, y);
-            s->setYaw(yaw);
+            poseToState(Pose2(x, y, yaw), state);
             return state;
         }
     };
@@ -126,8 +125,7 @@ TEST(RegionContainmentValidityChecker, RegionSwapsWhileOtherThreadsCheck)
             {
                 auto space = f.si->getStateSpace();
                 ob::State *s = f.si->allocState();
-                s->as<ob::SE2StateSpace::StateType>()->setXY(1, 1);
-                s->as<ob::SE2StateSpace::StateType>()->setYaw(0);
+                poseToState(Pose2(1, 1, 0), s);
                 while (!stop)
                 {
                     const double c = checker.clearance(s);

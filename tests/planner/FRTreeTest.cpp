@@ -20,7 +20,7 @@
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
@@ -62,12 +62,7 @@ namespace
             const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
             si = std::make_shared<ob::SpaceInformation>(space);
             auto c = checker;
-            si->setStateValidityChecker(
-                [c](const ob::State *st)
-                {
-                    const auto *se2 = st->as<ob::SE2StateSpace::StateType>();
-                    return !c->inCollision({se2->getX(), se2->getY(), se2->getYaw()});
-                });
+            si->setStateValidityChecker([c](const ob::State *st) { return !c->inCollision(stateToPose(st)); });
             si->setup();
             pdef = scenarioProblem(si, scenario);
             planner = scenarioPlanner(si, scenario, world, pdef);
@@ -616,9 +611,7 @@ TEST(FRTree, RejectsAGoalWithoutAPosition)
 TEST(FRTree, RejectsAGoalOutsideTheBounds)
 {
     Navigation nav(openWorld());
-    ob::ScopedState<ob::SE2StateSpace> goal(nav.si->getStateSpace());
-    goal->setXY(12.0, 2.5);
-    goal->setYaw(0.0);
+    const auto goal = poseScopedState(nav.si->getStateSpace(), Pose2(12.0, 2.5, 0.0));
     nav.pdef->setGoalState(goal, 0.3);
     MessageCapture capture;
     EXPECT_EQ(nav.solve(1.0), ob::PlannerStatus::INVALID_GOAL);

@@ -12,6 +12,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/world/Scenario.h"
@@ -29,12 +30,9 @@ namespace ompl_frtree
                                                                 const Scenario &scenario)
         {
             auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            ompl::base::ScopedState<ompl::base::SE2StateSpace> start(si->getStateSpace()), goal(si->getStateSpace());
-            start->setXY(scenario.start.x, scenario.start.y);
-            start->setYaw(scenario.start.yaw);
-            goal->setXY(scenario.goal.x(), scenario.goal.y());
-            goal->setYaw(0.0);
-            pdef->setStartAndGoalStates(start, goal, scenario.goalTolerance);
+            pdef->setStartAndGoalStates(poseScopedState(si->getStateSpace(), scenario.start),
+                                        poseScopedState(si->getStateSpace(), Pose2(scenario.goal, 0.0)),
+                                        scenario.goalTolerance);
             return pdef;
         }
 

@@ -1,4 +1,4 @@
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +21,14 @@ namespace ompl_frtree
         auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
         se2->setXY(pose.x, pose.y);
         se2->setYaw(wrapAngle(pose.yaw));
+    }
+
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> poseScopedState(const ompl::base::StateSpacePtr &space,
+                                                                       const Pose2 &pose)
+    {
+        ompl::base::ScopedState<ompl::base::SE2StateSpace> state(space);
+        poseToState(pose, state.get());
+        return state;
     }
 
     void wrapProblemYaws(ompl::base::ProblemDefinition &pdef)

@@ -1,14 +1,20 @@
-#ifndef OMPL_FRTREE_OPTIMIZATION_STATE_POSE_
-#define OMPL_FRTREE_OPTIMIZATION_STATE_POSE_
+#ifndef OMPL_FRTREE_ADAPTER_STATE_POSE_
+#define OMPL_FRTREE_ADAPTER_STATE_POSE_
 
 #include <vector>
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Pose2.h"
+
+/** \file
+    The OMPL adapter: the one place where an SE(2) state of OMPL and a Pose2 are converted into each other (and a
+    path into poses), used by the library, its programs and its tests. */
 
 namespace ompl_frtree
 {
@@ -18,6 +24,11 @@ namespace ompl_frtree
 
     /** \brief Writes \e pose into an ompl::base::SE2StateSpace state, its yaw wrapped to [-pi, pi). */
     void poseToState(const Pose2 &pose, ompl::base::State *state);
+
+    /** \brief A state of \e space (an ompl::base::SE2StateSpace) holding \e pose, its yaw wrapped to [-pi, pi):
+        e.g. a start or goal state for ProblemDefinition::setStartAndGoalStates. */
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> poseScopedState(const ompl::base::StateSpacePtr &space,
+                                                                       const Pose2 &pose);
 
     /** \brief Wraps to [-pi, pi) the yaw of every start state of \e pdef (SE(2) states), and of its goal states
         when the goal is an ompl::base::GoalState or GoalStates: a start facing +pi, or given as 7 rad, is then the
