@@ -14,6 +14,7 @@
 #include "ompl_frtree/baselines/FootprintMotionValidator.h"
 #include "ompl_frtree/baselines/PositionGoal.h"
 #include "ompl_frtree/adapter/StatePose.h"
+#include "ompl_frtree/geometry/Validation.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -37,38 +38,24 @@ namespace ompl_frtree
             return std::chrono::duration<double>(Clock::now() - start).count();
         }
 
-        void requirePositive(double value, const char *field)
-        {
-            if (!(value > 0.0 && std::isfinite(value)))
-                throw std::invalid_argument(std::string("RecedingHorizonPlanner: ") + field +
-                                            " must be positive and finite");
-        }
-
-        void requireNonNegative(double value, const char *field)
-        {
-            if (!(value >= 0.0 && std::isfinite(value)))
-                throw std::invalid_argument(std::string("RecedingHorizonPlanner: ") + field +
-                                            " must be non-negative and finite");
-        }
-
         void validate(const RecedingHorizonParams &p)
         {
-            requirePositive(p.innerTime, "innerTime");
-            requireNonNegative(p.horizon, "horizon");
-            requireNonNegative(p.margin, "margin");
+            requirePositive(p.innerTime, "RecedingHorizonPlanner: innerTime");
+            requireNonNegative(p.horizon, "RecedingHorizonPlanner: horizon");
+            requireNonNegative(p.margin, "RecedingHorizonPlanner: margin");
             if (p.maxInnerTimeFactor < 1)
                 throw std::invalid_argument("RecedingHorizonPlanner: maxInnerTimeFactor must be at least 1");
             if (p.maxFailures < 1)
                 throw std::invalid_argument("RecedingHorizonPlanner: maxFailures must be at least 1");
-            requirePositive(p.motionResolution, "motionResolution");
-            requirePositive(p.pathStep, "pathStep");
-            requirePositive(p.pathYawStep, "pathYawStep");
-            requireNonNegative(p.minProgress, "minProgress");
-            requireNonNegative(p.surfaceGap, "surfaceGap");
-            requirePositive(p.pointCellSize, "pointCellSize");
-            requirePositive(p.freeCellSize, "freeCellSize");
-            requireNonNegative(p.freeHitClearance, "freeHitClearance");
-            requirePositive(p.freeSampleSpacing, "freeSampleSpacing");
+            requirePositive(p.motionResolution, "RecedingHorizonPlanner: motionResolution");
+            requirePositive(p.pathStep, "RecedingHorizonPlanner: pathStep");
+            requirePositive(p.pathYawStep, "RecedingHorizonPlanner: pathYawStep");
+            requireNonNegative(p.minProgress, "RecedingHorizonPlanner: minProgress");
+            requireNonNegative(p.surfaceGap, "RecedingHorizonPlanner: surfaceGap");
+            requirePositive(p.pointCellSize, "RecedingHorizonPlanner: pointCellSize");
+            requirePositive(p.freeCellSize, "RecedingHorizonPlanner: freeCellSize");
+            requireNonNegative(p.freeHitClearance, "RecedingHorizonPlanner: freeHitClearance");
+            requirePositive(p.freeSampleSpacing, "RecedingHorizonPlanner: freeSampleSpacing");
         }
 
         ob::PlannerPtr makeInner(const ob::PlannerAllocator &alloc, const ob::SpaceInformationPtr &si)

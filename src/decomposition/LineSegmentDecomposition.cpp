@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include "ompl_frtree/geometry/Validation.h"
 
 namespace ompl_frtree
 {
@@ -18,18 +19,6 @@ namespace ompl_frtree
         [[noreturn]] void fail(const std::string &message)
         {
             throw std::invalid_argument(message);
-        }
-
-        void requirePositive(double value, const char *field)
-        {
-            if (!(value > 0.0) || !std::isfinite(value))
-                fail(std::string("DecompositionParams::") + field + " must be positive and finite (got " +
-                     std::to_string(value) + ")");
-        }
-
-        bool isFinite(const Eigen::Vector2d &p)
-        {
-            return std::isfinite(p.x()) && std::isfinite(p.y());
         }
 
         // An obstacle point in the ellipse frame, with its ellipse metric (u/a)^2 + (v/b)^2.
@@ -186,13 +175,10 @@ namespace ompl_frtree
 
     LineSegmentDecomposition::LineSegmentDecomposition(const DecompositionParams &params) : params_(params)
     {
-        requirePositive(params.halfWidth, "halfWidth");
-        if (!(params.extension >= 0.0) || !std::isfinite(params.extension))
-            fail("DecompositionParams::extension must be finite and >= 0 (got " + std::to_string(params.extension) +
-                 ")");
-        if (!(params.margin >= 0.0) || !std::isfinite(params.margin))
-            fail("DecompositionParams::margin must be finite and >= 0 (got " + std::to_string(params.margin) + ")");
-        requirePositive(params.seedRadius, "seedRadius");
+        requirePositive(params.halfWidth, "DecompositionParams::halfWidth");
+        requireNonNegative(params.extension, "DecompositionParams::extension");
+        requireNonNegative(params.margin, "DecompositionParams::margin");
+        requirePositive(params.seedRadius, "DecompositionParams::seedRadius");
         if (!(params.maxShortAxis > 0.0))
             fail("DecompositionParams::maxShortAxis must be positive (got " + std::to_string(params.maxShortAxis) +
                  ")");
@@ -201,7 +187,7 @@ namespace ompl_frtree
     ConvexPolygon LineSegmentDecomposition::decompose(const Eigen::Vector2d &p1, const Eigen::Vector2d &p2,
                                                       const std::vector<Eigen::Vector2d> &obstacles) const
     {
-        if (!isFinite(p1) || !isFinite(p2))
+        if (!p1.allFinite() || !p2.allFinite())
             fail("LineSegmentDecomposition::decompose: p1 and p2 must be finite");
         const Eigen::Vector2d d = p2 - p1;
         const double length = d.norm();
@@ -217,11 +203,9 @@ namespace ompl_frtree
     ConvexPolygon LineSegmentDecomposition::seed(const Eigen::Vector2d &p,
                                                  const std::vector<Eigen::Vector2d> &obstacles, double halfSize) const
     {
-        if (!isFinite(p))
+        if (!p.allFinite())
             fail("LineSegmentDecomposition::seed: p must be finite");
-        if (!(halfSize > 0.0) || !std::isfinite(halfSize))
-            fail("LineSegmentDecomposition::seed: halfSize must be positive and finite (got " +
-                 std::to_string(halfSize) + ")");
+        requirePositive(halfSize, "LineSegmentDecomposition::seed: halfSize");
         const Frame frame{p, {1.0, 0.0}, {0.0, 1.0}};
         const double r = params_.seedRadius;
         return grow(frame, r, r, 0.0, halfSize, halfSize, params_.margin, false, obstacles);

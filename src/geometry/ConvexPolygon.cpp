@@ -25,11 +25,6 @@ namespace ompl_frtree
             return a.x() * b.y() - a.y() * b.x();
         }
 
-        bool isFinite(const Eigen::Vector2d &p)
-        {
-            return std::isfinite(p.x()) && std::isfinite(p.y());
-        }
-
         // One Sutherland-Hodgman step: keep the part of convex polygon `in` with normal . x <= offset.
         Points clip(const Points &in, const Eigen::Vector2d &normal, double offset)
         {
@@ -122,7 +117,7 @@ namespace ompl_frtree
 
     ConvexPolygon ConvexPolygon::fromHalfPlanes(const std::vector<HalfPlane> &halfPlanes, const Box2 &bounds)
     {
-        if (bounds.isEmpty() || !isFinite(bounds.min()) || !isFinite(bounds.max()))
+        if (bounds.isEmpty() || !bounds.min().allFinite() || !bounds.max().allFinite())
             return {};
         Points vertices = boxVertices(bounds);
         for (const auto &h : halfPlanes)
@@ -149,7 +144,7 @@ namespace ompl_frtree
         sorted.reserve(points.size());
         for (const auto &p : points)
         {
-            if (!isFinite(p))
+            if (!p.allFinite())
                 return {};
             sorted.push_back(p);
         }
@@ -183,7 +178,7 @@ namespace ompl_frtree
 
     ConvexPolygon ConvexPolygon::fromOrientedBox(const Eigen::Vector2d &center, const Eigen::Vector2d &size, double yaw)
     {
-        if (!(size.x() > 0.0 && size.y() > 0.0) || !std::isfinite(yaw) || !isFinite(center))
+        if (!(size.x() > 0.0 && size.y() > 0.0) || !std::isfinite(yaw) || !center.allFinite())
             return {};
         const Pose2 pose(center, yaw);
         const Eigen::Vector2d h = 0.5 * size;
@@ -250,7 +245,7 @@ namespace ompl_frtree
 
     double ConvexPolygon::slack(const Eigen::Vector2d &p) const
     {
-        if (isEmpty() || !isFinite(p))
+        if (isEmpty() || !p.allFinite())
             return -std::numeric_limits<double>::infinity();
         double s = std::numeric_limits<double>::infinity();
         for (const auto &h : halfPlanes_)
@@ -349,5 +344,20 @@ namespace ompl_frtree
         for (const auto &v : vertices_)
             moved.push_back(pose.transform(v));
         return fromConvexVertices(std::move(moved));
+    }
+
+    double ConvexPolygon::minimumWidth() const
+    {
+        if (isEmpty())
+            return 0.0;
+        double width = std::numeric_limits<double>::infinity();
+        for (const HalfPlane &row : halfPlanes())
+        {
+            double across = 0.0;
+            for (const Eigen::Vector2d &v : vertices())
+                across = std::max(across, row.slack(v));
+            width = std::min(width, across);
+        }
+        return width;
     }
 }  // namespace ompl_frtree

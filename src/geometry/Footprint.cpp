@@ -72,15 +72,7 @@ namespace ompl_frtree
             throw std::invalid_argument(why);
         polygon_ = ConvexPolygon::fromPoints(bodyVertices);
         const auto &v = polygon_.vertices();
-        // The minimum width of a convex polygon is attained with one edge flush against a supporting line.
-        minimumWidth_ = std::numeric_limits<double>::infinity();
-        for (const auto &h : polygon_.halfPlanes())
-        {
-            double depth = 0.0;
-            for (const auto &p : v)
-                depth = std::max(depth, h.slack(p));
-            minimumWidth_ = std::min(minimumWidth_, depth);
-        }
+        minimumWidth_ = polygon_.minimumWidth();
         for (const auto &p : v)
             circumscribedRadius_ = std::max(circumscribedRadius_, p.norm());
     }

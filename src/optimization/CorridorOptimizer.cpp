@@ -219,21 +219,6 @@ namespace ompl_frtree
             }
         }
 
-        /** \brief Minimum width of a convex polygon: for a convex set it is attained with one side flush with an
-            edge, so it is the smallest over edges of the farthest vertex from the edge's line. */
-        double minimumWidth(const ConvexPolygon &polygon)
-        {
-            double width = std::numeric_limits<double>::infinity();
-            for (const HalfPlane &h : polygon.halfPlanes())
-            {
-                double farthest = 0.0;
-                for (const Eigen::Vector2d &v : polygon.vertices())
-                    farthest = std::max(farthest, h.slack(v));
-                width = std::min(width, farthest);
-            }
-            return polygon.isEmpty() ? 0.0 : width;
-        }
-
         bool isFinite(const ConvexPolygon &polygon)
         {
             for (const Eigen::Vector2d &v : polygon.vertices())
@@ -404,13 +389,13 @@ namespace ompl_frtree
         const std::string robot = " than the robot's minimum width plus margins (" + formatWidth(needed) + ")";
         for (std::size_t i = 0; i < corridor.size(); ++i)
         {
-            const double width = minimumWidth(corridor[i]);
+            const double width = corridor[i].minimumWidth();
             if (width < needed)
                 return "corridor region " + std::to_string(i) + " is narrower (" + formatWidth(width) + ")" + robot;
         }
         for (std::size_t i = 0; i + 1 < corridor.size(); ++i)
         {
-            const double width = minimumWidth(corridor[i].intersection(corridor[i + 1]));
+            const double width = corridor[i].intersection(corridor[i + 1]).minimumWidth();
             if (width < needed)
                 return "intersection of corridor regions " + std::to_string(i) + " and " + std::to_string(i + 1) +
                        " is narrower (" + formatWidth(width) + ")" + robot;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include "ompl_frtree/geometry/Validation.h"
 
 namespace ompl_frtree
 {
@@ -21,11 +22,6 @@ namespace ompl_frtree
             throw std::invalid_argument(message);
         }
 
-        void requireNonNegative(double value, const char *owner, const char *field)
-        {
-            if (!(value >= 0.0) || !std::isfinite(value))
-                fail(std::string(owner) + "." + field + " must be finite and >= 0 (got " + std::to_string(value) + ")");
-        }
     }  // namespace
 
     ScanTopology::ScanTopology(const Scan &scan, const DiscontinuityParams &params) : scan_(scan), params_(params)
@@ -55,8 +51,7 @@ namespace ompl_frtree
                  std::to_string(scan.ranges.size()) + ") differ in size");
         if (!scan.pose.isFinite())
             fail("Scan::pose must be finite");
-        if (!(scan.maxRange > 0.0) || !std::isfinite(scan.maxRange))
-            fail("Scan::maxRange must be positive and finite (got " + std::to_string(scan.maxRange) + ")");
+        requirePositive(scan.maxRange, "Scan::maxRange");
         for (std::size_t i = 0; i < scan.size(); ++i)
         {
             if (!std::isfinite(scan.angles[i]))
@@ -74,11 +69,9 @@ namespace ompl_frtree
 
     void ScanTopology::validate(const DiscontinuityParams &params, const char *owner)
     {
-        requireNonNegative(params.depthJumpRatio, owner, "depthJumpRatio");
-        requireNonNegative(params.depthJumpMin, owner, "depthJumpMin");
-        if (!(params.maxBeamGap > 0.0) || !std::isfinite(params.maxBeamGap))
-            fail(std::string(owner) + ".maxBeamGap must be positive and finite (got " +
-                 std::to_string(params.maxBeamGap) + ")");
+        requireNonNegative(params.depthJumpRatio, std::string(owner) + ".depthJumpRatio");
+        requireNonNegative(params.depthJumpMin, std::string(owner) + ".depthJumpMin");
+        requirePositive(params.maxBeamGap, std::string(owner) + ".maxBeamGap");
     }
 
     BeamLink ScanTopology::classify(std::size_t i, std::size_t j) const

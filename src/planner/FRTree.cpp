@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "FRTreeImpl.h"
 #include "ompl_frtree/adapter/StatePose.h"
@@ -28,35 +30,90 @@ namespace ompl_frtree
         return m;
     }
 
+    namespace
+    {
+        /** \brief A numeric parameter's range: what declareParam declares ("low:step:high") is exactly what its
+            setter accepts (low and high included). The ends of every range are navigated by a test. */
+        struct ParamRange
+        {
+            const char *name;
+            double low, step, high;
+        };
+
+        constexpr ParamRange kParamRanges[] = {
+            {"sensor_range", 0.5, 0.5, 30.0},      {"theta0", 0.1, 0.1, 3.14},
+            {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
+            {"backward_angle", 0.1, 0.1, 3.14},    {"max_speed", 0.1, 0.1, 5.0},
+            {"max_yaw_rate", 0.1, 0.1, 6.0},       {"knots", 5, 1, 60},
+            {"goal_tolerance", 0.01, 0.01, 2.0},   {"safety_margin", 0.0, 0.005, 0.2},
+            {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
+            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000}};
+
+        const ParamRange &paramRange(const std::string &name)
+        {
+            for (const ParamRange &range : kParamRanges)
+                if (name == range.name)
+                    return range;
+            throw ompl::Exception("FRTree", "no declared range for parameter " + name);
+        }
+
+        std::string formatNumber(double value)
+        {
+            std::ostringstream out;
+            out << std::setprecision(15) << value;
+            return out.str();
+        }
+
+        /** \brief The range string of \e name for declareParam. */
+        std::string declaredRange(const std::string &name)
+        {
+            const ParamRange &r = paramRange(name);
+            return formatNumber(r.low) + ":" + formatNumber(r.step) + ":" + formatNumber(r.high);
+        }
+
+        /** \brief Throws ompl::Exception naming the parameter unless \e value is in its declared range. */
+        void requireInRange(double value, const std::string &name)
+        {
+            const ParamRange &r = paramRange(name);
+            if (!(value >= r.low && value <= r.high))
+                throw ompl::Exception("FRTree", "parameter " + name + " must be in [" + formatNumber(r.low) + ", " +
+                                                    formatNumber(r.high) + "] (got " + formatNumber(value) + ")");
+        }
+    }  // namespace
+
     FRTree::FRTree(const ob::SpaceInformationPtr &si) : ob::Planner(si, "FRTree"), impl_(std::make_unique<Impl>())
     {
         specs_.approximateSolutions = true;
         specs_.directed = true;
         specs_.canReportIntermediateSolutions = false;
 
-        declareParam<double>("sensor_range", this, &FRTree::setSensorRange, &FRTree::getSensorRange, "0.5:0.5:30.");
-        declareParam<double>("theta0", this, &FRTree::setTheta0, &FRTree::getTheta0, "0.1:0.1:3.14");
+        declareParam<double>("sensor_range", this, &FRTree::setSensorRange, &FRTree::getSensorRange,
+                             declaredRange("sensor_range"));
+        declareParam<double>("theta0", this, &FRTree::setTheta0, &FRTree::getTheta0, declaredRange("theta0"));
         declareParam<double>("direction_bias", this, &FRTree::setDirectionBias, &FRTree::getDirectionBias,
-                             "0.:0.01:0.5");
+                             declaredRange("direction_bias"));
         declareParam<double>("min_direction_angle", this, &FRTree::setMinDirectionAngle, &FRTree::getMinDirectionAngle,
-                             "0.:0.05:1.5");
+                             declaredRange("min_direction_angle"));
         declareParam<double>("backward_angle", this, &FRTree::setBackwardAngle, &FRTree::getBackwardAngle,
-                             "0.1:0.1:3.14");
-        declareParam<double>("max_speed", this, &FRTree::setMaxSpeed, &FRTree::getMaxSpeed, "0.1:0.1:5.");
-        declareParam<double>("max_yaw_rate", this, &FRTree::setMaxYawRate, &FRTree::getMaxYawRate, "0.1:0.1:6.");
-        declareParam<unsigned int>("knots", this, &FRTree::setKnots, &FRTree::getKnots, "5:1:60");
+                             declaredRange("backward_angle"));
+        declareParam<double>("max_speed", this, &FRTree::setMaxSpeed, &FRTree::getMaxSpeed, declaredRange("max_speed"));
+        declareParam<double>("max_yaw_rate", this, &FRTree::setMaxYawRate, &FRTree::getMaxYawRate,
+                             declaredRange("max_yaw_rate"));
+        declareParam<unsigned int>("knots", this, &FRTree::setKnots, &FRTree::getKnots, declaredRange("knots"));
         declareParam<double>("goal_tolerance", this, &FRTree::setGoalTolerance, &FRTree::getGoalTolerance,
-                             "0.01:0.01:2.");
-        declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin, "0.:0.005:0.2");
+                             declaredRange("goal_tolerance"));
+        declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin,
+                             declaredRange("safety_margin"));
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
-                                   &FRTree::getSampledDirections, "0:1:360");
+                                   &FRTree::getSampledDirections, declaredRange("sampled_directions"));
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
                                   "global,hybrid,paper");
         declareParam<double>("branch_switch_cost", this, &FRTree::setBranchSwitchCost, &FRTree::getBranchSwitchCost,
-                             "0.:0.1:10.");
+                             declaredRange("branch_switch_cost"));
         declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
-                             "1.:0.1:10.");
-        declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans, "1:1:5000");
+                             declaredRange("cost_to_go_weight"));
+        declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
+                                   declaredRange("max_replans"));
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
         addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(progressNodes_.load()); });
@@ -80,13 +137,6 @@ namespace ompl_frtree
 
     namespace
     {
-        // Parameter setters reject what would break the planner, naming the parameter.
-        void requirePositive(double value, const char *name)
-        {
-            if (!(value > 0.0) || !std::isfinite(value))
-                throw ompl::Exception("FRTree", std::string("parameter ") + name + " must be a positive number");
-        }
-
         const std::pair<const char *, GoalSelectionMode> kGoalSelectionModes[] = {{"global", GoalSelectionMode::Global},
                                                                                   {"hybrid", GoalSelectionMode::Hybrid},
                                                                                   {"paper", GoalSelectionMode::Paper}};
@@ -94,7 +144,7 @@ namespace ompl_frtree
 
     void FRTree::setSensorRange(double range)
     {
-        requirePositive(range, "sensor_range");
+        requireInRange(range, "sensor_range");
         impl_->sensorRange = range;
     }
     double FRTree::getSensorRange() const
@@ -103,7 +153,7 @@ namespace ompl_frtree
     }
     void FRTree::setTheta0(double theta0)
     {
-        requirePositive(theta0, "theta0");
+        requireInRange(theta0, "theta0");
         impl_->directionParams.theta0 = theta0;
     }
     double FRTree::getTheta0() const
@@ -112,6 +162,7 @@ namespace ompl_frtree
     }
     void FRTree::setDirectionBias(double alpha)
     {
+        requireInRange(alpha, "direction_bias");
         impl_->directionParams.bias = alpha;
     }
     double FRTree::getDirectionBias() const
@@ -120,6 +171,7 @@ namespace ompl_frtree
     }
     void FRTree::setMinDirectionAngle(double angle)
     {
+        requireInRange(angle, "min_direction_angle");
         impl_->directionParams.minAngle = angle;
     }
     double FRTree::getMinDirectionAngle() const
@@ -128,7 +180,7 @@ namespace ompl_frtree
     }
     void FRTree::setBackwardAngle(double angle)
     {
-        requirePositive(angle, "backward_angle");
+        requireInRange(angle, "backward_angle");
         impl_->treeParams.backwardAngle = angle;
     }
     double FRTree::getBackwardAngle() const
@@ -137,7 +189,7 @@ namespace ompl_frtree
     }
     void FRTree::setMaxSpeed(double speed)
     {
-        requirePositive(speed, "max_speed");
+        requireInRange(speed, "max_speed");
         impl_->robot.maxSpeed = speed;
     }
     double FRTree::getMaxSpeed() const
@@ -146,7 +198,7 @@ namespace ompl_frtree
     }
     void FRTree::setMaxYawRate(double rate)
     {
-        requirePositive(rate, "max_yaw_rate");
+        requireInRange(rate, "max_yaw_rate");
         impl_->robot.maxYawRate = rate;
     }
     double FRTree::getMaxYawRate() const
@@ -155,8 +207,7 @@ namespace ompl_frtree
     }
     void FRTree::setKnots(unsigned int knots)
     {
-        if (knots < 5)
-            throw ompl::Exception("FRTree", "parameter knots must be at least 5");
+        requireInRange(knots, "knots");
         impl_->optimizerParams.maxSteps = static_cast<int>(knots);
         impl_->optimizerParams.minSteps = std::min(impl_->optimizerParams.minSteps, static_cast<int>(knots));
     }
@@ -166,7 +217,7 @@ namespace ompl_frtree
     }
     void FRTree::setGoalTolerance(double tolerance)
     {
-        requirePositive(tolerance, "goal_tolerance");
+        requireInRange(tolerance, "goal_tolerance");
         impl_->goalTolerance = tolerance;
     }
     double FRTree::getGoalTolerance() const
@@ -175,8 +226,7 @@ namespace ompl_frtree
     }
     void FRTree::setSafetyMargin(double margin)
     {
-        if (!(margin >= 0.0) || !std::isfinite(margin))
-            throw ompl::Exception("FRTree", "parameter safety_margin must be a non-negative number");
+        requireInRange(margin, "safety_margin");
         impl_->optimizerParams.margin = margin;
     }
     double FRTree::getSafetyMargin() const
@@ -185,8 +235,7 @@ namespace ompl_frtree
     }
     void FRTree::setSampledDirections(unsigned int count)
     {
-        if (count > 3600)
-            throw ompl::Exception("FRTree", "parameter sampled_directions must be at most 3600");
+        requireInRange(count, "sampled_directions");
         impl_->directionParams.sampledDirections = count;
     }
     unsigned int FRTree::getSampledDirections() const
@@ -217,8 +266,7 @@ namespace ompl_frtree
     }
     void FRTree::setBranchSwitchCost(double cost)
     {
-        if (!(cost >= 0.0) || !std::isfinite(cost))
-            throw ompl::Exception("FRTree", "parameter branch_switch_cost must be a non-negative number");
+        requireInRange(cost, "branch_switch_cost");
         impl_->branchSwitchCost = cost;
     }
     double FRTree::getBranchSwitchCost() const
@@ -227,8 +275,7 @@ namespace ompl_frtree
     }
     void FRTree::setCostToGoWeight(double weight)
     {
-        if (!(weight >= 1.0) || !std::isfinite(weight))
-            throw ompl::Exception("FRTree", "parameter cost_to_go_weight must be a number of at least 1");
+        requireInRange(weight, "cost_to_go_weight");
         impl_->costToGoWeight = weight;
     }
     double FRTree::getCostToGoWeight() const
@@ -237,7 +284,8 @@ namespace ompl_frtree
     }
     void FRTree::setMaxReplans(unsigned int replans)
     {
-        impl_->maxReplans = std::max(1u, replans);
+        requireInRange(replans, "max_replans");
+        impl_->maxReplans = replans;
     }
     unsigned int FRTree::getMaxReplans() const
     {

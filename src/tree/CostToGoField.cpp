@@ -5,6 +5,7 @@
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include "ompl_frtree/geometry/Validation.h"
 
 namespace ompl_frtree
 {
@@ -15,18 +16,14 @@ namespace ompl_frtree
 
     void CostToGoParams::validate() const
     {
-        if (!(resolution > 0.0) || !std::isfinite(resolution))
-            throw std::invalid_argument("CostToGoParams: resolution must be finite and positive, got " +
-                                        std::to_string(resolution));
-        if (!(inflation >= 0.0) || !std::isfinite(inflation))
-            throw std::invalid_argument("CostToGoParams: inflation must be finite and non-negative, got " +
-                                        std::to_string(inflation));
+        requirePositive(resolution, "CostToGoParams: resolution");
+        requireNonNegative(inflation, "CostToGoParams: inflation");
         if (maxCells < 1)
             throw std::invalid_argument("CostToGoParams: maxCells must be at least 1");
     }
 
     CostToGoField::CostToGoField(const Box2 &bounds, const CostToGoParams &params)
-      : params_(params), bounds_(bounds), resolution_(params.resolution)
+        : params_(params), bounds_(bounds), resolution_(params.resolution)
     {
         params_.validate();
         const Eigen::Vector2d size = bounds.sizes();

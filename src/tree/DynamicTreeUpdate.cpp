@@ -19,18 +19,13 @@ namespace ompl_frtree
             return {&q[0], &child.intersections[0], &q[1], &child.intersections[1], &q[2]};
         }
 
-        bool isFinite(const Eigen::Vector2d &p)
-        {
-            return std::isfinite(p.x()) && std::isfinite(p.y());
-        }
-
         // RegionSequence::isValid() on the intersections the node already holds (saves recomputing them).
         bool hasValidRegions(const TreeNode &child)
         {
             for (const ConvexPolygon *set : regionsAndIntersections(child))
                 if (set->isEmpty())
                     return false;
-            return std::isfinite(child.direction.angle) && isFinite(child.replanPoint);
+            return std::isfinite(child.direction.angle) && child.replanPoint.allFinite();
         }
 
         // Siblings are merged in this order of preference: the goal direction, then the longer free length.
@@ -149,7 +144,7 @@ namespace ompl_frtree
                 return PruneReason::NarrowPassage;
         if (params_.pruneByRegionWidth)
             for (const ConvexPolygon *set : sets)
-                if (mustHoldRobot(set) && minimumWidth(*set) < requiredWidth)
+                if (mustHoldRobot(set) && set->minimumWidth() < requiredWidth)
                     return PruneReason::RegionWidth;
         return PruneReason::None;
     }

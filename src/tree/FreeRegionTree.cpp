@@ -9,11 +9,6 @@ namespace ompl_frtree
 {
     namespace
     {
-        bool isFinite(const Eigen::Vector2d &p)
-        {
-            return std::isfinite(p.x()) && std::isfinite(p.y());
-        }
-
         double polylineLength(const std::vector<Eigen::Vector2d> &points)
         {
             double length = 0.0;
@@ -101,7 +96,7 @@ namespace ompl_frtree
 
     FreeRegionTree::FreeRegionTree(const Eigen::Vector2d &start)
     {
-        if (!isFinite(start))
+        if (!start.allFinite())
             throw std::invalid_argument("FreeRegionTree: start is not finite");
         TreeNode root;
         root.id = 0;
@@ -141,7 +136,7 @@ namespace ompl_frtree
                                     const RegionSequence &sequence)
     {
         const TreeNode &p = node(parent);
-        if (!isFinite(sequence.replanPoint))
+        if (!sequence.replanPoint.allFinite())
             throw std::invalid_argument("FreeRegionTree::addChild: replanPoint is not finite");
         TreeNode child;
         child.id = nodes_.size();

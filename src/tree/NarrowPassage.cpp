@@ -64,20 +64,4 @@ namespace ompl_frtree
             }
         return shortest;
     }
-
-    double minimumWidth(const ConvexPolygon &polygon)
-    {
-        if (polygon.isEmpty())
-            return 0.0;
-        // Row i supports edge i; the farthest vertex from that line gives the width across it.
-        double width = std::numeric_limits<double>::infinity();
-        for (const HalfPlane &row : polygon.halfPlanes())
-        {
-            double across = 0.0;
-            for (const Eigen::Vector2d &v : polygon.vertices())
-                across = std::max(across, row.slack(v));
-            width = std::min(width, across);
-        }
-        return width;
-    }
 }  // namespace ompl_frtree

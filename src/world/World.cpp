@@ -9,26 +9,21 @@ namespace ompl_frtree
 {
     namespace
     {
-        bool isFinite(const Eigen::Vector2d &v)
-        {
-            return std::isfinite(v.x()) && std::isfinite(v.y());
-        }
-
         // Why the obstacle is unusable, or an empty string.
         std::string obstacleProblem(const Obstacle &obstacle)
         {
             if (const auto *c = std::get_if<CircleObstacle>(&obstacle))
             {
-                if (!isFinite(c->center))
+                if (!c->center.allFinite())
                     return "centre must be finite";
                 if (!(c->radius > 0.0) || !std::isfinite(c->radius))
                     return "radius must be positive and finite";
             }
             else if (const auto *b = std::get_if<BoxObstacle>(&obstacle))
             {
-                if (!isFinite(b->center) || !std::isfinite(b->yaw))
+                if (!b->center.allFinite() || !std::isfinite(b->yaw))
                     return "centre and yaw must be finite";
-                if (!(b->size.x() > 0.0) || !(b->size.y() > 0.0) || !isFinite(b->size))
+                if (!(b->size.x() > 0.0) || !(b->size.y() > 0.0) || !b->size.allFinite())
                     return "size must be positive and finite";
             }
             else if (std::get<PolygonObstacle>(obstacle).polygon.isEmpty())
@@ -67,7 +62,7 @@ namespace ompl_frtree
 
     void World::validate() const
     {
-        if (bounds_.isEmpty() || !isFinite(bounds_.min()) || !isFinite(bounds_.max()) ||
+        if (bounds_.isEmpty() || !bounds_.min().allFinite() || !bounds_.max().allFinite() ||
             !(bounds_.sizes().minCoeff() > 0.0))
             throw std::invalid_argument("world bounds must be finite with min < max");
         for (std::size_t i = 0; i < obstacles_.size(); ++i)
@@ -80,7 +75,7 @@ namespace ompl_frtree
         if (grid_)
         {
             const OccupancyGrid &g = *grid_;
-            if (!(g.resolution > 0.0) || !std::isfinite(g.resolution) || !isFinite(g.origin))
+            if (!(g.resolution > 0.0) || !std::isfinite(g.resolution) || !g.origin.allFinite())
                 throw std::invalid_argument("world grid: resolution must be positive and origin finite");
             if (g.width < 0 || g.height < 0 ||
                 g.occupied.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height))

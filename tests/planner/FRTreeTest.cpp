@@ -638,7 +638,7 @@ TEST(FRTree, RejectsBadParameters)
         }
         return std::string("accepted");
     };
-    EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be a positive number");
+    EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be in [0.01, 2] (got -3)");
     try
     {
         nav.planner->params().setParam("sampled_directions", "4000");
@@ -646,7 +646,7 @@ TEST(FRTree, RejectsBadParameters)
     }
     catch (const std::exception &e)
     {
-        EXPECT_STREQ(e.what(), "FRTree: parameter sampled_directions must be at most 3600");
+        EXPECT_STREQ(e.what(), "FRTree: parameter sampled_directions must be in [0, 360] (got 4000)");
     }
     EXPECT_EQ(nav.planner->getSampledDirections(), 36u);
     EXPECT_TRUE(nav.planner->params().setParam("sampled_directions", "0"));

@@ -170,7 +170,7 @@ TEST(DynamicTreeUpdate, RegionWidthPruningOfASliver)
     // posture of a 0.4 m wide robot fits in it, so it cannot pass from Q_A to Q_B.
     const RegionSequence sliver = boxes(box(0.0, -1, 1.5, 1), box(1.35, -1, 3, 1), box(2.5, -1, 4, 1));
     ASSERT_NEAR(sliver.regions[0].intersection(sliver.regions[1]).area(), 0.3, 1e-9);
-    EXPECT_NEAR(minimumWidth(sliver.regions[0].intersection(sliver.regions[1])), 0.15, 1e-9);
+    EXPECT_NEAR(sliver.regions[0].intersection(sliver.regions[1]).minimumWidth(), 0.15, 1e-9);
     for (bool check : {true, false})
     {
         TreeParams params;
@@ -185,11 +185,11 @@ TEST(DynamicTreeUpdate, RegionWidthPruningOfASliver)
 
 TEST(DynamicTreeUpdate, MinimumWidthOfPolygons)
 {
-    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromBox(box(0, 0, 2, 1))), 1.0, 1e-12);
+    EXPECT_NEAR(ConvexPolygon::fromBox(box(0, 0, 2, 1)).minimumWidth(), 1.0, 1e-12);
     // A 3-4-5 right triangle: the smallest altitude, 2 * area / 5 = 2.4.
-    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromPoints({{0, 0}, {4, 0}, {0, 3}})), 2.4, 1e-12);
-    EXPECT_NEAR(minimumWidth(ConvexPolygon::fromOrientedBox({1, 1}, {0.6, 0.4}, 0.7)), 0.4, 1e-12);
-    EXPECT_EQ(minimumWidth(ConvexPolygon()), 0.0);
+    EXPECT_NEAR(ConvexPolygon::fromPoints({{0, 0}, {4, 0}, {0, 3}}).minimumWidth(), 2.4, 1e-12);
+    EXPECT_NEAR(ConvexPolygon::fromOrientedBox({1, 1}, {0.6, 0.4}, 0.7).minimumWidth(), 0.4, 1e-12);
+    EXPECT_EQ(ConvexPolygon().minimumWidth(), 0.0);
 }
 
 TEST(DynamicTreeUpdate, HistoryPruning)

@@ -85,6 +85,11 @@ namespace ompl_frtree
         /** \brief Area (shoelace formula). */
         double area() const { return area_; }
 
+        /** \brief The minimum width: the smallest distance between two parallel supporting lines (attained with one
+            line through an edge, so the smallest over edges of the farthest vertex from the edge's line). 0 when
+            empty. */
+        double minimumWidth() const;
+
         /** \brief The geometric centre C(Q): the area centroid. Undefined (zero vector) when empty. */
         const Eigen::Vector2d &centroid() const { return centroid_; }
 

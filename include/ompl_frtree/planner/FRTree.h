@@ -66,7 +66,11 @@ namespace ompl_frtree
 
         Works on ompl::base::SE2StateSpace problems whose goal has a position (a GoalSampleableRegion such as
         GoalState). The world is unknown to the planner: the StateValidityChecker of the SpaceInformation is used
-        only to check the start; the sensor is the only source of obstacle information. */
+        only to check the start; the sensor is the only source of obstacle information.
+
+        The main settings are OMPL parameters (params()): each numeric one is declared with a range
+        "low:step:high", and its setter accepts exactly the values from low to high (both included), throwing
+        ompl::Exception naming the parameter for any other. */
     class FRTree : public ompl::base::Planner
     {
     public:

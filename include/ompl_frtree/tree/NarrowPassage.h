@@ -14,10 +14,6 @@ namespace ompl_frtree
     double narrowPassageWidth(const ConvexPolygon &from, const ConvexPolygon &to, const ConvexPolygon &intersection,
                               double tolerance);
 
-    /** \brief The minimum width of a convex polygon: the smallest distance between two parallel supporting lines
-        (attained with one line through an edge). 0 for an empty polygon. */
-    double minimumWidth(const ConvexPolygon &polygon);
-
     /** \brief The distance between the closed segments \e a0 -> \e a1 and \e b0 -> \e b1 (0 when they cross;
         either may be a single point). */
     double segmentDistance(const Eigen::Vector2d &a0, const Eigen::Vector2d &a1, const Eigen::Vector2d &b0,
