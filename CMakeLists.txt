@@ -28,7 +28,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+# The render component (ompl_frtree::render: the PNG / SVG pictures of a run) is the only user of Cairo; without it
+# the library, the tools, the benchmarks and every other test build, and frtree_navigate refuses --png, --svg and
+# --frames with a message that says so.
+option(OMPL_FRTREE_WITH_RENDER "Build the render component (needs Cairo)" ${CAIRO_FOUND})
+if(OMPL_FRTREE_WITH_RENDER AND NOT CAIRO_FOUND)
+    message(FATAL_ERROR "OMPL_FRTREE_WITH_RENDER is ON but Cairo (pkg-config cairo, Debian libcairo2-dev) was not "
+                        "found; install it or configure with -DOMPL_FRTREE_WITH_RENDER=OFF")
+endif()
+message(STATUS "ompl_frtree: render component ${OMPL_FRTREE_WITH_RENDER}")
 
 include(cmake/FrtreeModules.cmake)
 
@@ -42,16 +51,22 @@ frtree_layer(adapter DEPENDS geometry PUBLIC ompl_frtree::ompl)
 frtree_layer(optimization DEPENDS adapter decomposition world PUBLIC ompl_frtree::ompl PRIVATE PkgConfig::IPOPT)
 frtree_layer(planner DEPENDS tree optimization world PUBLIC ompl_frtree::ompl)
 frtree_layer(baselines DEPENDS planner world PUBLIC ompl_frtree::ompl LIBRARY ompl_frtree_baselines)
-frtree_layer(render DEPENDS planner PRIVATE PkgConfig::CAIRO LIBRARY ompl_frtree_render)
+if(OMPL_FRTREE_WITH_RENDER)
+    frtree_layer(render DEPENDS planner PRIVATE PkgConfig::CAIRO LIBRARY ompl_frtree_render)
+endif()
 
 # The installed libraries. ompl_frtree::ompl_frtree: the FRTree planner and every layer it is built of;
-# ompl_frtree::baselines: the receding-horizon baselines and the known-map checkers of the benchmarks, on top of it
-# (the core never uses them: the include check of frtree_layer and --no-undefined both fail otherwise).
+# ompl_frtree::baselines (component baselines): the receding-horizon baselines and the known-map checkers of the
+# benchmarks, on top of it (the core never uses them: the include check of frtree_layer and --no-undefined both
+# fail otherwise); ompl_frtree::render (component render, with OMPL_FRTREE_WITH_RENDER): the pictures.
 frtree_library(ompl_frtree EXPORT_NAME ompl_frtree EXPORT ompl_frtreeTargets)
 frtree_library(ompl_frtree_baselines EXPORT_NAME baselines EXPORT ompl_frtree_baselinesTargets DEPENDS ompl_frtree)
-frtree_library(ompl_frtree_render EXPORT_NAME render EXPORT ompl_frtree_renderTargets DEPENDS ompl_frtree)
-
-install(DIRECTORY include/ompl_frtree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(OMPL_FRTREE_WITH_RENDER)
+    frtree_library(ompl_frtree_render EXPORT_NAME render EXPORT ompl_frtree_renderTargets DEPENDS ompl_frtree)
+    install(DIRECTORY include/ompl_frtree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+    install(DIRECTORY include/ompl_frtree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN render EXCLUDE)
+endif()
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_frtree)
 configure_package_config_file(cmake/ompl_frtreeConfig.cmake.in
     ${PROJECT_BINARY_DIR}/ompl_frtreeConfig.cmake INSTALL_DESTINATION ${config_dir})

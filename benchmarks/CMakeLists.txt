@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 
 # Every benchmarks/<layer>/<Name>Benchmark.cpp is one Google Benchmark program build/bin/bench_<Name>.
-foreach(layer geometry world perception decomposition tree adapter optimization planner baselines render)
+get_property(frtree_layer_names GLOBAL PROPERTY FRTREE_LAYER_NAMES)  # those configured (render is optional)
+foreach(layer ${frtree_layer_names})
     file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Benchmark.cpp)
     foreach(source ${bench_sources})
         get_filename_component(name ${source} NAME_WE)

@@ -17,7 +17,9 @@
 #include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/adapter/StatePose.h"
+#ifdef FRTREE_WITH_RENDER
 #include "ompl_frtree/render/NavigationPictures.h"
+#endif
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
@@ -72,6 +74,14 @@ namespace
             std::cerr << "frtree_navigate: --time-limit must be positive\n";
             return false;
         }
+#ifndef FRTREE_WITH_RENDER
+        if (!o.png.empty() || !o.svg.empty() || !o.frames.empty())
+        {
+            std::cerr << "frtree_navigate: --png, --svg and --frames need the render component, and this build has "
+                         "none (configured with OMPL_FRTREE_WITH_RENDER=OFF or without Cairo)\n";
+            return false;
+        }
+#endif
         return true;
     }
 
@@ -233,7 +243,9 @@ int main(int argc, char **argv)
                 throw std::runtime_error("cannot write " + options.json);
             out << j.dump(1) << "\n";
         }
+#ifdef FRTREE_WITH_RENDER
         writeNavigationPictures(scenario, *planner, options.png, options.svg, options.frames);
+#endif
     }
     catch (const std::exception &e)
     {

@@ -4,7 +4,8 @@ include(GoogleTest)
 # Every tests/<layer>/<Name>Test.cpp is one executable, linked with that layer and those below it, plus the world
 # (the ground truth every test may check against). Each TEST case is its own CTest entry.
 get_property(all_layers GLOBAL PROPERTY FRTREE_LAYER_TARGETS)
-foreach(layer geometry world perception decomposition tree adapter optimization planner baselines render)
+get_property(frtree_layer_names GLOBAL PROPERTY FRTREE_LAYER_NAMES)  # those configured (render is optional)
+foreach(layer ${frtree_layer_names})
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Test.cpp)
     foreach(source ${test_sources})
         get_filename_component(name ${source} NAME_WE)
@@ -13,6 +14,9 @@ foreach(layer geometry world perception decomposition tree adapter optimization 
         target_compile_options(${target} PRIVATE ${FRTREE_WARNINGS})
         target_compile_definitions(${target} PRIVATE
             FRTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FRTREE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+        if(OMPL_FRTREE_WITH_RENDER)
+            target_compile_definitions(${target} PRIVATE FRTREE_WITH_RENDER)
+        endif()
         frtree_link_layers(${target} ${layer} world)
         target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main fcl)
         gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} NO_PRETTY_VALUES

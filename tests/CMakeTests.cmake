@@ -1,7 +1,8 @@
 # Tests that are not GoogleTest cases.
 add_test(NAME Package.OutsideProjectBuildsAndRuns
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${PROJECT_BINARY_DIR}/outside_project -P ${CMAKE_CURRENT_SOURCE_DIR}/package/OutsideProject.cmake)
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/outside_project -DWITH_RENDER=${OMPL_FRTREE_WITH_RENDER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/OutsideProject.cmake)
 # Label package: it installs the library and builds an outside project against it without sanitizers, so the
 # sanitizer pass (which builds only the tests and the programs they run) leaves it out.
 set_tests_properties(Package.OutsideProjectBuildsAndRuns PROPERTIES TIMEOUT 600 LABELS package)

@@ -50,8 +50,12 @@ TEST(Navigate, NarrowGapRunWritesARecheckableJson)
     const fs::path dir = tempDir();
     const std::string json = (dir / "run.json").string(), png = (dir / "run.png").string();
     std::string output;
-    const int code =
-        run("--scenario " FRTREE_SOURCE_DIR "/scenarios/narrow_gap.yaml --json " + json + " --png " + png, output);
+#ifdef FRTREE_WITH_RENDER
+    const std::string picture = " --png " + png;
+#else
+    const std::string picture;  // a build without the render component refuses --png (PictureOptions...)
+#endif
+    const int code = run("--scenario " FRTREE_SOURCE_DIR "/scenarios/narrow_gap.yaml --json " + json + picture, output);
     ASSERT_EQ(code, 0) << output;
     EXPECT_NE(output.find("reached the goal, collision-free"), std::string::npos) << output;
     std::ifstream in(json);
@@ -81,7 +85,30 @@ TEST(Navigate, NarrowGapRunWritesARecheckableJson)
         if (std::abs(p.x - 7.5) < 0.05)
             crossedHigh = crossedHigh || p.y > 3.9;
     EXPECT_TRUE(crossedHigh);
+#ifdef FRTREE_WITH_RENDER
     EXPECT_GT(fs::file_size(png), 1000u);
+#endif
+    fs::remove_all(dir);
+}
+
+TEST(Navigate, PictureOptionsNeedTheRenderComponent)
+{
+    // With the render component --svg writes the picture; without it every picture option is refused, before
+    // navigating, with exit code 2 and a message that names the component.
+    const fs::path dir = tempDir();
+    const std::string svg = (dir / "run.svg").string();
+    std::string output;
+    const int code = run("--scenario " FRTREE_SOURCE_DIR "/scenarios/narrow_gap.yaml --svg " + svg, output);
+#ifdef FRTREE_WITH_RENDER
+    EXPECT_EQ(code, 0) << output;
+    EXPECT_GT(fs::file_size(svg), 1000u);
+#else
+    EXPECT_EQ(code, 2);
+    EXPECT_EQ(output,
+              "frtree_navigate: --png, --svg and --frames need the render component, and this build has "
+              "none (configured with OMPL_FRTREE_WITH_RENDER=OFF or without Cairo)\n");
+    EXPECT_FALSE(fs::exists(svg));
+#endif
     fs::remove_all(dir);
 }
 
