@@ -1,0 +1,119 @@
+// The renderer's drawing of the trajectory and the robot: the driven path with footprints, headings, start, goal and
+// robot (see Renderer.cpp for the scene and the files).
+#include "RenderDetail.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace ompl_frtree
+{
+    namespace render_detail
+    {
+        // ---------------------------------------------------------------- the robot
+
+        void traceFootprint(const Painter &p, const Footprint &footprint, const Pose2 &pose)
+        {
+            tracePoints(p, footprint.verticesAt(pose), true);
+        }
+
+        /** \brief The poses at which the footprint is drawn: every \e spacing metres of path, and the last. */
+        std::vector<Pose2> footprintPoses(const std::vector<Pose2> &path, double spacing)
+        {
+            std::vector<Pose2> poses;
+            if (spacing <= 0.0 || path.empty())
+                return poses;
+            double travelled = 0.0;
+            for (std::size_t i = 1; i < path.size(); ++i)
+            {
+                travelled += (path[i].position() - path[i - 1].position()).norm();
+                if (travelled >= spacing)
+                {
+                    poses.push_back(path[i]);
+                    travelled = 0.0;
+                }
+            }
+            poses.push_back(path.back());
+            return poses;
+        }
+
+        void drawPath(const Painter &p, const std::vector<Pose2> &path, const Footprint &footprint)
+        {
+            cairo_new_path(p.cr);
+            for (const Pose2 &pose : footprintPoses(path, p.options.footprintSpacing))
+                traceFootprint(p, footprint, pose);
+            stroke(p, p.options.palette.footprint, p.options.outlineWidth, false);
+
+            cairo_new_path(p.cr);
+            std::vector<Point> points;
+            points.reserve(path.size());
+            for (const Pose2 &pose : path)
+                points.push_back(pose.position());
+            tracePoints(p, points, false);
+            cairo_set_line_join(p.cr, CAIRO_LINE_JOIN_ROUND);
+            stroke(p, p.options.palette.path, p.options.pathWidth, false);
+        }
+
+        /** \brief An arrow from the pose's position along its heading, \e length pixels long. */
+        void drawHeading(const Painter &p, const Pose2 &pose, double length, const RenderColour &colour)
+        {
+            const Point from = p.frame.toImage(pose.position());
+            const Point dir(std::cos(pose.yaw), -std::sin(pose.yaw));  // image y points down
+            const Point tip = from + length * dir;
+            const Point side(-dir.y(), dir.x());
+            const double head = 0.4 * length;
+            cairo_new_path(p.cr);
+            cairo_move_to(p.cr, from.x(), from.y());
+            cairo_line_to(p.cr, tip.x(), tip.y());
+            cairo_move_to(p.cr, tip.x() - head * dir.x() + 0.6 * head * side.x(),
+                          tip.y() - head * dir.y() + 0.6 * head * side.y());
+            cairo_line_to(p.cr, tip.x(), tip.y());
+            cairo_line_to(p.cr, tip.x() - head * dir.x() - 0.6 * head * side.x(),
+                          tip.y() - head * dir.y() - 0.6 * head * side.y());
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_ROUND);
+            stroke(p, colour, 2.0 * p.options.outlineWidth, false);
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_BUTT);
+        }
+
+        void drawStartGoal(const Painter &p, const Scenario &s)
+        {
+            const RenderPalette &c = p.options.palette;
+            const double r = p.options.markerRadius;
+            RenderColour startFill = c.start;
+            startFill.a *= 0.35;
+            cairo_new_path(p.cr);
+            traceFootprint(p, s.robot.footprint, s.start);
+            fillStroke(p.cr, startFill, c.start, 2.0 * p.options.outlineWidth);
+            drawHeading(p, s.start, 2.5 * r, c.outline);
+            drawMarker(p, Marker::Disc, s.start.position(), 0.6 * r, c.start);
+
+            cairo_new_path(p.cr);
+            traceCircle(p, s.goal, p.frame.toPixels(s.goalTolerance));
+            stroke(p, c.goal, 2.0 * p.options.outlineWidth, true);
+            drawMarker(p, Marker::Star, s.goal, 1.3 * r, c.goal);
+        }
+
+        void drawRobot(const Painter &p, const Scenario &s, const Pose2 &pose)
+        {
+            const RenderPalette &c = p.options.palette;
+            clipToWorld(p);
+            cairo_new_path(p.cr);
+            traceCircle(p, pose.position(), p.frame.toPixels(s.sensor.range));
+            stroke(p, c.sensorRange, p.options.outlineWidth, true);
+            cairo_restore(p.cr);
+            cairo_new_path(p.cr);
+            traceFootprint(p, s.robot.footprint, pose);
+            fillStroke(p.cr, c.robot, c.footprint, 2.0 * p.options.outlineWidth);
+            drawHeading(p, pose, 2.0 * p.options.markerRadius, c.outline);
+        }
+    }  // namespace render_detail
+}  // namespace ompl_frtree
