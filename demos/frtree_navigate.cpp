@@ -14,9 +14,12 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/planner/LidarSensor.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/adapter/StatePose.h"
+#ifdef FRTREE_WITH_RENDER
 #include "ompl_frtree/render/NavigationPictures.h"
+#endif
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
 
@@ -71,6 +74,14 @@ namespace
             std::cerr << "frtree_navigate: --time-limit must be positive\n";
             return false;
         }
+#ifndef FRTREE_WITH_RENDER
+        if (!o.png.empty() || !o.svg.empty() || !o.frames.empty())
+        {
+            std::cerr << "frtree_navigate: --png, --svg and --frames need the render component, and this build has "
+                         "none (configured with OMPL_FRTREE_WITH_RENDER=OFF or without Cairo)\n";
+            return false;
+        }
+#endif
         return true;
     }
 
@@ -181,12 +192,7 @@ int main(int argc, char **argv)
     const ob::StateSpacePtr space = makeSE2StateSpace(world->bounds());
     auto si = std::make_shared<ob::SpaceInformation>(space);
     // FRTree does not see the world; this checker only confirms the start pose, as any OMPL pipeline would.
-    si->setStateValidityChecker(
-        [&truth](const ob::State *s)
-        {
-            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            return !truth.inCollision(Pose2(se2->getX(), se2->getY(), se2->getYaw()));
-        });
+    si->setStateValidityChecker([&truth](const ob::State *s) { return !truth.inCollision(stateToPose(s)); });
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(toState(space, scenario.start), toState(space, Pose2(scenario.goal, 0.0)),
@@ -237,7 +243,9 @@ int main(int argc, char **argv)
                 throw std::runtime_error("cannot write " + options.json);
             out << j.dump(1) << "\n";
         }
+#ifdef FRTREE_WITH_RENDER
         writeNavigationPictures(scenario, *planner, options.png, options.svg, options.frames);
+#endif
     }
     catch (const std::exception &e)
     {

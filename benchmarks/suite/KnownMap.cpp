@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ompl_frtree/planner/FootprintMotionValidator.h"
-#include "ompl_frtree/optimization/StatePose.h"
+#include "ompl_frtree/baselines/FootprintMotionValidator.h"
+#include "ompl_frtree/adapter/StatePose.h"
 
 namespace ob = ompl::base;
 

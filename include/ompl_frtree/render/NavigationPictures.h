@@ -5,6 +5,7 @@
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/render/RenderOptions.h"
+#include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree
 {

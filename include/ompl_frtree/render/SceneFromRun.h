@@ -7,6 +7,7 @@
 
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/render/RenderScene.h"
+#include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree
 {
