@@ -12,15 +12,12 @@ namespace ob = ompl::base;
 namespace ompl_frtree
 {
     using frtree_detail::Clock;
-    using frtree_detail::CorridorRegion;
     using frtree_detail::msSince;
 
     namespace
     {
         // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
         constexpr int kMaxFacings = 2;
-        // Evenly spread headings at which a footprint placement is searched in a hand-over.
-        constexpr int kPlacementYaws = 36;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -62,52 +59,6 @@ namespace ompl_frtree
         return fallback;
     }
 
-    std::vector<CorridorRegion> FRTree::Impl::buildCorridor(const TreePath &path, const ConvexPolygon &start) const
-    {
-        // Through the tree: up a node's Q_B, Q_A, then the region its parent was expanded from; down the region
-        // the parent was expanded from, then the child's Q_A, Q_B. Consecutive regions of this walk overlap by
-        // construction (each child's regions grow from where the robot stood when it expanded the parent).
-        std::vector<CorridorRegion> corridor{{start, FreeRegionTree::NO_NODE}};
-        auto push = [&corridor](const ConvexPolygon &region, NodeId node)
-        {
-            if (!region.isEmpty())
-                corridor.push_back({region, node});
-        };
-        const auto &nodes = path.nodes;
-        for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
-        {
-            const TreeNode &a = tree->node(nodes[i]);
-            const TreeNode &b = tree->node(nodes[i + 1]);
-            if (b.id == a.parent)
-            {
-                for (auto q = passages[a.id].rbegin(); q != passages[a.id].rend(); ++q)
-                    push(*q, a.id);
-                push(anchors[b.id], b.id);
-            }
-            else
-            {
-                push(anchors[a.id], a.id);
-                for (const ConvexPolygon &q : passages[b.id])
-                    push(q, b.id);
-            }
-        }
-        startFromRobot(corridor);
-        return corridor;
-    }
-
-    void FRTree::Impl::startFromRobot(std::vector<CorridorRegion> &corridor) const
-    {
-        // Start from the last region that already holds the robot: no detour through regions behind it.
-        std::size_t first = 0;
-        for (std::size_t j = corridor.size(); j-- > 1;)
-            if (corridor[j].region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
-            {
-                first = j;
-                break;
-            }
-        corridor.erase(corridor.begin(), corridor.begin() + static_cast<std::ptrdiff_t>(first));
-    }
-
     std::vector<CorridorRegion> FRTree::Impl::graphCorridor(NodeId target) const
     {
         // The shortest route of known free regions from the robot to the node's Q_B, across branches.
@@ -116,7 +67,7 @@ namespace ompl_frtree
             return corridor;
         for (RegionId id : graph->routeTo(passageEnd[target]).regions)
             corridor.push_back({graph->region(id), graph->owner(id)});
-        startFromRobot(corridor);
+        builder->startFromRobot(corridor, pose);
         return corridor;
     }
 
@@ -214,7 +165,7 @@ namespace ompl_frtree
     {
         // Long corridors (backtracking) are driven in windows of a few regions, each aiming at the hand-over to
         // the next window; the robot ends each window inside its last region, where the next window starts.
-        if (!bridgeHandOvers(corridor))
+        if (!builder->bridgeHandOvers(corridor, corridorView()))
         {
             OMPL_DEBUG("FRTree: the footprint does not fit in a hand-over of the corridor");
             return false;
@@ -222,26 +173,19 @@ namespace ompl_frtree
         std::size_t first = 0;
         while (true)
         {
-            // The whole window first; if Ipopt fails there, only into the next region, aiming at the hand-over
-            // after it, then just into the hand-over itself (short problems are solved far more reliably).
-            const std::size_t full = std::min(corridor.size() - 1, first + maxWindowRegions - 1);
-            auto windowTarget = [&](std::size_t end)
-            { return end + 1 == corridor.size() ? target : handOverPlacement(corridor[end], corridor[end + 1]); };
-            const std::size_t next = std::min(full, first + 1);
-            const std::vector<std::pair<std::size_t, Eigen::Vector2d>> attempts{
-                {full, windowTarget(full)},
-                {next, windowTarget(next)},
-                {next, next > first ? handOverPlacement(corridor[first], corridor[next]) : target}};
+            // The whole window, then shorter ones aiming nearer; the view anew, as the robot has moved.
+            const std::vector<CorridorWindow> attempts =
+                builder->windowAttempts(corridor, first, target, corridorView());
             const auto t0 = Clock::now();
-            std::size_t last = full;
+            std::size_t last = attempts.front().last;
             CorridorProblem problem;
             OptimizationResult result;
             for (std::size_t k = 0; k < attempts.size() && !result.success && result.message != "stopped"; ++k)
             {
-                if (k > 0 && attempts[k].first == attempts[k - 1].first && attempts[k].second == attempts[k - 1].second)
+                if (k > 0 && attempts[k].last == attempts[k - 1].last && attempts[k].target == attempts[k - 1].target)
                     continue;
-                last = attempts[k].first;
-                problem = windowProblem(corridor, first, last, attempts[k].second);
+                last = attempts[k].last;
+                problem = CorridorBuilder::windowProblem(corridor, first, last, attempts[k].target, pose, velocity);
                 result = m.optimizer.solve(problem);
             }
             if (!result.success && result.message != "stopped")
@@ -268,25 +212,6 @@ namespace ompl_frtree
                 return true;
             first = last;
         }
-    }
-
-    Eigen::Vector2d FRTree::Impl::handOverPlacement(const CorridorRegion &a, const CorridorRegion &b) const
-    {
-        const ConvexPolygon meet = a.region.intersection(b.region);
-        const FootprintPlacement placement = bestPlacement(meet);
-        return std::isfinite(placement.slack) ? placement.pose.position() : meet.centroid();
-    }
-
-    CorridorProblem FRTree::Impl::windowProblem(const std::vector<CorridorRegion> &corridor, std::size_t first,
-                                                std::size_t last, const Eigen::Vector2d &target) const
-    {
-        CorridorProblem problem;
-        problem.start = pose;
-        problem.startVelocity = velocity;
-        for (std::size_t j = first; j <= last; ++j)
-            problem.corridor.push_back(corridor[j].region);
-        problem.target = target;
-        return problem;
     }
 
     namespace
@@ -330,93 +255,11 @@ namespace ompl_frtree
         return true;
     }
 
-    double FRTree::Impl::handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const
+    CorridorView FRTree::Impl::corridorView() const
     {
-        return bestPlacement(a.intersection(b)).slack;
-    }
-
-    FootprintPlacement FRTree::Impl::bestPlacement(const ConvexPolygon &meet) const
-    {
-        if (fullView)
-            return meet.bestFootprintPlacement(robot.footprint);
-        // A limited field of view leaves the robot strips as wide as itself (its own place, where unseen): try its
-        // heading, and along the edges.
-        std::vector<double> yaws{pose.yaw};
-        const std::vector<Eigen::Vector2d> &v = meet.vertices();
-        for (std::size_t i = 0; i < v.size(); ++i)
-        {
-            const Eigen::Vector2d e = v[(i + 1) % v.size()] - v[i];
-            yaws.push_back(std::atan2(e.y(), e.x()));
-            yaws.push_back(yaws.back() + M_PI);
-        }
-        return meet.bestFootprintPlacement(robot.footprint, kPlacementYaws, yaws);
-    }
-
-    std::optional<ConvexPolygon> FRTree::Impl::bridge(const ConvexPolygon &a, const ConvexPolygon &b) const
-    {
-        // Regions grown from this scan along segments through the meeting place of a and b, in several
-        // orientations (a narrow gap is only passable along its axis); the one whose hand-overs with both leave
-        // the footprint the most slack.
-        const ConvexPolygon meet = a.intersection(b);
-        const Eigen::Vector2d middle = 0.5 * (a.centroid() + b.centroid());
-        const std::vector<Eigen::Vector2d> centres{meet.isEmpty() ? middle : meet.centroid(), middle};
-        const double reach = robot.footprint.circumscribedRadius();
-        DecompositionParams strip = sequenceParams.decomposition;
-        strip.maxShortAxis = bridgeShortAxis;
-        LineSegmentDecomposition decomposition(strip);
-        std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments{{a.centroid(), b.centroid()}};
-        for (const Eigen::Vector2d &centre : centres)
-            for (double half : {reach + 0.2, 2.0 * reach + 0.2})
-                for (int k = 0; k < bridgeOrientations; ++k)
-                {
-                    const Eigen::Vector2d u = half * unitVector(M_PI * k / bridgeOrientations);
-                    segments.emplace_back(centre - u, centre + u);
-                }
-        std::optional<ConvexPolygon> best;
-        double bestSlack = optimizerParams.margin;
-        for (const auto &[p, q] : segments)
-        {
-            if (!seenFree(p, q))
-                continue;  // a region is only grown where this scan saw free space
-            ConvexPolygon candidate = decomposition.decompose(p, q, boundary);
-            const double slack = std::min(handOverSlack(a, candidate), handOverSlack(candidate, b));
-            if (slack >= bestSlack)
-            {
-                bestSlack = slack;
-                best = std::move(candidate);
-            }
-        }
-        return best;
-    }
-
-    bool FRTree::Impl::bridgeHandOvers(std::vector<CorridorRegion> &corridor) const
-    {
-        // A hand-over knot holds the whole footprint in the intersection of two regions: where no heading fits,
-        // a bridging region is inserted, or the corridor is impassable (and Ipopt need not be asked).
-        for (std::size_t j = 0; j + 1 < corridor.size(); ++j)
-        {
-            if (handOverSlack(corridor[j].region, corridor[j + 1].region) >= optimizerParams.margin)
-                continue;
-            std::optional<ConvexPolygon> region = bridge(corridor[j].region, corridor[j + 1].region);
-            if (!region && j + 2 < corridor.size())
-            {
-                // The next region itself may be too thin (a lens through a gap): bridge over it.
-                region = bridge(corridor[j].region, corridor[j + 2].region);
-                if (region)
-                    corridor.erase(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1));
-            }
-            if (!region)
-            {
-                OMPL_DEBUG("FRTree: hand-over %zu of %zu (nodes %d -> %d) holds no footprint (slack %.3f), no bridge",
-                           j, corridor.size(), static_cast<int>(corridor[j].node),
-                           static_cast<int>(corridor[j + 1].node),
-                           handOverSlack(corridor[j].region, corridor[j + 1].region));
-                return false;
-            }
-            corridor.insert(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1), {*region, corridor[j].node});
-            ++j;
-        }
-        return true;
+        // Bridges grow against this cycle's boundary, only where the recent scans saw free space.
+        return CorridorView{pose, fullView, &boundary,
+                            [this](const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return seenFree(a, b); }};
     }
 
     bool FRTree::Impl::buildPassage(NodeId child)
@@ -430,7 +273,7 @@ namespace ompl_frtree
             walk.push_back({q, child});
         walk.push_back({c.sequence.regions[0], child});
         walk.push_back({c.sequence.regions[1], child});
-        if (!bridgeHandOvers(walk))
+        if (!builder->bridgeHandOvers(walk, corridorView()))
             return false;
         passages[child].clear();
         for (std::size_t j = 1; j < walk.size(); ++j)
@@ -476,6 +319,8 @@ namespace ompl_frtree
         // returns soon after it fires, whatever the length of the corridor being driven.
         m.optimizer.setStopRequest([&ptc] { return ptc(); });
         m.patientOptimizer.setStopRequest([&ptc] { return ptc(); });
+        builder = std::make_unique<CorridorBuilder>(robot.footprint, optimizerParams.margin,
+                                                    sequenceParams.decomposition, corridorParams);
         tree = std::make_unique<FreeRegionTree>(start.position());
         if (goalSelection != GoalSelectionMode::Paper)
             startGlobalChoice(bounds);
@@ -569,7 +414,7 @@ namespace ompl_frtree
                 std::vector<std::vector<CorridorRegion>> corridors;
                 if (goalSelection != GoalSelectionMode::Paper)
                     corridors.push_back(graphCorridor(choice.node));
-                corridors.push_back(buildCorridor(choice.path, robotArea));
+                corridors.push_back(builder->buildCorridor(*tree, choice.path, anchors, passages, robotArea, pose));
                 rec.chosenNode = static_cast<int>(choice.node);
                 rec.intermediateGoal = target;
                 const std::size_t pathBefore = path.size();

@@ -14,6 +14,7 @@
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
+#include "ompl_frtree/planner/CorridorBuilder.h"
 #include "ompl_frtree/planner/FRTree.h"
 #include "ompl_frtree/tree/CostToGoField.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
@@ -31,13 +32,6 @@ namespace ompl_frtree
         {
             return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         }
-
-        // A corridor region and the tree node it belongs to (NO_NODE: built around the robot this cycle).
-        struct CorridorRegion
-        {
-            ConvexPolygon region;
-            NodeId node;
-        };
     }  // namespace frtree_detail
 
     /** \brief Everything FRTree tunes and everything one navigation accumulates. */
@@ -52,14 +46,10 @@ namespace ompl_frtree
         double sensorRange{5.0};
         double goalTolerance{0.3};
         unsigned int maxReplans{400};
-        /** \brief At most this many regions go into one optimization; longer corridors are driven in windows. */
-        std::size_t maxWindowRegions{5};
+        /** \brief The corridor step: windows of the corridor, bridging regions, hand-over placements. */
+        CorridorParams corridorParams;
         /** \brief While driving, rescan every this many metres and stop if the rest of the motion meets a point. */
         double recheckDistance{0.5};
-        /** \brief Orientations tried for a region bridging two regions whose overlap cannot hold the footprint. */
-        int bridgeOrientations{12};
-        /** \brief Bridging regions grow from a thin ellipse: strips as wide as the gap they pass (m). */
-        double bridgeShortAxis{0.1};
         /** \brief The robot's own place counts as free up to this far beyond its footprint, so that a region around
             it can hold it with the margins though the sensor does not see all of it (m). */
         double ownPlaceClearance{0.03};
@@ -163,24 +153,19 @@ namespace ompl_frtree
 
         Scan limitRange(Scan scan) const;
         ConvexPolygon robotRegion(const std::vector<Eigen::Vector2d> &points, const ConvexPolygon &fallback) const;
-        double handOverSlack(const ConvexPolygon &a, const ConvexPolygon &b) const;
-        FootprintPlacement bestPlacement(const ConvexPolygon &meet) const;
-        std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b) const;
-        bool bridgeHandOvers(std::vector<frtree_detail::CorridorRegion> &corridor) const;
+        CorridorView corridorView() const;
         bool buildPassage(NodeId child);
-        std::vector<frtree_detail::CorridorRegion> buildCorridor(const TreePath &path,
-                                                                 const ConvexPolygon &start) const;
-        std::vector<frtree_detail::CorridorRegion> graphCorridor(NodeId target) const;
-        void startFromRobot(std::vector<frtree_detail::CorridorRegion> &corridor) const;
+        std::vector<CorridorRegion> graphCorridor(NodeId target) const;
         void startGlobalChoice(const Box2 &bounds);
         void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal);
         GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);
-        bool drive(Modules &m, Sensor &sensor, std::vector<frtree_detail::CorridorRegion> corridor,
-                   const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,
-                   NodeId &lastNode);
+        bool drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor, const Eigen::Vector2d &target,
+                   ReplanRecord &record, ConvexPolygon &robotRegionOut, NodeId &lastNode);
         std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
         Scan scan;                              // this cycle's scan
         bool fullView{true};                    // the scan covers the full circle
+        // The corridor step with this navigation's footprint, margin and decomposition (made by navigate()).
+        std::unique_ptr<CorridorBuilder> builder;
 
         // Scanning, and looking around with a limited field of view (FRTreeLookAround.cpp).
         Scan scanAt(Sensor &sensor, const Pose2 &at);
@@ -208,10 +193,6 @@ namespace ompl_frtree
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
         void record(ReplanRecord &r) const;
         OptimizerParams patientParams() const;
-        Eigen::Vector2d handOverPlacement(const frtree_detail::CorridorRegion &a,
-                                          const frtree_detail::CorridorRegion &b) const;
-        CorridorProblem windowProblem(const std::vector<frtree_detail::CorridorRegion> &corridor, std::size_t first,
-                                      std::size_t last, const Eigen::Vector2d &target) const;
     };
 }  // namespace ompl_frtree
 

@@ -13,7 +13,6 @@
 namespace ompl_frtree
 {
     using frtree_detail::Clock;
-    using frtree_detail::CorridorRegion;
     using frtree_detail::msSince;
 
     namespace
@@ -238,7 +237,7 @@ namespace ompl_frtree
                 // Straight there with the heading kept (along a strip as wide as the robot), or any hand-over.
                 const bool straight =
                     anchors[node].containsFootprint(robot.footprint, Pose2(c, pose.yaw), -optimizerParams.margin);
-                if (straight || handOverSlack(anchors[node], region) >= optimizerParams.margin)
+                if (straight || builder->handOverSlack(anchors[node], region, corridorView()) >= optimizerParams.margin)
                 {
                     look.spot = c;
                     look.spotPath = {std::move(region)};
@@ -248,8 +247,8 @@ namespace ompl_frtree
             }
         for (std::size_t i = 0; i < roomy.size() && i < kBridgedSpots; ++i)
         {
-            std::vector<frtree_detail::CorridorRegion> walk{{anchors[node], node}, {roomy[i].second, node}};
-            if (!bridgeHandOvers(walk))
+            std::vector<CorridorRegion> walk{{anchors[node], node}, {roomy[i].second, node}};
+            if (!builder->bridgeHandOvers(walk, corridorView()))
                 continue;
             look.spot = roomy[i].first;
             look.spotPath.clear();
@@ -425,7 +424,8 @@ namespace ompl_frtree
         std::vector<std::vector<CorridorRegion>> corridors;
         if (goalSelection != GoalSelectionMode::Paper)
             corridors.push_back(graphCorridor(node));
-        corridors.push_back(buildCorridor(tree->path(current, node), robotArea));
+        corridors.push_back(
+            builder->buildCorridor(*tree, tree->path(current, node), anchors, passages, robotArea, pose));
         const std::size_t pathBefore = path.size();
         NodeId lastNode = FreeRegionTree::NO_NODE;
         for (std::size_t k = 0; k < corridors.size() && path.size() == pathBefore; ++k)
