@@ -111,12 +111,12 @@ TEST(FRTreeParameters, SettersRefuseOutsideTheRangeWithTheRangeInTheMessage)
     auto planner = makePlanner();
     try
     {
-        planner->setSensorRange(30.5);
-        ADD_FAILURE() << "sensor_range 30.5 accepted";
+        planner->setSensorRange(100.5);
+        ADD_FAILURE() << "sensor_range 100.5 accepted";
     }
     catch (const ompl::Exception &e)
     {
-        EXPECT_STREQ(e.what(), "FRTree: parameter sensor_range must be in [0.5, 30] (got 30.5)");
+        EXPECT_STREQ(e.what(), "FRTree: parameter sensor_range must be in [0.5, 100] (got 100.5)");
     }
     EXPECT_THROW(planner->setMaxReplans(0), ompl::Exception);
     EXPECT_THROW(planner->setDirectionBias(std::nan("")), ompl::Exception);

@@ -638,7 +638,7 @@ TEST(FRTree, RejectsBadParameters)
         }
         return std::string("accepted");
     };
-    EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be in [0.01, 2] (got -3)");
+    EXPECT_EQ(refusal("-3"), "FRTree: parameter goal_tolerance must be in [0.01, 10] (got -3)");
     try
     {
         nav.planner->params().setParam("sampled_directions", "4000");
