@@ -28,7 +28,7 @@
 #include "ompl_frtree/baselines/LatticeSearch.h"
 #include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/planner/ScenarioNavigation.h"
 #include "ompl_frtree/world/ForestGenerator.h"
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/MapServerLoader.h"
@@ -246,15 +246,8 @@ namespace
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker([&truth](const ob::State *st) { return !truth.inCollision(stateToPose(st)); });
         si->setup();
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        pdef->setStartAndGoalStates(poseScopedState(space, s.start), poseScopedState(space, Pose2(s.goal, 0.0)),
-                                    s.goalTolerance);
-        auto planner = std::make_shared<FRTree>(si);
-        planner->setRobot(s.robot);
-        planner->setSensor(std::make_shared<LidarSensor>(world, s.sensor));
-        planner->setSensorRange(s.sensor.range);
-        planner->setGoalTolerance(s.goalTolerance);
-        planner->setProblemDefinition(pdef);
+        const ob::ProblemDefinitionPtr pdef = scenarioProblem(si, s);
+        auto planner = scenarioPlanner(si, s, world, pdef);
         planner->setup();
 
         const auto t0 = Clock::now();

@@ -14,7 +14,7 @@
 #include <iostream>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/planner/ScenarioNavigation.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/adapter/StatePose.h"
 #ifdef FRTREE_WITH_RENDER
@@ -121,13 +121,6 @@ namespace
         return true;
     }
 
-    ob::ScopedState<ob::SE2StateSpace> toState(const ob::StateSpacePtr &space, const Pose2 &pose)
-    {
-        ob::ScopedState<ob::SE2StateSpace> s(space);
-        poseToState(pose, s.get());
-        return s;
-    }
-
     nlohmann::json runJson(const Scenario &scenario, const FRTree &planner, const ob::PlannerStatus &status,
                            const PathCheck &check, double planningTime)
     {
@@ -194,16 +187,8 @@ int main(int argc, char **argv)
     // FRTree does not see the world; this checker only confirms the start pose, as any OMPL pipeline would.
     si->setStateValidityChecker([&truth](const ob::State *s) { return !truth.inCollision(stateToPose(s)); });
     si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(toState(space, scenario.start), toState(space, Pose2(scenario.goal, 0.0)),
-                                scenario.goalTolerance);
-
-    auto planner = std::make_shared<FRTree>(si);
-    planner->setRobot(scenario.robot);
-    planner->setSensor(std::make_shared<LidarSensor>(world, scenario.sensor, options.seed));
-    planner->setSensorRange(scenario.sensor.range);
-    planner->setGoalTolerance(scenario.goalTolerance);
-    planner->setProblemDefinition(pdef);
+    const ob::ProblemDefinitionPtr pdef = scenarioProblem(si, scenario);
+    auto planner = scenarioPlanner(si, scenario, world, pdef, options.seed);
     if (!applyParams(options.params, *planner))
         return 2;
     planner->setup();

@@ -65,7 +65,7 @@ namespace
             si->setStateValidityChecker([c](const ob::State *st) { return !c->inCollision(stateToPose(st)); });
             si->setup();
             pdef = scenarioProblem(si, scenario);
-            planner = scenarioPlanner(si, scenario, world, pdef);
+            planner = setUpScenarioPlanner(si, scenario, world, pdef);
         }
 
         ob::PlannerStatus solve(double seconds) { return planner->ob::Planner::solve(seconds); }

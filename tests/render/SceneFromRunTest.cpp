@@ -48,7 +48,7 @@ namespace
             auto si = std::make_shared<ob::SpaceInformation>(space);
             si->setStateValidityChecker([](const ob::State *) { return true; });  // FRTree only checks the start
             si->setup();
-            planner = scenarioPlanner(si, scenario, std::make_shared<const World>(scenario.world),
+            planner = setUpScenarioPlanner(si, scenario, std::make_shared<const World>(scenario.world),
                                       scenarioProblem(si, scenario));
             planner->ob::Planner::solve(60.0);
         }

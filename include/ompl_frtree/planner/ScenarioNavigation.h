@@ -1,0 +1,27 @@
+#ifndef OMPL_FRTREE_PLANNER_SCENARIO_NAVIGATION_
+#define OMPL_FRTREE_PLANNER_SCENARIO_NAVIGATION_
+
+#include <cstdint>
+#include <memory>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include "ompl_frtree/planner/FRTree.h"
+#include "ompl_frtree/world/Scenario.h"
+
+namespace ompl_frtree
+{
+    /** \brief A problem on \e si (an SE(2) space) from the scenario's start pose to its goal position, reached
+        within the scenario's goal tolerance whatever the heading. */
+    ompl::base::ProblemDefinitionPtr scenarioProblem(const ompl::base::SpaceInformationPtr &si,
+                                                     const Scenario &scenario);
+
+    /** \brief FRTree on \e si with the scenario's robot and goal tolerance, sensing \e world with the scenario's
+        lidar (noise seeded by \e seed), for \e pdef; not yet set up, so that parameters can still be set. */
+    std::shared_ptr<FRTree> scenarioPlanner(const ompl::base::SpaceInformationPtr &si, const Scenario &scenario,
+                                            const std::shared_ptr<const World> &world,
+                                            const ompl::base::ProblemDefinitionPtr &pdef, std::uint64_t seed = 1);
+}  // namespace ompl_frtree
+
+#endif
