@@ -155,9 +155,18 @@ namespace
         for (const TreeNode &n : planner.getTree().nodes())
             nodes.push_back({n.replanPoint.x(), n.replanPoint.y(), toString(n.status), toString(n.pruneReason)});
         j["tree"] = std::move(nodes);
+        // The driven path in time: travel and stopped time, and speed and acceleration by finite differences.
+        const MotionFigures motion = measureMotion(planner.getTimedPath());
+        j["travel_time_s"] = stats.travelTime;
+        j["stopped_time_s"] = stats.stoppedTime;
+        j["emergency_stops"] = stats.emergencyStops;
+        j["max_speed_reached"] = motion.maxSpeed;
+        j["max_acceleration_reached"] = motion.maxAcceleration;
+        j["max_yaw_rate_reached"] = motion.maxYawRate;
+        j["max_yaw_acceleration_reached"] = motion.maxYawAcceleration;
         nlohmann::json path = nlohmann::json::array();
-        for (const auto &p : planner.getExecutedPath())
-            path.push_back({p.x, p.y, p.yaw});
+        for (const TimedState &p : planner.getTimedPath())
+            path.push_back({p.pose.x, p.pose.y, p.pose.yaw, p.time});
         j["path"] = std::move(path);
         return j;
     }
@@ -217,7 +226,10 @@ int main(int argc, char **argv)
               << j["tree_construction_ms"].get<double>() << " ms, goal selection "
               << j["goal_selection_ms"].get<double>() << " ms, trajectory optimization "
               << j["trajectory_optimization_ms"].get<double>() << " ms, whole cycle "
-              << j["replanning_cycle_ms"].get<double>() << " ms\n";
+              << j["replanning_cycle_ms"].get<double>() << " ms\n"
+              << "  travel time " << stats.travelTime << " s, stopped " << stats.stoppedTime << " s, max speed "
+              << j["max_speed_reached"].get<double>() << " m/s, max acceleration "
+              << j["max_acceleration_reached"].get<double>() << " m/s^2\n";
 
     try
     {

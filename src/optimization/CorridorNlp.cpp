@@ -39,8 +39,12 @@ namespace ompl_frtree
             throw std::invalid_argument("CorridorNlpSetup::footprintVertices is empty");
         controlSize_ = setup_.model == RobotModel::Omnidirectional ? 3 : 2;
         numVariables_ = 3 * (n + 1) + controlSize_ * n;
+        if (!(setup_.maxAcceleration > 0.0) || !(setup_.maxYawAcceleration > 0.0))
+            throw std::invalid_argument("CorridorNlpSetup::maxAcceleration and maxYawAcceleration must be positive");
         speedBegin_ = 3 * n;
-        containmentBegin_ = speedBegin_ + (setup_.model == RobotModel::Omnidirectional ? n : 0);
+        accelerationBegin_ = speedBegin_ + (setup_.model == RobotModel::Omnidirectional ? n : 0);
+        accelerationRows_ = limitsAcceleration() ? n + 1 : 0;
+        containmentBegin_ = accelerationBegin_ + 2 * accelerationRows_;
         const int vertexCount = static_cast<int>(setup_.footprintVertices.size());
         for (const ContainmentRow &row : setup_.containment)
         {
@@ -59,8 +63,21 @@ namespace ompl_frtree
         return k == 0 || (k == setup_.steps && setup_.goal.has_value());
     }
 
+    bool CorridorNlp::limitsAcceleration() const
+    {
+        return std::isfinite(setup_.maxAcceleration) || std::isfinite(setup_.maxYawAcceleration);
+    }
+
+    template <typename Visit>
+    void CorridorNlp::forDifference(int k, int j, Visit &&visit) const
+    {
+        visit(j, k < setup_.steps ? controlIndex(k) + j : -1, k > 0 ? controlIndex(k - 1) + j : -1);
+    }
+
     Eigen::Vector3d CorridorNlp::control(const double *z, int k) const
     {
+        if (k >= setup_.steps)
+            return Eigen::Vector3d::Zero();  // at rest after the last knot
         if (k < 0)
         {
             const Eigen::Vector3d &v = setup_.startVelocity;
@@ -141,6 +158,18 @@ namespace ompl_frtree
             gLower[j] = -kInfinity;
             gUpper[j] = vmax * vmax;
         }
+        const double dt = setup_.dt;
+        const double linearStep = std::min(setup_.maxAcceleration * dt, kInfinity);
+        const double yawStep = std::min(setup_.maxYawAcceleration * dt, kInfinity);
+        for (int k = 0; k < accelerationRows_; ++k)
+        {
+            // The yaw row is w_k - w_{k-1} with a constant side moved into the bounds.
+            const double constant = (k == 0 ? -control(nullptr, -1)[controlSize_ - 1] : 0.0);
+            gLower[accelerationBegin_ + k] = -kInfinity;
+            gUpper[accelerationBegin_ + k] = linearStep * linearStep;
+            gLower[accelerationBegin_ + accelerationRows_ + k] = -yawStep - constant;
+            gUpper[accelerationBegin_ + accelerationRows_ + k] = yawStep - constant;
+        }
         for (std::size_t c = 0; c < containment_.size(); ++c)
         {
             gLower[containmentBegin_ + c] = -kInfinity;
@@ -207,6 +236,18 @@ namespace ompl_frtree
                 g[speedBegin_ + k] =
                     z[controlIndex(k)] * z[controlIndex(k)] + z[controlIndex(k) + 1] * z[controlIndex(k) + 1];
         }
+        const int yaw = controlSize_ - 1;
+        for (int k = 0; k < accelerationRows_; ++k)
+        {
+            const Eigen::Vector3d du = control(z, k) - control(z, k - 1);
+            double squared = 0.0;
+            for (int j = 0; j < yaw; ++j)
+                squared += du[j] * du[j];
+            g[accelerationBegin_ + k] = squared;
+            // Variable parts only: the start velocity's yaw rate is in the bounds.
+            g[accelerationBegin_ + accelerationRows_ + k] =
+                (k < n ? z[controlIndex(k) + yaw] : 0.0) - (k > 0 ? z[controlIndex(k - 1) + yaw] : 0.0);
+        }
         for (std::size_t c = 0; c < containment_.size(); ++c)
         {
             const Containment &row = containment_[c];
@@ -243,6 +284,27 @@ namespace ompl_frtree
                 sink(speedBegin_ + k, u, 2.0 * z[u]);
                 sink(speedBegin_ + k, u + 1, 2.0 * z[u + 1]);
             }
+        }
+        for (int k = 0; k < accelerationRows_; ++k)
+        {
+            const Eigen::Vector3d du = control(z, k) - control(z, k - 1);
+            auto linear = [&](int j, int newer, int older)
+            {
+                if (newer >= 0)
+                    sink(accelerationBegin_ + k, newer, 2.0 * du[j]);
+                if (older >= 0)
+                    sink(accelerationBegin_ + k, older, -2.0 * du[j]);
+            };
+            for (int j = 0; j < controlSize_ - 1; ++j)
+                forDifference(k, j, linear);
+            forDifference(k, controlSize_ - 1,
+                          [&](int, int newer, int older)
+                          {
+                              if (newer >= 0)
+                                  sink(accelerationBegin_ + accelerationRows_ + k, newer, 1.0);
+                              if (older >= 0)
+                                  sink(accelerationBegin_ + accelerationRows_ + k, older, -1.0);
+                          });
         }
         for (std::size_t c = 0; c < containment_.size(); ++c)
         {
@@ -300,6 +362,20 @@ namespace ompl_frtree
                 sink(u + 1, u + 1, 2.0 * lambda[speedBegin_ + k]);
             }
         }
+        // Linear acceleration: lambda |u_k - u_{k-1}|^2 per component.
+        for (int k = 0; k < accelerationRows_; ++k)
+            for (int j = 0; j < controlSize_ - 1; ++j)
+                forDifference(k, j,
+                              [&](int, int newer, int older)
+                              {
+                                  const double l2 = 2.0 * lambda[accelerationBegin_ + k];
+                                  if (newer >= 0)
+                                      sink(newer, newer, l2);
+                                  if (older >= 0)
+                                      sink(older, older, l2);
+                                  if (newer >= 0 && older >= 0)
+                                      sink(newer, older, -l2);
+                              });
         // Containment: only yaw enters nonlinearly, d2/dyaw2 a . R(yaw) v = -a . R(yaw) v.
         for (std::size_t c = 0; c < containment_.size(); ++c)
         {

@@ -285,6 +285,8 @@ namespace ompl_frtree
         RobotModel model;
         double maxSpeed;
         double maxYawRate;
+        double maxAcceleration{INFINITY};
+        double maxYawAcceleration{INFINITY};
         OptimizerParams params;
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
         std::function<bool()> stop;
@@ -555,6 +557,8 @@ namespace ompl_frtree
         setup.footprintVertices = footprint.vertices();
         setup.maxSpeed = maxSpeed;
         setup.maxYawRate = maxYawRate;
+        setup.maxAcceleration = maxAcceleration;
+        setup.maxYawAcceleration = maxYawAcceleration;
         setup.allowReverse = params.allowReverse;
         setup.steps = s.steps;
         setup.dt = s.dt;
@@ -676,6 +680,15 @@ namespace ompl_frtree
         require(params.coldStartMu > 0.0, "OptimizerParams::coldStartMu must be positive");
         require(params.warmStartMu > 0.0, "OptimizerParams::warmStartMu must be positive");
         impl_->initializeIpopt();
+    }
+
+    CorridorOptimizer::CorridorOptimizer(const RobotDescription &robot, const OptimizerParams &params)
+        : CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, params)
+    {
+        if (!(robot.maxAcceleration > 0.0) || !(robot.maxYawAcceleration > 0.0))
+            throw std::invalid_argument("CorridorOptimizer: maxAcceleration and maxYawAcceleration must be positive");
+        impl_->maxAcceleration = robot.maxAcceleration;
+        impl_->maxYawAcceleration = robot.maxYawAcceleration;
     }
 
     CorridorOptimizer::~CorridorOptimizer() = default;

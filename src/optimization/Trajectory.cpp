@@ -43,16 +43,109 @@ namespace ompl_frtree
     std::vector<Pose2> Trajectory::densify(double maxStep, double maxYawStep) const
     {
         std::vector<Pose2> dense;
+        for (const TimedState &s : densifyTimed(maxStep, maxYawStep))
+            dense.push_back(s.pose);
+        return dense;
+    }
+
+    std::vector<TimedState> Trajectory::densifyTimed(double maxStep, double maxYawStep) const
+    {
+        std::vector<TimedState> dense;
         if (knots.empty())
             return dense;
-        dense.push_back(knots.front());
+        auto command = [this](std::size_t k) { return k < controls.size() ? controls[k] : Eigen::Vector3d::Zero(); };
+        dense.push_back({knots.front(), 0.0, command(0)});
         for (std::size_t k = 0; k + 1 < knots.size(); ++k)
         {
             const int n = subSteps(knots[k], knots[k + 1], maxStep, maxYawStep);
             for (int i = 1; i <= n; ++i)
-                dense.push_back(knots[k].interpolate(knots[k + 1], static_cast<double>(i) / n));
+            {
+                const double s = static_cast<double>(i) / n;
+                dense.push_back({knots[k].interpolate(knots[k + 1], s), (static_cast<double>(k) + s) * dt, command(k)});
+            }
         }
         return dense;
+    }
+
+    Eigen::Vector3d Trajectory::velocityAt(double t) const
+    {
+        if (!(t >= 0.0) || t >= duration() || controls.empty())
+            return Eigen::Vector3d::Zero();
+        const std::size_t k = std::min(static_cast<std::size_t>(std::floor(t / dt)), controls.size() - 1);
+        return controls[k];
+    }
+
+    TimedState Trajectory::stateAt(double t) const
+    {
+        return {poseAt(t), t, velocityAt(t)};
+    }
+
+    std::vector<TimedState> Trajectory::sample(double period) const
+    {
+        std::vector<TimedState> states;
+        if (knots.empty() || !(period > 0.0))
+            return states;
+        const double end = duration();
+        for (double t = 0.0; t < end - 1e-9 * period; t = static_cast<double>(states.size()) * period)
+            states.push_back(stateAt(t));
+        states.push_back(stateAt(end));
+        return states;
+    }
+
+    namespace
+    {
+        /** \brief One command segment of a timed path. */
+        struct Segment
+        {
+            Eigen::Vector2d world;  // m/s
+            double yawRate;         // rad/s
+            double startYaw;
+            double duration;
+
+            Eigen::Vector2d body() const
+            {
+                return Eigen::Rotation2Dd(-(startYaw + 0.5 * yawRate * duration)) * world;
+            }
+        };
+
+        std::vector<Segment> segments(const std::vector<TimedState> &path, double tolerance)
+        {
+            std::vector<Segment> out;
+            for (std::size_t i = 1; i < path.size(); ++i)
+            {
+                const double dt = path[i].time - path[i - 1].time;
+                if (!(dt > 0.0))
+                    continue;
+                const Segment step{(path[i].pose.position() - path[i - 1].pose.position()) / dt,
+                                   angleDifference(path[i].pose.yaw, path[i - 1].pose.yaw) / dt, path[i - 1].pose.yaw,
+                                   dt};
+                if (!out.empty() && (out.back().world - step.world).norm() <= tolerance &&
+                    std::abs(out.back().yawRate - step.yawRate) <= tolerance)
+                    out.back().duration += dt;
+                else
+                    out.push_back(step);
+            }
+            return out;
+        }
+    }  // namespace
+
+    MotionFigures measureMotion(const std::vector<TimedState> &path, double tolerance)
+    {
+        MotionFigures f;
+        const std::vector<Segment> s = segments(path, tolerance);
+        for (std::size_t i = 0; i < s.size(); ++i)
+        {
+            f.maxSpeed = std::max(f.maxSpeed, s[i].world.norm());
+            f.maxYawRate = std::max(f.maxYawRate, std::abs(s[i].yawRate));
+            if (s[i].world.norm() <= tolerance && std::abs(s[i].yawRate) <= tolerance)
+                f.stoppedTime += s[i].duration;
+            if (i == 0)
+                continue;
+            const double period = std::max(s[i].duration, s[i - 1].duration);
+            f.maxAcceleration = std::max(f.maxAcceleration, (s[i].body() - s[i - 1].body()).norm() / period);
+            f.maxYawAcceleration = std::max(f.maxYawAcceleration, std::abs(s[i].yawRate - s[i - 1].yawRate) / period);
+        }
+        return f;
     }
 
     double Trajectory::length() const

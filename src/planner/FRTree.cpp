@@ -47,7 +47,9 @@ namespace ompl_frtree
             {"max_yaw_rate", 0.1, 0.1, 6.0},       {"knots", 5, 1, 60},
             {"goal_tolerance", 0.01, 0.01, 10.0},  {"safety_margin", 0.0, 0.005, 0.2},
             {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
-            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000}};
+            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
+            {"max_acceleration", 0.05, 0.05, 20.0}, {"max_yaw_acceleration", 0.05, 0.05, 30.0},
+            {"planning_latency", 0.0, 0.01, 2.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -99,6 +101,12 @@ namespace ompl_frtree
         declareParam<double>("max_speed", this, &FRTree::setMaxSpeed, &FRTree::getMaxSpeed, declaredRange("max_speed"));
         declareParam<double>("max_yaw_rate", this, &FRTree::setMaxYawRate, &FRTree::getMaxYawRate,
                              declaredRange("max_yaw_rate"));
+        declareParam<double>("max_acceleration", this, &FRTree::setMaxAcceleration, &FRTree::getMaxAcceleration,
+                             declaredRange("max_acceleration"));
+        declareParam<double>("max_yaw_acceleration", this, &FRTree::setMaxYawAcceleration,
+                             &FRTree::getMaxYawAcceleration, declaredRange("max_yaw_acceleration"));
+        declareParam<double>("planning_latency", this, &FRTree::setPlanningLatency, &FRTree::getPlanningLatency,
+                             declaredRange("planning_latency"));
         declareParam<unsigned int>("knots", this, &FRTree::setKnots, &FRTree::getKnots, declaredRange("knots"));
         declareParam<double>("goal_tolerance", this, &FRTree::setGoalTolerance, &FRTree::getGoalTolerance,
                              declaredRange("goal_tolerance"));
@@ -205,6 +213,33 @@ namespace ompl_frtree
     {
         return impl_->robot.maxYawRate;
     }
+    void FRTree::setMaxAcceleration(double acceleration)
+    {
+        requireInRange(acceleration, "max_acceleration");
+        impl_->robot.maxAcceleration = acceleration;
+    }
+    double FRTree::getMaxAcceleration() const
+    {
+        return impl_->robot.maxAcceleration;
+    }
+    void FRTree::setMaxYawAcceleration(double acceleration)
+    {
+        requireInRange(acceleration, "max_yaw_acceleration");
+        impl_->robot.maxYawAcceleration = acceleration;
+    }
+    double FRTree::getMaxYawAcceleration() const
+    {
+        return impl_->robot.maxYawAcceleration;
+    }
+    void FRTree::setPlanningLatency(double latency)
+    {
+        requireInRange(latency, "planning_latency");
+        impl_->planningLatency = latency;
+    }
+    double FRTree::getPlanningLatency() const
+    {
+        return impl_->planningLatency;
+    }
     void FRTree::setKnots(unsigned int knots)
     {
         requireInRange(knots, "knots");
@@ -302,6 +337,14 @@ namespace ompl_frtree
             throw ompl::Exception("FRTree", "no tree: solve() has not run");
         return *impl_->tree;
     }
+    const std::vector<TimedState> &FRTree::getTimedPath() const
+    {
+        return impl_->timedPath;
+    }
+    const std::vector<ExecutedPlan> &FRTree::getExecutedPlans() const
+    {
+        return impl_->plans;
+    }
     const std::vector<ReplanRecord> &FRTree::getReplanHistory() const
     {
         return impl_->history;
@@ -317,6 +360,10 @@ namespace ompl_frtree
         freeDataStates();
         impl_->tree.reset();
         impl_->path.clear();
+        impl_->timedPath.clear();
+        impl_->plans.clear();
+        impl_->motion.reset();
+        impl_->planReady = false;
         impl_->history.clear();
         impl_->anchors.clear();
         impl_->passages.clear();
@@ -407,6 +454,7 @@ namespace ompl_frtree
             return ob::PlannerStatus::CRASH;
         }
         NavigationStats &stats = impl_->stats;
+        stats.travelTime = impl_->timedPath.back().time;
         stats.reached = outcome == Impl::Outcome::Reached;
         stats.exhausted = outcome == Impl::Outcome::Exhausted;
         stats.treeNodes = static_cast<int>(impl_->tree->size());
@@ -443,6 +491,9 @@ namespace ompl_frtree
         for (double t : stats.scanMs)
             scanMs += t;
         data.properties["scan time REAL"] = std::to_string(scanMs / 1000.0);  // s, all scans of the navigation
+        data.properties["travel time REAL"] = std::to_string(stats.travelTime);
+        data.properties["stopped time REAL"] = std::to_string(stats.stoppedTime);
+        data.properties["emergency stops INTEGER"] = std::to_string(stats.emergencyStops);
         if (!impl_->tree)
             return;
         // Vertices: the replan points of the nodes that were kept (tag = NodeStatus); edges: tree edges.

@@ -122,57 +122,40 @@ namespace ompl_frtree
         return m.selection.selectGlobal(*tree, current, goal, costs);
     }
 
-    bool FRTree::Impl::execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs)
-    {
-        // Drive the trajectory densely; every recheckDistance, rescan and stop before any pose of the rest of the
-        // motion whose footprint would contain a newly seen point (the corridor was wrong there).
-        const std::vector<Pose2> dense = trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep);
-        double sinceScan = 0.0;
-        for (std::size_t i = 1; i < dense.size(); ++i)
-        {
-            sinceScan += (dense[i].position() - dense[i - 1].position()).norm();
-            if (sinceScan >= recheckDistance)
-            {
-                sinceScan = 0.0;
-                const auto t0 = Clock::now();
-                const Scan scan = scanAt(sensor, dense[i - 1]);
-                scanMs += msSince(t0);
-                const auto hits = scan.hitPoints();
-                const double reach = robot.footprint.circumscribedRadius() + optimizerParams.margin;
-                for (std::size_t k = i; k < dense.size(); ++k)
-                {
-                    std::optional<ConvexPolygon> body;  // built only when a hit is near this pose
-                    for (const auto &h : hits)
-                    {
-                        if ((h - dense[k].position()).squaredNorm() > reach * reach)
-                            continue;
-                        if (!body)
-                            body = robot.footprint.polygonAt(dense[k]);
-                        if (body->slack(h) > -optimizerParams.margin)
-                            return false;
-                    }
-                }
-            }
-            path.push_back(dense[i]);
-            pose = dense[i];
-        }
-        return true;
-    }
-
-    bool FRTree::Impl::drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
-                             const Eigen::Vector2d &target, ReplanRecord &rec, ConvexPolygon &robotRegionOut,
-                             NodeId &lastNode)
+    FRTree::Impl::DriveOutcome FRTree::Impl::drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
+                                                   const Eigen::Vector2d &target, ReplanRecord &rec,
+                                                   ConvexPolygon &robotRegionOut, NodeId &lastNode)
     {
         // Long corridors (backtracking) are driven in windows of a few regions, each aiming at the hand-over to
-        // the next window; the robot ends each window inside its last region, where the next window starts.
+        // the next window. The robot drives on while the next window is planned, which starts in the region of the
+        // previous window that holds it then. A plan that fails while the robot is under way is no verdict on the
+        // corridor: the robot brakes to rest along its trajectory, and the window is planned again from there
+        // (where it stood before continuous motion), or for the first window the next cycle decides anew.
+        auto failed = [&]
+        {
+            planReady = false;
+            if (!motion)
+                return DriveOutcome::Failed;
+            brakeToRest(sensor);
+            return DriveOutcome::Braked;
+        };
         if (!builder->bridgeHandOvers(corridor, corridorView()))
         {
             OMPL_DEBUG("FRTree: the footprint does not fit in a hand-over of the corridor");
-            return false;
+            return failed();
         }
-        std::size_t first = 0;
+        // first..: this window; previousFirst..windowEnd: the window driven before (none yet: both 0).
+        std::size_t first = 0, previousFirst = 0, windowEnd = 0;
+        bool driven = false;
         while (true)
         {
+            if (!planReady)
+                startPlan(sensor);  // the first window's plan started with the cycle
+            std::size_t holding = first;  // the last region of the previous window that holds the robot now
+            while (holding > previousFirst && !holdsRobot(corridor[holding].region))
+                --holding;
+            if (holdsRobot(corridor[holding].region))
+                first = holding;
             // The whole window, then shorter ones aiming nearer; the view anew, as the robot has moved.
             const std::vector<CorridorWindow> attempts =
                 builder->windowAttempts(corridor, first, target, corridorView());
@@ -196,22 +179,32 @@ namespace ompl_frtree
             {
                 OMPL_DEBUG("FRTree: trajectory optimization failed (%zu regions): %s", problem.corridor.size(),
                            result.message.c_str());
-                return false;
+                const bool underWay = motion.has_value();
+                const DriveOutcome outcome = failed();
+                if (!driven || !underWay || result.message == "stopped")
+                    return outcome;
+                first = previousFirst = windowEnd;  // at rest where the last window ended, as without driving on
+                continue;
             }
             rec.corridor.insert(rec.corridor.end(), problem.corridor.begin(), problem.corridor.end());
             double scanMs = 0.0;
-            const bool completed = execute(sensor, result.trajectory, scanMs);
+            const bool completed = execute(sensor, result.trajectory, scanMs, true);
             stats.scanMs.push_back(scanMs);
-            if (!result.trajectory.controls.empty())
-                velocity = completed ? result.trajectory.controls.back() : Eigen::Vector3d::Zero();
             robotRegionOut = corridor[last].region;
             lastNode = corridor[last].node;
             if (!completed)
-                return false;
+                return DriveOutcome::Failed;
             if (final)
-                return true;
-            first = last;
+                return DriveOutcome::Arrived;
+            driven = true;
+            previousFirst = first;
+            first = windowEnd = last;
         }
+    }
+
+    bool FRTree::Impl::holdsRobot(const ConvexPolygon &region) const
+    {
+        return region.containsFootprint(robot.footprint, pose, -optimizerParams.margin);
     }
 
     namespace
@@ -312,8 +305,7 @@ namespace ompl_frtree
         treeRules.historyAtFurthestRegion = goalSelection == GoalSelectionMode::Global;
         Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceParams),
                   IntermediateGoalSelection(treeRules),
-                  CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, optimizerParams),
-                  CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, patientParams())};
+                  CorridorOptimizer(robot, optimizerParams), CorridorOptimizer(robot, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         // The termination condition also ends an optimization under way (between Ipopt iterations), so solve()
         // returns soon after it fires, whatever the length of the corridor being driven.
@@ -326,15 +318,22 @@ namespace ompl_frtree
             startGlobalChoice(bounds);
         pose = start;
         path.assign(1, start);
+        timedPath.assign(1, TimedState{start, 0.0, Eigen::Vector3d::Zero()});
+        velocity.setZero();
+        motion.reset();
+        planReady = false;
         NodeId current = tree->root();
         ConvexPolygon robotArea;  // the region holding the robot (empty before the first scan)
 
         for (unsigned int cycle = 0; cycle < maxReplans; ++cycle)
         {
+            // A navigation ends with the robot at rest (it brakes along its trajectory).
             if ((pose.position() - goal).norm() <= goalTolerance)
-                return Outcome::Reached;
+                return brakeToRest(sensor), Outcome::Reached;
             if (ptc)
-                return Outcome::Stopped;
+                return brakeToRest(sensor), Outcome::Stopped;
+            if (!fullView)
+                brakeToRest(sensor);  // it looks around from rest
             ReplanRecord rec;
             rec.pose = pose;
             auto t0 = Clock::now();
@@ -343,6 +342,9 @@ namespace ompl_frtree
             rec.sensorPose = scan.pose;
             for (std::size_t i = 0; i < scan.size(); ++i)
                 rec.scanPoints.push_back(scan.endpoint(i));
+            // The plan starts with the scan; the robot drives on meanwhile, so this cycle decides from where the
+            // robot will be when the plan takes over (the latency is fixed: known in advance).
+            startPlan(sensor);
 
             // Algorithm 1 at the node the robot reached (a node reached again by backtracking is expanded already).
             t0 = Clock::now();
@@ -392,6 +394,7 @@ namespace ompl_frtree
                 }
                 if (!choice.selected())
                 {
+                    brakeToRest(sensor);
                     record(rec);
                     history.push_back(std::move(rec));
                     return Outcome::Exhausted;
@@ -417,24 +420,27 @@ namespace ompl_frtree
                 corridors.push_back(builder->buildCorridor(*tree, choice.path, anchors, passages, robotArea, pose));
                 rec.chosenNode = static_cast<int>(choice.node);
                 rec.intermediateGoal = target;
-                const std::size_t pathBefore = path.size();
+                const std::size_t plansBefore = plans.size();
                 NodeId lastNode = FreeRegionTree::NO_NODE;
-                bool arrived = false;
-                for (std::size_t k = 0; k < corridors.size() && !arrived && path.size() == pathBefore && !ptc; ++k)
+                DriveOutcome outcome = DriveOutcome::Failed;
+                for (std::size_t k = 0; k < corridors.size() && outcome == DriveOutcome::Failed &&
+                                        plans.size() == plansBefore && !ptc;
+                     ++k)
                 {
                     std::vector<CorridorRegion> &corridor = corridors[k];
                     if (corridor.empty())
                         continue;
                     if (goalInReach && !chosen.sequence.regions[2].isEmpty())
                         corridor.push_back({chosen.sequence.regions[2], chosen.id});
-                    arrived = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
+                    outcome = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
                 }
-                moved = path.size() > pathBefore;
+                moved = plans.size() > plansBefore;
+                const bool arrived = outcome == DriveOutcome::Arrived;
                 rec.optimizationSucceeded = arrived;
                 if (arrived)
                     current = choice.node;
-                else if (ptc)  // stopped on the way (the node is not to blame): the next cycle returns
-                    break;
+                else if (ptc || (outcome == DriveOutcome::Braked && !moved))
+                    break;  // stopped on the way, or braked where it was (the node is not to blame): the next cycle
                 else
                 {
                     ++stats.optimizationFailures;
@@ -465,6 +471,7 @@ namespace ompl_frtree
             replans = stats.replans;
             nodes = static_cast<int>(tree->size());
         }
+        brakeToRest(sensor);
         return Outcome::Stopped;
     }
 }  // namespace ompl_frtree

@@ -48,6 +48,11 @@ namespace ompl_frtree
         unsigned int maxReplans{400};
         /** \brief The corridor step: windows of the corridor, bridging regions, hand-over placements. */
         CorridorParams corridorParams;
+        /** \brief Simulated time a plan takes from its start to taking over (s): planning_latency. */
+        double planningLatency{0.02};
+        /** \brief A drive's trajectory is followed until the robot is this close to its end (m, the paper's
+            replanning trigger), and the next plan starts there while the robot drives on. */
+        double replanDistance{0.15};
         /** \brief While driving, rescan every this many metres and stop if the rest of the motion meets a point. */
         double recheckDistance{0.5};
         /** \brief The robot's own place counts as free up to this far beyond its footprint, so that a region around
@@ -89,6 +94,20 @@ namespace ompl_frtree
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
         std::vector<Pose2> path;
+        std::vector<TimedState> timedPath;  // the same poses with times and commands
+        std::vector<ExecutedPlan> plans;
+        // The trajectory the robot is following (none: at rest), densely with times from its knot 0, the next dense
+        // state to drive to and the clock time of its knot 0.
+        struct Motion
+        {
+            Trajectory trajectory;
+            std::vector<TimedState> dense;
+            std::size_t next{1};
+            double start{0.0};
+        };
+        std::optional<Motion> motion;
+        bool planReady{false};
+        double sinceScan{0.0};  // m driven since the last rescan of the current motion  // a plan's latency has run (startPlan) and no trajectory has taken over since
         std::vector<ReplanRecord> history;
         NavigationStats stats;
         std::vector<ConvexPolygon> anchors;  // per node: the region the robot stood in when it expanded the node
@@ -138,6 +157,14 @@ namespace ompl_frtree
             Stopped,  // ptc fired or the replanning guard ran out
         };
 
+        /** \brief How a drive ended. */
+        enum class DriveOutcome
+        {
+            Arrived,
+            Failed,
+            Braked  // failed while the robot was under way: it braked to rest along its trajectory, no one to blame
+        };
+
         Outcome navigate(Sensor &sensor, const Pose2 &start, const Eigen::Vector2d &goal, const Box2 &bounds,
                          const ompl::base::PlannerTerminationCondition &ptc, std::atomic<int> &replans,
                          std::atomic<int> &nodes);
@@ -159,8 +186,9 @@ namespace ompl_frtree
         void startGlobalChoice(const Box2 &bounds);
         void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal);
         GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);
-        bool drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor, const Eigen::Vector2d &target,
-                   ReplanRecord &record, ConvexPolygon &robotRegionOut, NodeId &lastNode);
+        DriveOutcome drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
+                           const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,
+                           NodeId &lastNode);
         std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
         Scan scan;                              // this cycle's scan
         bool fullView{true};                    // the scan covers the full circle
@@ -190,7 +218,15 @@ namespace ompl_frtree
                         const Eigen::Vector2d &goal, ReplanRecord &record, ConvexPolygon &robotArea);
         double bearingFromSensor(const Eigen::Vector2d &p) const;
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
-        bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs);
+        // Execution in time (FRTreeMotion.cpp).
+        double clock() const;
+        void appendState(const Pose2 &at, double time, const Eigen::Vector3d &command);
+        bool follow(Sensor &sensor, double until, double &scanMs);
+        void startPlan(Sensor &sensor);
+        void brakeToRest(Sensor &sensor);
+        bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs, bool driveOn);
+        std::size_t cutKnot(const Trajectory &trajectory) const;
+        bool holdsRobot(const ConvexPolygon &region) const;
         void record(ReplanRecord &r) const;
         OptimizerParams patientParams() const;
     };

@@ -269,6 +269,7 @@ namespace ompl_frtree
         NodeLook &look = looks[node];
         if (!look.spot && (look.noSpot || !findSpot(node)))
             return false;
+        brakeToRest(sensor);  // it turns to look from rest
         CorridorProblem problem;
         problem.start = pose;
         const bool away = (pose.position() - *look.spot).norm() > kAtSpot;
@@ -296,10 +297,14 @@ namespace ompl_frtree
         {
             CorridorProblem &step = legs[leg];
             step.start = pose;
+            step.startVelocity = velocity;
             if (leg == 2)
                 step.goal->x = pose.x, step.goal->y = pose.y;  // round where the first leg stopped
+            if (!planReady)
+                startPlan(sensor);
             auto t0 = Clock::now();
             OptimizationResult result = m.optimizer.solve(step);
+            planReady = false;
             if (!result.success)
                 result = m.patientOptimizer.solve(step);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
@@ -315,9 +320,8 @@ namespace ompl_frtree
             }
             rec.corridor.insert(rec.corridor.end(), step.corridor.begin(), step.corridor.end());
             double scanMs = 0.0;
-            const bool completed = execute(sensor, result.trajectory, scanMs);
+            const bool completed = execute(sensor, result.trajectory, scanMs, false);  // it stops to look
             stats.scanMs.push_back(scanMs);
-            velocity.setZero();  // it stops to look
             for (const ConvexPolygon &region : step.corridor)
                 if (region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
                     robotArea = region;
@@ -426,14 +430,15 @@ namespace ompl_frtree
             corridors.push_back(graphCorridor(node));
         corridors.push_back(
             builder->buildCorridor(*tree, tree->path(current, node), anchors, passages, robotArea, pose));
-        const std::size_t pathBefore = path.size();
+        const std::size_t plansBefore = plans.size();
         NodeId lastNode = FreeRegionTree::NO_NODE;
-        for (std::size_t k = 0; k < corridors.size() && path.size() == pathBefore; ++k)
+        for (std::size_t k = 0; k < corridors.size() && plans.size() == plansBefore; ++k)
         {
             if (corridors[k].empty())
                 continue;
             corridors[k].push_back({anchors[node], node});
-            if (drive(m, sensor, std::move(corridors[k]), tree->node(node).replanPoint, rec, robotArea, lastNode))
+            if (drive(m, sensor, std::move(corridors[k]), tree->node(node).replanPoint, rec, robotArea, lastNode) ==
+                DriveOutcome::Arrived)
                 return true;
         }
         return false;

@@ -87,7 +87,8 @@ namespace ompl_frtree
 
         RobotDescription readRobot(const YamlReader &r, const YAML::Node &node)
         {
-            r.expectMap(node, "robot", {"box", "footprint", "model", "max_speed", "max_yaw_rate"});
+            r.expectMap(node, "robot", {"box", "footprint", "model", "max_speed", "max_yaw_rate", "max_acceleration",
+                                     "max_yaw_acceleration"});
             RobotDescription robot;
             robot.footprint = readFootprint(r, node);
             if (const YAML::Node model = node["model"])
@@ -104,6 +105,10 @@ namespace ompl_frtree
                 robot.maxSpeed = r.positive(node["max_speed"], "robot.max_speed");
             if (node["max_yaw_rate"])
                 robot.maxYawRate = r.positive(node["max_yaw_rate"], "robot.max_yaw_rate");
+            if (node["max_acceleration"])
+                robot.maxAcceleration = r.positive(node["max_acceleration"], "robot.max_acceleration");
+            if (node["max_yaw_acceleration"])
+                robot.maxYawAcceleration = r.positive(node["max_yaw_acceleration"], "robot.max_yaw_acceleration");
             return robot;
         }
 
@@ -365,6 +370,8 @@ namespace ompl_frtree
         out << "  model: " << modelName(s.robot.model) << "\n";
         out << "  max_speed: " << num(s.robot.maxSpeed) << "\n";
         out << "  max_yaw_rate: " << num(s.robot.maxYawRate) << "\n";
+        out << "  max_acceleration: " << num(s.robot.maxAcceleration) << "\n";
+        out << "  max_yaw_acceleration: " << num(s.robot.maxYawAcceleration) << "\n";
         out << "sensor: {range: " << num(s.sensor.range) << ", fov_deg: " << num(s.sensor.fovDeg)
             << ", beams: " << s.sensor.beams;
         if (offCentre(s.sensor))
@@ -420,7 +427,9 @@ namespace ompl_frtree
         else
             out << f.vertices().size() << "-gon footprint, area " << num(f.area()) << " m^2";
         out << " (minimum width " << num(f.minimumWidth()) << " m), " << modelName(s.robot.model) << ", max speed "
-            << num(s.robot.maxSpeed) << " m/s, max yaw rate " << num(s.robot.maxYawRate) << " rad/s\n";
+            << num(s.robot.maxSpeed) << " m/s, max yaw rate " << num(s.robot.maxYawRate) << " rad/s, max acceleration "
+            << num(s.robot.maxAcceleration) << " m/s^2, max yaw acceleration " << num(s.robot.maxYawAcceleration)
+            << " rad/s^2\n";
         out << "  sensor:    range " << num(s.sensor.range) << " m, fov " << num(s.sensor.fovDeg) << " deg, "
             << s.sensor.beams << " beams";
         if (offCentre(s.sensor))

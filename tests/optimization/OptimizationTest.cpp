@@ -43,6 +43,8 @@ namespace
         if (withGoal)
             setup.goal = Pose2(1.5, 0.5, 1.0);
         setup.margin = 0.02;
+        setup.maxAcceleration = 0.8;  // the acceleration rows' derivatives too
+        setup.maxYawAcceleration = 1.5;
         for (int k = 0; k <= setup.steps; ++k)
             for (int j = 0; j < 3; ++j)
             {
@@ -271,6 +273,50 @@ TEST(Optimization, LCorridorTurnsTheBody)
         // The start is fixed.
         EXPECT_EQ(result.trajectory.knots.front().x, 0.4);
         EXPECT_EQ(result.trajectory.knots.front().yaw, 0.0);
+    }
+}
+
+TEST(Optimization, AccelerationLimitsHoldFromTheStartVelocityToRest)
+{
+    // Every control differs from the one before by at most the limit times dt, the first from the start velocity,
+    // and the last is small enough to stop from in one more step (u_N = 0), for both models; without the limits
+    // the same problem starts with a jump from the start velocity.
+    constexpr double kAcceleration = 0.4, kYawAcceleration = 0.8, kTolerance = 1e-6;
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        RobotDescription robot;
+        robot.footprint = kRobot;
+        robot.model = model;
+        robot.maxSpeed = kMaxSpeed;
+        robot.maxYawRate = kMaxYawRate;
+        robot.maxAcceleration = kAcceleration;
+        robot.maxYawAcceleration = kYawAcceleration;
+        // The omnidirectional robot round the L, the unicycle through the gap (its L needs a three-point turn).
+        const bool omni = model == RobotModel::Omnidirectional;
+        const std::vector<ConvexPolygon> corridor = omni ? lCorridor(true) : gapCorridor(0.8);
+        CorridorProblem p = omni ? problem(Pose2(0.4, 0.3, 0.0), corridor, {1.7, 1.7})
+                                 : problem(Pose2(0.5, 0.2, 0.0), corridor, {3.5, 0.0});
+        p.startVelocity = {0.4, 0.0, 0.2};  // under way, turning
+        CorridorOptimizer limited(robot);
+        const OptimizationResult result = limited.solve(p);
+        ASSERT_TRUE(result.success) << result.message;
+        const Trajectory &t = result.trajectory;
+        std::vector<Eigen::Vector3d> controls{p.startVelocity};
+        controls.insert(controls.end(), t.controls.begin(), t.controls.end());
+        controls.emplace_back(Eigen::Vector3d::Zero());
+        for (std::size_t k = 1; k < controls.size(); ++k)
+        {
+            const Eigen::Vector3d du = controls[k] - controls[k - 1];
+            EXPECT_LE(du.head<2>().norm(), kAcceleration * t.dt + kTolerance) << "step " << k;
+            EXPECT_LE(std::abs(du.z()), kYawAcceleration * t.dt + kTolerance) << "step " << k;
+        }
+        expectInsideCorridor(t, corridor);
+        CorridorOptimizer unlimited(kRobot, model, kMaxSpeed, kMaxYawRate);
+        const OptimizationResult free = unlimited.solve(p);
+        ASSERT_TRUE(free.success) << free.message;
+        const Trajectory &u = free.trajectory;
+        EXPECT_GT(std::max((u.controls.front() - p.startVelocity).head<2>().norm(), u.controls.back().head<2>().norm()),
+                  kAcceleration * u.dt);
     }
 }
 

@@ -141,11 +141,24 @@ TEST(Scenario, DefaultsApply)
     EXPECT_EQ(s.robot.model, RobotModel::Omnidirectional);
     EXPECT_DOUBLE_EQ(s.robot.maxSpeed, 1.0);
     EXPECT_DOUBLE_EQ(s.robot.maxYawRate, 1.5);
+    EXPECT_DOUBLE_EQ(s.robot.maxAcceleration, 1.0);
+    EXPECT_DOUBLE_EQ(s.robot.maxYawAcceleration, 2.0);
     EXPECT_DOUBLE_EQ(s.sensor.range, 5.0);
     EXPECT_DOUBLE_EQ(s.sensor.fovDeg, 360.0);
     EXPECT_EQ(s.sensor.beams, 720);
     EXPECT_DOUBLE_EQ(s.goalTolerance, 0.3);
     EXPECT_TRUE(s.world.obstacles().empty());
+}
+
+TEST(Scenario, AccelerationLimitsAreReadAndChecked)
+{
+    const Scenario s = loadScenario(
+        write(tempDir() / "limits.yaml", kHead + "robot:\n  max_acceleration: 0.4\n  max_yaw_acceleration: 0.8\n"));
+    EXPECT_DOUBLE_EQ(s.robot.maxAcceleration, 0.4);
+    EXPECT_DOUBLE_EQ(s.robot.maxYawAcceleration, 0.8);
+    expectError(kHead + "robot:\n  max_acceleration: 0\n", 5, "robot.max_acceleration", "positive");
+    expectError(kHead + "robot:\n  max_speed: 1\n  max_yaw_acceleration: -2\n", 6, "robot.max_yaw_acceleration",
+                "positive");
 }
 
 TEST(Scenario, ErrorUnknownKey)
@@ -395,6 +408,8 @@ TEST(Scenario, SaveLoadRoundTrip)
         EXPECT_EQ(a.robot.footprint.vertices(), b.robot.footprint.vertices());
         EXPECT_EQ(a.robot.model, b.robot.model);
         EXPECT_EQ(a.robot.maxSpeed, b.robot.maxSpeed);
+        EXPECT_EQ(a.robot.maxAcceleration, b.robot.maxAcceleration);
+        EXPECT_EQ(a.robot.maxYawAcceleration, b.robot.maxYawAcceleration);
         EXPECT_EQ(a.sensor.beams, b.sensor.beams);
         EXPECT_EQ(a.sensor.range, b.sensor.range);
         EXPECT_EQ(a.start.x, b.start.x);

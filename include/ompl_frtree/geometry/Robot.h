@@ -19,6 +19,13 @@ namespace ompl_frtree
         RobotModel model{RobotModel::Omnidirectional};  ///< motion model of the trajectory optimization
         double maxSpeed{1.0};                           ///< m/s
         double maxYawRate{1.5};                         ///< rad/s
+        /** \brief Limit on the change of the body-frame linear velocity command per second (m/s^2): each control
+            step's (vx, vy) differs from the one before by at most maxAcceleration * the step's duration (the
+            convention of ROS local planners' acc_lim_x). 1 m/s^2: from rest to the default 1 m/s in a second,
+            loose enough that the forests and maze are driven as without a limit. */
+        double maxAcceleration{1.0};
+        /** \brief The same limit on the yaw rate command (rad/s^2). */
+        double maxYawAcceleration{2.0};
     };
 }  // namespace ompl_frtree
 

@@ -1,6 +1,7 @@
 #ifndef OMPL_FRTREE_OPTIMIZATION_CORRIDOR_NLP_
 #define OMPL_FRTREE_OPTIMIZATION_CORRIDOR_NLP_
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,11 @@ namespace ompl_frtree
         std::vector<Eigen::Vector2d> footprintVertices;  ///< body frame
         double maxSpeed{1.0};                            ///< m/s
         double maxYawRate{1.5};                          ///< rad/s
+        /** \brief Limits on the change of consecutive controls per second (see RobotDescription): infinite means
+            none. With either limit finite the trajectory also ends at a velocity it can stop from in one step
+            within the limits (u_N = 0 is one more control), so the robot can come to rest at knot N. */
+        double maxAcceleration{INFINITY};
+        double maxYawAcceleration{INFINITY};  ///< rad/s^2, see maxAcceleration
         bool allowReverse{true};                         ///< unicycle: v in [-maxSpeed, maxSpeed], else [0, maxSpeed]
         int steps{10};                                   ///< N: knots 0..N, controls 0..N-1
         double dt{0.1};                                  ///< time step (s)
@@ -64,6 +70,9 @@ namespace ompl_frtree
           yaw_{k+1} = yaw_k + dt w_k. The chord direction is exact for a constant-control arc;
         - speed (N, omnidirectional only): vx^2 + vy^2 <= maxSpeed^2 (a smooth norm bound; the box
           |vx|, |vy| <= maxSpeed is also given as variable bounds);
+        - acceleration (N + 1 each, only when the limits are finite), for k = 0..N with u_{-1} the start velocity
+          and u_N = 0: |linear part of u_k - u_{k-1}|^2 <= (maxAcceleration dt)^2 and
+          -maxYawAcceleration dt <= w_k - w_{k-1} <= maxYawAcceleration dt;
         - containment: for each given (knot k, row (a, b), footprint vertex v_i) of a free knot,
           a . (p_k + R(yaw_k) v_i) <= b - margin.
         Control bounds (|w| <= maxYawRate, speed box) and the fixed start (and goal) are variable bounds.
@@ -154,12 +163,19 @@ namespace ompl_frtree
         Eigen::Vector3d effortWeights() const;
         Eigen::Vector3d smoothnessWeights() const;
         bool knotFixed(int k) const;
+        bool limitsAcceleration() const;
+        /** \brief Calls visit(j, newer, older) for component j of u_k - u_{k-1}, newer/older the variable index or
+            -1 where that control is a constant (the start velocity, or u_N = 0). */
+        template <typename Visit>
+        void forDifference(int k, int j, Visit &&visit) const;
 
         CorridorNlpSetup setup_;
         int controlSize_{3};
         int numVariables_{0};
         int numConstraints_{0};
         int speedBegin_{0};
+        int accelerationBegin_{0};     ///< the linear acceleration rows, then the yaw ones
+        int accelerationRows_{0};      ///< per block: N + 1 or 0
         int containmentBegin_{0};
         std::vector<Containment> containment_;
         std::vector<int> jacRows_, jacCols_;

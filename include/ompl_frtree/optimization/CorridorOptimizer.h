@@ -112,7 +112,8 @@ namespace ompl_frtree
         /** \brief Fixed start pose q_0. */
         Pose2 start;
 
-        /** \brief Current body-frame velocity (vx, vy, yaw rate): the smoothness cost starts from it. */
+        /** \brief Current body-frame velocity (vx, vy, yaw rate): the smoothness cost and the acceleration limits
+            start from it. */
         Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};
 
         /** \brief The ordered convex regions Q_0..Q_{m-1}; consecutive regions must overlap. */
@@ -182,6 +183,11 @@ namespace ompl_frtree
         /** \brief Throws std::invalid_argument naming the parameter when a limit or parameter is invalid. */
         CorridorOptimizer(const Footprint &footprint, RobotModel model, double maxSpeed, double maxYawRate,
                           const OptimizerParams &params = OptimizerParams());
+
+        /** \brief The robot's footprint, model, speed and acceleration limits: every trajectory keeps consecutive
+            controls within the acceleration limits (from the problem's start velocity on) and ends at a velocity
+            it can stop from within them, so the robot can come to rest at its last knot (CorridorNlpSetup). */
+        explicit CorridorOptimizer(const RobotDescription &robot, const OptimizerParams &params = OptimizerParams());
         ~CorridorOptimizer();
         CorridorOptimizer(const CorridorOptimizer &) = delete;
         CorridorOptimizer &operator=(const CorridorOptimizer &) = delete;

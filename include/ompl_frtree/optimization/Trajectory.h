@@ -21,6 +21,15 @@ namespace ompl_frtree
         bool isHandOver() const { return last > first; }
     };
 
+    /** \brief A pose of a motion with its time and the body-frame velocity command (vx, vy, yaw rate) that drives
+        the robot from the state before to this one (the command a controller sends, e.g. as cmd_vel). */
+    struct TimedState
+    {
+        Pose2 pose;                                 ///< where the robot is
+        double time{0.0};                           ///< s
+        Eigen::Vector3d velocity{0.0, 0.0, 0.0};    ///< body-frame command up to this state
+    };
+
     /** \brief A time-discretised SE(2) trajectory: knots k = 0..N at times k dt, body-frame controls between them,
         and the corridor region(s) each knot was constrained to. Between knots the motion is the linear
         interpolation in position with the shortest rotation in yaw (Pose2::interpolate); every check and
@@ -52,9 +61,41 @@ namespace ompl_frtree
             apart in position and \e maxYawStep apart in yaw (both knots included). */
         std::vector<Pose2> densify(double maxStep = 0.01, double maxYawStep = M_PI / 180.0) const;
 
+        /** \brief densify() with times (from 0 at knot 0) and, for each pose, the control of the interval that led
+            to it (controls[0] for knot 0). */
+        std::vector<TimedState> densifyTimed(double maxStep = 0.01, double maxYawStep = M_PI / 180.0) const;
+
+        /** \brief The command at time \e t: u_k for t in [k dt, (k+1) dt), zero from duration() on (the robot
+            is at rest at the last knot) and before 0. */
+        Eigen::Vector3d velocityAt(double t) const;
+
+        /** \brief The pose and the command at time \e t, for a controller that samples the trajectory. */
+        TimedState stateAt(double t) const;
+
+        /** \brief States every \e period seconds from 0 to duration() (the last exactly at duration(), at rest). */
+        std::vector<TimedState> sample(double period) const;
+
         /** \brief Length of the position path (m). */
         double length() const;
     };
+
+    /** \brief Speed and acceleration of a timed path, from its poses and times alone (finite differences). */
+    struct MotionFigures
+    {
+        double maxSpeed{0.0};            ///< m/s, |dp/dt| between consecutive states
+        double maxYawRate{0.0};          ///< rad/s
+        double maxAcceleration{0.0};     ///< m/s^2, of the body-frame linear velocity, see measureMotion()
+        double maxYawAcceleration{0.0};  ///< rad/s^2
+        double stoppedTime{0.0};         ///< s spent not moving
+    };
+
+    /** \brief Finite differences of a timed path: between consecutive states the world velocity and yaw rate;
+        consecutive steps with the same ones (within \e tolerance) form one command segment, whose body-frame
+        velocity is the world velocity turned back by the segment's midpoint heading (the dynamics' scheme). An
+        acceleration is the change between consecutive segments' velocities over the longer of their durations
+        (a command is held for a whole control step; a stop is reached from the last command of a trajectory).
+        States with equal times are skipped. */
+    MotionFigures measureMotion(const std::vector<TimedState> &path, double tolerance = 1e-6);
 
     /** \brief Outcome of the dense corridor check of a trajectory. */
     struct CorridorCheck

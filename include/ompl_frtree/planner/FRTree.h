@@ -11,6 +11,7 @@
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Robot.h"
+#include "ompl_frtree/optimization/Trajectory.h"
 #include "ompl_frtree/planner/Sensor.h"
 
 namespace ompl_frtree
@@ -58,6 +59,20 @@ namespace ompl_frtree
         std::vector<double> scanMs;                    ///< sensor time (not planning time)
         bool reached{false};                           ///< the goal position was reached within the goal tolerance
         bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
+        double travelTime{0.0};   ///< simulated time from the start to the end of the driven path (s)
+        double stoppedTime{0.0};  ///< of it, time the robot stood waiting for a plan (s)
+        /** \brief Stops at once because the rest of a trajectory met a newly seen point (these may exceed the
+            deceleration limit; the safety check comes first). */
+        int emergencyStops{0};
+    };
+
+    /** \brief A plan the robot drove: when it took over (simulated s), the robot's command then (the
+        trajectory's start velocity) and the trajectory (knot 0 is where the robot was at that time). */
+    struct ExecutedPlan
+    {
+        double time{0.0};                              ///< s
+        Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};  ///< body frame
+        Trajectory trajectory;                         ///< as optimized
     };
 
     /** \brief How FRTree chooses the next intermediate goal. */
@@ -144,6 +159,20 @@ namespace ompl_frtree
         void setMaxYawRate(double rate);
         /** \brief Maximum yaw rate (rad/s). */
         double getMaxYawRate() const;
+        /** \brief Maximum change of the linear velocity command per second (m/s^2, RobotDescription). */
+        void setMaxAcceleration(double acceleration);
+        /** \brief Maximum change of the linear velocity command per second (m/s^2). */
+        double getMaxAcceleration() const;
+        /** \brief Maximum change of the yaw rate command per second (rad/s^2). */
+        void setMaxYawAcceleration(double acceleration);
+        /** \brief Maximum change of the yaw rate command per second (rad/s^2). */
+        double getMaxYawAcceleration() const;
+        /** \brief Simulated time from the start of a plan to the moment it takes over (s): the robot keeps
+            following its current trajectory meanwhile (or stands, if it is at rest). Fixed, so every run of a
+            seeded navigation is the same whatever the machine's load. */
+        void setPlanningLatency(double latency);
+        /** \brief Simulated planning latency (s). */
+        double getPlanningLatency() const;
         /** \brief Knots of each trajectory optimization (upper bound; the optimizer uses fewer on short
             corridors). */
         void setKnots(unsigned int knots);
@@ -190,6 +219,11 @@ namespace ompl_frtree
         const std::vector<Pose2> &getExecutedPath() const;
         /** \brief The free region tree of the last solve. */
         const FreeRegionTree &getTree() const;
+        /** \brief The driven path of the last solve with the time of each pose and the command that led to it
+            (same poses as getExecutedPath()). */
+        const std::vector<TimedState> &getTimedPath() const;
+        /** \brief Every plan that took over in the last solve, in order. */
+        const std::vector<ExecutedPlan> &getExecutedPlans() const;
         /** \brief One record per replanning cycle of the last solve. */
         const std::vector<ReplanRecord> &getReplanHistory() const;
         /** \brief Figures of the last solve. */
