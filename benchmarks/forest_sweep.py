@@ -47,10 +47,11 @@ def with_fov(scenario, params):
     return variant
 
 
-def navigate(build, scenario, params, out_json, time_limit):
+def navigate(build, scenario, params, out_json, time_limit, reference_length):
     scenario = with_fov(scenario, params)
     params = [p for p in params if not p.startswith("fov_deg=")]
-    cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit)]
+    cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit),
+           "--reference-length", str(reference_length)]
     for p in params:
         cmd += ["--param", p]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -81,12 +82,18 @@ def main():
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--length", type=float, default=15.0)
+    ap.add_argument("--summary-only", action="store_true",
+                    help="print the tables again from OUT/runs.json (the forests' robot: max speed 1 m/s)")
     ap.add_argument("--width", type=float, default=5.0)
     args = ap.parse_args()
     modes = []
     for m in args.mode or ["default:"]:
         name, _, params = m.partition(":")
         modes.append((name, [p for p in params.split(",") if p]))
+    if args.summary_only:
+        rows = json.load(open(os.path.join(args.out, "runs.json")))
+        summarize(rows, args.densities, [name for name, _ in modes])
+        return 0
     os.makedirs(args.out, exist_ok=True)
     ref_file = os.path.join(args.out, "references.json")
     refs = json.load(open(ref_file)) if os.path.exists(ref_file) else {}
@@ -113,7 +120,7 @@ def main():
                 continue
             for name, params in modes:
                 out_json = os.path.join(args.out, f"run_{name}_{d}_{s}.json")
-                jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit)] = (d, s, name)
+                jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit, refs[sc])] = (d, s, name)
         results = {}
         for f in cf.as_completed(jobs):
             results[jobs[f]] = f.result()
@@ -126,12 +133,24 @@ def main():
             r["over_optimal"] = r["path_length"] / refs[sc]
         rows.append(r)
     json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
+    summarize(rows, args.densities, [name for name, _ in modes])
+    return 0
 
+
+def barn_score(r, max_speed):
+    """BARN: reached x OT / clip(T, 2 OT, 8 OT), OT = the optimum's length at the maximum speed."""
+    if not (r.get("reached") and r.get("collision_free")) or "travel_time_s" not in r:
+        return 0.0
+    ot = r["optimum"] / max_speed
+    return ot / min(max(r["travel_time_s"], 2 * ot), 8 * ot)
+
+
+def summarize(rows, densities, mode_names, max_speed=1.0):
     print(f"| density | mode | passable | reached | collisions | length / optimal mean | median | p90 | max "
           f"| cycle median (ms) | not reached (seed: status) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for d in args.densities:
-        for name, _ in modes:
+    for d in densities:
+        for name in mode_names:
             rs = [r for r in rows if r["density"] == d and r["mode"] == name]
             ok = [r for r in rs if r.get("reached") and r.get("collision_free")]
             coll = sum(1 for r in rs if r.get("collision_free") is False)
@@ -142,7 +161,24 @@ def main():
                     f" | {max(ratios):.2f}") if ratios else "- | - | - | -"
             cyc = f"{statistics.median(cycles):.1f}" if cycles else "-"
             print(f"| {d} | {name} | {len(rs)} | {len(ok)} | {coll} | {stat} | {cyc} | {failed} |")
-    return 0
+    print()
+    print("| density | mode | reached | travel time mean (s) | median | stopped mean (s) | stopped / travel "
+          "| emergency stops | score mean (passable) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for d in densities:
+        for name in mode_names:
+            rs = [r for r in rows if r["density"] == d and r["mode"] == name]
+            ok = [r for r in rs if r.get("reached") and r.get("collision_free") and "travel_time_s" in r]
+            if not rs:
+                continue
+            travel = [r["travel_time_s"] for r in ok]
+            stopped = [r["stopped_time_s"] for r in ok]
+            frac = sum(stopped) / sum(travel) if travel else 0.0
+            stops = sum(r.get("emergency_stops", 0) for r in rs)
+            score = statistics.mean(barn_score(r, max_speed) for r in rs)
+            t = f"{statistics.mean(travel):.1f} | {statistics.median(travel):.1f}" if travel else "- | -"
+            sm = f"{statistics.mean(stopped):.2f}" if stopped else "-"
+            print(f"| {d} | {name} | {len(ok)} | {t} | {sm} | {100 * frac:.2f}% | {stops} | {score:.3f} |")
 
 
 if __name__ == "__main__":

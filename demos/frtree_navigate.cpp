@@ -8,6 +8,9 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -35,6 +38,7 @@ namespace
         std::vector<std::string> params;  // NAME=VALUE, planner parameters
         std::uint64_t seed{1};
         double timeLimit{60.0};
+        double referenceLength{0.0};  // m; 0: unknown (no score)
         bool verbose{false};
     };
 
@@ -50,6 +54,8 @@ namespace
             "png", po::value(&o.png), "write a picture of the run (PNG)")("svg", po::value(&o.svg),
                                                                           "write a picture of the run (SVG)")(
             "frames", po::value(&o.frames), "write one PNG per replanning into this folder")(
+            "reference-length", po::value(&o.referenceLength),
+            "length of a reference path (m, e.g. frtree_scenario_info --reference): adds the BARN score")(
             "param", po::value(&o.params)->composing(),
             "set a planner parameter, NAME=VALUE (repeatable; e.g. goal_selection=paper, see docs/parameters.md)")(
             "verbose", po::bool_switch(&o.verbose), "OMPL's informational messages");
@@ -72,6 +78,11 @@ namespace
         if (!(o.timeLimit > 0.0))
         {
             std::cerr << "frtree_navigate: --time-limit must be positive\n";
+            return false;
+        }
+        if (!(o.referenceLength >= 0.0) || !std::isfinite(o.referenceLength))
+        {
+            std::cerr << "frtree_navigate: --reference-length must be a non-negative length (m)\n";
             return false;
         }
 #ifndef FRTREE_WITH_RENDER
@@ -121,8 +132,15 @@ namespace
         return true;
     }
 
+    // The BARN challenge's score: reached x OT / clip(T, 2 OT, 8 OT), OT the reference length at the maximum speed.
+    double barnScore(bool reached, double travelTime, double referenceLength, double maxSpeed)
+    {
+        const double optimal = referenceLength / maxSpeed;
+        return reached ? optimal / std::clamp(travelTime, 2.0 * optimal, 8.0 * optimal) : 0.0;
+    }
+
     nlohmann::json runJson(const Scenario &scenario, const FRTree &planner, const ob::PlannerStatus &status,
-                           const PathCheck &check, double planningTime)
+                           const PathCheck &check, double planningTime, double referenceLength)
     {
         const NavigationStats &stats = planner.getStats();
         const double straight = (scenario.goal - scenario.start.position()).norm();
@@ -164,6 +182,13 @@ namespace
         j["max_acceleration_reached"] = motion.maxAcceleration;
         j["max_yaw_rate_reached"] = motion.maxYawRate;
         j["max_yaw_acceleration_reached"] = motion.maxYawAcceleration;
+        if (referenceLength > 0.0)
+        {
+            j["reference_length_m"] = referenceLength;
+            j["optimal_time_s"] = referenceLength / planner.getMaxSpeed();
+            j["score"] = barnScore(stats.reached && check.collisionFree, stats.travelTime, referenceLength,
+                                   planner.getMaxSpeed());
+        }
         nlohmann::json path = nlohmann::json::array();
         for (const TimedState &p : planner.getTimedPath())
             path.push_back({p.pose.x, p.pose.y, p.pose.yaw, p.time});
@@ -211,7 +236,7 @@ int main(int argc, char **argv)
     double scanSeconds = 0.0;
     for (double ms : stats.scanMs)
         scanSeconds += ms / 1000.0;
-    const nlohmann::json j = runJson(scenario, *planner, status, check, wall - scanSeconds);
+    const nlohmann::json j = runJson(scenario, *planner, status, check, wall - scanSeconds, options.referenceLength);
 
     std::cout << std::fixed << std::setprecision(2) << "scenario " << scenario.name << ": "
               << (stats.reached ? "reached the goal" : "did NOT reach the goal") << ", "

@@ -151,6 +151,9 @@ namespace ompl_frtree
             xLower[i + controlSize_ - 1] = -setup_.maxYawRate;
             xUpper[i + controlSize_ - 1] = setup_.maxYawRate;
         }
+        if (limitsAcceleration())
+            for (int c = 0; c < controlSize_; ++c)  // the last step stands: the robot is at rest at knot N
+                xLower[controlIndex(n - 1) + c] = xUpper[controlIndex(n - 1) + c] = 0.0;
         for (int j = 0; j < speedBegin_; ++j)
             gLower[j] = gUpper[j] = 0.0;
         for (int j = speedBegin_; j < containmentBegin_; ++j)

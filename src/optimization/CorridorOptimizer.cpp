@@ -529,6 +529,13 @@ namespace ompl_frtree
         double horizon = 0.0;
         for (double d : durations)
             horizon += d;
+        // Time to get up to the nominal speeds and back to rest within the acceleration limits (none without).
+        const double nominalSpeed = params.nominalSpeedRatio * maxSpeed;
+        const double nominalYawRate = params.nominalYawRateRatio * maxYawRate;
+        if (std::isfinite(maxAcceleration))
+            horizon += nominalSpeed / maxAcceleration;
+        if (std::isfinite(maxYawAcceleration))
+            horizon += nominalYawRate / maxYawAcceleration;
         horizon = std::max(horizon, params.minHorizon);
         const int regionCount = static_cast<int>(problem.corridor.size());
         const int wanted = static_cast<int>(

@@ -102,10 +102,7 @@ namespace ompl_frtree
             double startYaw;
             double duration;
 
-            Eigen::Vector2d body() const
-            {
-                return Eigen::Rotation2Dd(-(startYaw + 0.5 * yawRate * duration)) * world;
-            }
+            Eigen::Vector2d body() const { return Eigen::Rotation2Dd(-(startYaw + 0.5 * yawRate * duration)) * world; }
         };
 
         std::vector<Segment> segments(const std::vector<TimedState> &path, double tolerance)

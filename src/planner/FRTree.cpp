@@ -41,13 +41,13 @@ namespace ompl_frtree
         };
 
         constexpr ParamRange kParamRanges[] = {
-            {"sensor_range", 0.5, 0.5, 100.0},     {"theta0", 0.1, 0.1, 3.14},
-            {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
-            {"backward_angle", 0.1, 0.1, 3.14},    {"max_speed", 0.1, 0.1, 5.0},
-            {"max_yaw_rate", 0.1, 0.1, 6.0},       {"knots", 5, 1, 60},
-            {"goal_tolerance", 0.01, 0.01, 10.0},  {"safety_margin", 0.0, 0.005, 0.2},
-            {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
-            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
+            {"sensor_range", 0.5, 0.5, 100.0},      {"theta0", 0.1, 0.1, 3.14},
+            {"direction_bias", 0.0, 0.01, 0.5},     {"min_direction_angle", 0.0, 0.05, 1.5},
+            {"backward_angle", 0.1, 0.1, 3.14},     {"max_speed", 0.1, 0.1, 5.0},
+            {"max_yaw_rate", 0.1, 0.1, 6.0},        {"knots", 5, 1, 60},
+            {"goal_tolerance", 0.01, 0.01, 10.0},   {"safety_margin", 0.0, 0.005, 0.2},
+            {"sampled_directions", 0, 1, 360},      {"branch_switch_cost", 0.0, 0.1, 10.0},
+            {"cost_to_go_weight", 1.0, 0.1, 10.0},  {"max_replans", 1, 1, 5000},
             {"max_acceleration", 0.05, 0.05, 20.0}, {"max_yaw_acceleration", 0.05, 0.05, 30.0},
             {"planning_latency", 0.0, 0.01, 2.0}};
 
@@ -455,6 +455,7 @@ namespace ompl_frtree
         }
         NavigationStats &stats = impl_->stats;
         stats.travelTime = impl_->timedPath.back().time;
+        stats.stoppedTime = measureMotion(impl_->timedPath).stoppedTime;
         stats.reached = outcome == Impl::Outcome::Reached;
         stats.exhausted = outcome == Impl::Outcome::Exhausted;
         stats.treeNodes = static_cast<int>(impl_->tree->size());

@@ -136,6 +136,7 @@ namespace ompl_frtree
             planReady = false;
             if (!motion)
                 return DriveOutcome::Failed;
+            OMPL_DEBUG("FRTree: the plan failed while the robot was under way: it brakes to rest");
             brakeToRest(sensor);
             return DriveOutcome::Braked;
         };
@@ -150,7 +151,7 @@ namespace ompl_frtree
         while (true)
         {
             if (!planReady)
-                startPlan(sensor);  // the first window's plan started with the cycle
+                startPlan(sensor);        // the first window's plan started with the cycle
             std::size_t holding = first;  // the last region of the previous window that holds the robot now
             while (holding > previousFirst && !holdsRobot(corridor[holding].region))
                 --holding;
@@ -304,8 +305,8 @@ namespace ompl_frtree
         TreeParams treeRules = treeParams;
         treeRules.historyAtFurthestRegion = goalSelection == GoalSelectionMode::Global;
         Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceParams),
-                  IntermediateGoalSelection(treeRules),
-                  CorridorOptimizer(robot, optimizerParams), CorridorOptimizer(robot, patientParams())};
+                  IntermediateGoalSelection(treeRules), CorridorOptimizer(robot, optimizerParams),
+                  CorridorOptimizer(robot, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
         // The termination condition also ends an optimization under way (between Ipopt iterations), so solve()
         // returns soon after it fires, whatever the length of the corridor being driven.
@@ -423,8 +424,8 @@ namespace ompl_frtree
                 const std::size_t plansBefore = plans.size();
                 NodeId lastNode = FreeRegionTree::NO_NODE;
                 DriveOutcome outcome = DriveOutcome::Failed;
-                for (std::size_t k = 0; k < corridors.size() && outcome == DriveOutcome::Failed &&
-                                        plans.size() == plansBefore && !ptc;
+                for (std::size_t k = 0;
+                     k < corridors.size() && outcome == DriveOutcome::Failed && plans.size() == plansBefore && !ptc;
                      ++k)
                 {
                     std::vector<CorridorRegion> &corridor = corridors[k];

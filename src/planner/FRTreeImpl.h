@@ -107,7 +107,8 @@ namespace ompl_frtree
         };
         std::optional<Motion> motion;
         bool planReady{false};
-        double sinceScan{0.0};  // m driven since the last rescan of the current motion  // a plan's latency has run (startPlan) and no trajectory has taken over since
+        double sinceScan{0.0};  // m driven since the last rescan of the current motion  // a plan's latency has run
+                                // (startPlan) and no trajectory has taken over since
         std::vector<ReplanRecord> history;
         NavigationStats stats;
         std::vector<ConvexPolygon> anchors;  // per node: the region the robot stood in when it expanded the node

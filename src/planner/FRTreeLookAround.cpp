@@ -296,12 +296,12 @@ namespace ompl_frtree
         for (std::size_t leg = 0; leg < legs.size(); ++leg)
         {
             CorridorProblem &step = legs[leg];
+            if (!planReady)
+                startPlan(sensor);
             step.start = pose;
             step.startVelocity = velocity;
             if (leg == 2)
                 step.goal->x = pose.x, step.goal->y = pose.y;  // round where the first leg stopped
-            if (!planReady)
-                startPlan(sensor);
             auto t0 = Clock::now();
             OptimizationResult result = m.optimizer.solve(step);
             planReady = false;

@@ -83,10 +83,7 @@ namespace ompl_frtree
             follow(sensor, motion->start + std::ceil((ready - motion->start) / dt - 1e-9) * dt, scanMs);
         }
         if (!motion && ready > clock())
-        {
-            stats.stoppedTime += ready - clock();
             appendState(pose, ready, Eigen::Vector3d::Zero());
-        }
         stats.scanMs.push_back(scanMs);
         planReady = true;
     }
@@ -103,17 +100,17 @@ namespace ompl_frtree
 
     std::size_t FRTree::Impl::cutKnot(const Trajectory &trajectory) const
     {
-        // The first knot within replanDistance of the end, at the latest the one before the last (at least two
-        // steps): the next plan starts there.
+        // The first knot within replanDistance of the end, at the latest two before the last (the last step
+        // stands): a plan starting there takes over while the robot still moves.
         const std::size_t last = trajectory.knots.size() - 1;
         double remaining = trajectory.length();
-        for (std::size_t k = 1; k + 1 < last; ++k)
+        for (std::size_t k = 1; k + 2 < last; ++k)
         {
             remaining -= (trajectory.knots[k].position() - trajectory.knots[k - 1].position()).norm();
             if (remaining <= replanDistance)
                 return k;
         }
-        return last - 1;
+        return last - 2;
     }
 
     bool FRTree::Impl::execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs, bool driveOn)
@@ -123,10 +120,10 @@ namespace ompl_frtree
         plans.push_back({clock(), velocity, trajectory});
         planReady = false;
         sinceScan = 0.0;
-        motion = Motion{trajectory, trajectory.densifyTimed(optimizerParams.denseStep, optimizerParams.denseYawStep),
-                        1, clock()};
+        motion = Motion{trajectory, trajectory.densifyTimed(optimizerParams.denseStep, optimizerParams.denseYawStep), 1,
+                        clock()};
         const double until =
-            driveOn && trajectory.knots.size() > 2 ? clock() + trajectory.dt * cutKnot(trajectory) : INFINITY;
+            driveOn && trajectory.knots.size() > 3 ? clock() + trajectory.dt * cutKnot(trajectory) : INFINITY;
         return follow(sensor, until, scanMs);
     }
 }  // namespace ompl_frtree

@@ -87,8 +87,9 @@ namespace ompl_frtree
 
         RobotDescription readRobot(const YamlReader &r, const YAML::Node &node)
         {
-            r.expectMap(node, "robot", {"box", "footprint", "model", "max_speed", "max_yaw_rate", "max_acceleration",
-                                     "max_yaw_acceleration"});
+            r.expectMap(
+                node, "robot",
+                {"box", "footprint", "model", "max_speed", "max_yaw_rate", "max_acceleration", "max_yaw_acceleration"});
             RobotDescription robot;
             robot.footprint = readFootprint(r, node);
             if (const YAML::Node model = node["model"])

@@ -320,6 +320,46 @@ TEST(Optimization, AccelerationLimitsHoldFromTheStartVelocityToRest)
     }
 }
 
+TEST(Optimization, TrajectoryIsSampledWithTimesAndCommands)
+{
+    // A controller's view: the pose and the command at any time, states every period ending at rest.
+    Trajectory t;
+    t.dt = 0.5;
+    t.knots = {Pose2(0, 0, 0), Pose2(0.25, 0, 0), Pose2(0.5, 0, 0.5)};
+    t.controls = {{0.5, 0, 0}, {0.5, 0, 1.0}};
+    t.regions.resize(3);
+    EXPECT_EQ(t.velocityAt(0.25), Eigen::Vector3d(0.5, 0, 0));
+    EXPECT_EQ(t.velocityAt(0.75), Eigen::Vector3d(0.5, 0, 1.0));
+    EXPECT_EQ(t.velocityAt(1.0), Eigen::Vector3d::Zero());
+    const TimedState mid = t.stateAt(0.75);
+    EXPECT_DOUBLE_EQ(mid.pose.x, 0.375);
+    EXPECT_DOUBLE_EQ(mid.pose.yaw, 0.25);
+    const std::vector<TimedState> states = t.sample(0.3);
+    ASSERT_EQ(states.size(), 5u);  // 0, 0.3, 0.6, 0.9, 1.0
+    EXPECT_DOUBLE_EQ(states[2].time, 0.6);
+    EXPECT_DOUBLE_EQ(states.back().time, 1.0);
+    EXPECT_EQ(states.back().velocity, Eigen::Vector3d::Zero());
+    const std::vector<TimedState> dense = t.densifyTimed(0.05, 0.1);
+    EXPECT_DOUBLE_EQ(dense.back().time, 1.0);
+    EXPECT_EQ(dense.size(), t.densify(0.05, 0.1).size());
+}
+
+TEST(Optimization, MeasureMotionFindsSpeedsAndCommandChanges)
+{
+    // 1 s at rest, 1 s at 0.5 m/s along x (sampled in two steps), then 1 s at 0.2 m/s along y while facing x:
+    // the change from 0.5 along x to 0.2 along y is |(-0.5, 0.2)| over the 1 s the commands are held.
+    std::vector<TimedState> path{{Pose2(0, 0, 0), 0.0},
+                                 {Pose2(0, 0, 0), 1.0},
+                                 {Pose2(0.25, 0, 0), 1.5},
+                                 {Pose2(0.5, 0, 0), 2.0},
+                                 {Pose2(0.5, 0.2, 0), 3.0}};
+    const MotionFigures f = measureMotion(path);
+    EXPECT_NEAR(f.maxSpeed, 0.5, 1e-12);
+    EXPECT_NEAR(f.maxAcceleration, std::hypot(0.5, 0.2), 1e-12);
+    EXPECT_NEAR(f.stoppedTime, 1.0, 1e-12);
+    EXPECT_NEAR(f.maxYawRate, 0.0, 1e-12);
+}
+
 TEST(Optimization, LCorridorWithoutRoomToTurnFails)
 {
     // Without the corner region the hand-over knot must fit the 0.6 m corner square, which the 0.6 x 0.4 box

@@ -491,9 +491,9 @@ TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
     {
         Navigation nav(scenario);
         EXPECT_EQ(nav.solve(600.0), ob::PlannerStatus::EXACT_SOLUTION);
-        return nav.planner->getExecutedPath();
+        return nav.planner->getTimedPath();
     };
-    const std::vector<Pose2> alone = drive();
+    const std::vector<TimedState> alone = drive();
     std::atomic<bool> stop{false};
     std::vector<std::thread> load;
     for (unsigned k = 0; k < std::max(2u, 2 * std::thread::hardware_concurrency()); ++k)
@@ -504,17 +504,113 @@ TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
                 while (!stop.load(std::memory_order_relaxed))
                     x = x * 1.0000001 + 1e-9;
             });
-    const std::vector<Pose2> loaded = drive();
+    const std::vector<TimedState> loaded = drive();
     stop = true;
     for (std::thread &t : load)
         t.join();
+    // The timed path too: with a fixed planning latency the times do not depend on how long planning took.
     ASSERT_EQ(alone.size(), loaded.size());
     for (std::size_t i = 0; i < alone.size(); ++i)
     {
-        ASSERT_EQ(alone[i].x, loaded[i].x) << "pose " << i;
-        ASSERT_EQ(alone[i].y, loaded[i].y) << "pose " << i;
-        ASSERT_EQ(alone[i].yaw, loaded[i].yaw) << "pose " << i;
+        ASSERT_EQ(alone[i].pose.x, loaded[i].pose.x) << "pose " << i;
+        ASSERT_EQ(alone[i].pose.y, loaded[i].pose.y) << "pose " << i;
+        ASSERT_EQ(alone[i].pose.yaw, loaded[i].pose.yaw) << "pose " << i;
+        ASSERT_EQ(alone[i].time, loaded[i].time) << "pose " << i;
     }
+    EXPECT_GT(alone.back().time, 0.0);
+}
+
+namespace
+{
+    // The FRTree authors' robot limits (0.6 m/s, 0.4 m/s^2) on a shipped forest.
+    Navigation limitedNavigation()
+    {
+        Scenario scenario = loadScenario(FRTREE_SOURCE_DIR "/scenarios/forest_moderate.yaml");
+        scenario.robot.maxSpeed = 0.6;
+        scenario.robot.maxAcceleration = 0.4;
+        scenario.robot.maxYawRate = 1.0;
+        scenario.robot.maxYawAcceleration = 0.8;
+        return Navigation(scenario);
+    }
+
+    // The command segment of the timed path that ends at state i: world velocity and yaw rate by finite
+    // differences of the state before.
+    Eigen::Vector3d finiteDifference(const std::vector<TimedState> &path, std::size_t i)
+    {
+        const double dt = path[i].time - path[i - 1].time;
+        const Eigen::Vector2d v = (path[i].pose.position() - path[i - 1].pose.position()) / dt;
+        return {v.x(), v.y(), angleDifference(path[i].pose.yaw, path[i - 1].pose.yaw) / dt};
+    }
+
+    // From the driven path's poses and times alone (finite differences, measureMotion): speeds and command
+    // changes stay within the robot's limits, to 1e-3 of them (Ipopt holds constraints to 1e-6), and the robot
+    // never had to stop at once.
+    void expectWithinLimits(Navigation &nav)
+    {
+        expectReachedSafely(nav, nav.solve(600.0), nav.scenario.name);
+        const RobotDescription &robot = nav.scenario.robot;
+        const MotionFigures motion = measureMotion(nav.planner->getTimedPath());
+        constexpr double kTolerance = 1e-3;
+        EXPECT_LE(motion.maxSpeed, robot.maxSpeed * (1.0 + kTolerance));
+        EXPECT_LE(motion.maxYawRate, robot.maxYawRate * (1.0 + kTolerance));
+        EXPECT_LE(motion.maxAcceleration, robot.maxAcceleration * (1.0 + kTolerance));
+        EXPECT_LE(motion.maxYawAcceleration, robot.maxYawAcceleration * (1.0 + kTolerance));
+        EXPECT_GT(motion.maxSpeed, 0.3);  // it did get going
+        const NavigationStats &stats = nav.planner->getStats();
+        EXPECT_EQ(stats.emergencyStops, 0);
+        EXPECT_DOUBLE_EQ(stats.travelTime, nav.planner->getTimedPath().back().time);
+        EXPECT_GE(stats.stoppedTime, nav.planner->getPlanningLatency());  // the first plan, from rest
+    }
+}  // namespace
+
+TEST(FRTree, TimedPathStaysWithinVelocityAndAccelerationLimits)
+{
+    // The omnidirectional robot with the authors' limits drives on between plans: it stands for under 5% of the
+    // travel time (20 ms latency). The unicycle (the Jackal-like robot, 270 degree view: it stops to look at
+    // every node) within its default limits.
+    Navigation omni = limitedNavigation();
+    ASSERT_EQ(omni.planner->getPlanningLatency(), 0.02);
+    expectWithinLimits(omni);
+    EXPECT_LT(omni.planner->getStats().stoppedTime, 0.05 * omni.planner->getStats().travelTime);
+    Navigation unicycle(loadScenario(FRTREE_SOURCE_DIR "/scenarios/jackal_forest.yaml"));
+    ASSERT_EQ(unicycle.scenario.robot.model, RobotModel::Unicycle);
+    expectWithinLimits(unicycle);
+}
+
+TEST(FRTree, EachPlanTakesOverFromTheRobotsStateThen)
+{
+    // Every plan's first knot is the pose the driven path has at the time it took over, and its start velocity is
+    // the command the path was driven with just before (finite differences; zero when the robot stood). Most
+    // plans take over while the robot is under way.
+    Navigation nav = limitedNavigation();
+    expectReachedSafely(nav, nav.solve(600.0), "limited robot");
+    const std::vector<TimedState> &path = nav.planner->getTimedPath();
+    const std::vector<ExecutedPlan> &plans = nav.planner->getExecutedPlans();
+    ASSERT_GT(plans.size(), 5u);
+    std::size_t underWay = 0;
+    for (const ExecutedPlan &plan : plans)
+    {
+        std::size_t i = 0;
+        while (i < path.size() && path[i].time < plan.time)
+            ++i;
+        ASSERT_LT(i, path.size());
+        ASSERT_EQ(path[i].time, plan.time);
+        while (i + 1 < path.size() && path[i + 1].time == plan.time)
+            ++i;  // the last state at that time
+        const Pose2 &first = plan.trajectory.knots.front();
+        EXPECT_NEAR((first.position() - path[i].pose.position()).norm(), 0.0, 1e-12);
+        EXPECT_NEAR(angleDifference(first.yaw, path[i].pose.yaw), 0.0, 1e-12);
+        const Eigen::Vector3d before = i > 0 ? finiteDifference(path, i) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d &v = plan.startVelocity;
+        EXPECT_NEAR(before.head<2>().norm(), v.head<2>().norm(), 1e-6) << "plan at " << plan.time << " s";
+        EXPECT_NEAR(before.z(), v.z(), 1e-6) << "plan at " << plan.time << " s";
+        if (v.head<2>().norm() > 0.05)
+            ++underWay;
+        // Its first command is within the acceleration limit of that velocity.
+        EXPECT_LE((plan.trajectory.controls.front() - v).head<2>().norm(),
+                  nav.scenario.robot.maxAcceleration * plan.trajectory.dt + 1e-4);
+    }
+    EXPECT_GT(underWay, plans.size() / 2);
 }
 
 TEST(FRTree, GoalSelectionParameters)

@@ -41,17 +41,18 @@ namespace ompl_frtree
         double maxSpeed{1.0};                            ///< m/s
         double maxYawRate{1.5};                          ///< rad/s
         /** \brief Limits on the change of consecutive controls per second (see RobotDescription): infinite means
-            none. With either limit finite the trajectory also ends at a velocity it can stop from in one step
-            within the limits (u_N = 0 is one more control), so the robot can come to rest at knot N. */
+            none. With either limit finite the trajectory ends at rest: the last control u_{N-1} is zero (knot N =
+            knot N-1), reached within the limits, so the robot can always stop inside the corridor and a plan
+            taking over at knot N starts from rest. */
         double maxAcceleration{INFINITY};
-        double maxYawAcceleration{INFINITY};  ///< rad/s^2, see maxAcceleration
-        bool allowReverse{true};                         ///< unicycle: v in [-maxSpeed, maxSpeed], else [0, maxSpeed]
-        int steps{10};                                   ///< N: knots 0..N, controls 0..N-1
-        double dt{0.1};                                  ///< time step (s)
-        Pose2 start;                                     ///< knot 0, fixed
-        Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};    ///< body frame (vx, vy, yaw rate): u_{-1} for smoothness
-        Eigen::Vector2d target{0.0, 0.0};                ///< only in the cost
-        std::optional<Pose2> goal;                       ///< when set, knot N is fixed to it
+        double maxYawAcceleration{INFINITY};           ///< rad/s^2, see maxAcceleration
+        bool allowReverse{true};                       ///< unicycle: v in [-maxSpeed, maxSpeed], else [0, maxSpeed]
+        int steps{10};                                 ///< N: knots 0..N, controls 0..N-1
+        double dt{0.1};                                ///< time step (s)
+        Pose2 start;                                   ///< knot 0, fixed
+        Eigen::Vector3d startVelocity{0.0, 0.0, 0.0};  ///< body frame (vx, vy, yaw rate): u_{-1} for smoothness
+        Eigen::Vector2d target{0.0, 0.0};              ///< only in the cost
+        std::optional<Pose2> goal;                     ///< when set, knot N is fixed to it
         /** \brief The cost (see CostWeights). */
         CostWeights weights;
         double margin{0.0};  ///< every containment row is tightened by this much (m)
@@ -70,8 +71,8 @@ namespace ompl_frtree
           yaw_{k+1} = yaw_k + dt w_k. The chord direction is exact for a constant-control arc;
         - speed (N, omnidirectional only): vx^2 + vy^2 <= maxSpeed^2 (a smooth norm bound; the box
           |vx|, |vy| <= maxSpeed is also given as variable bounds);
-        - acceleration (N + 1 each, only when the limits are finite), for k = 0..N with u_{-1} the start velocity
-          and u_N = 0: |linear part of u_k - u_{k-1}|^2 <= (maxAcceleration dt)^2 and
+        - acceleration (N + 1 each, only when the limits are finite; u_{N-1} is then fixed to zero), for k = 0..N
+          with u_{-1} the start velocity and u_N = 0: |linear part of u_k - u_{k-1}|^2 <= (maxAcceleration dt)^2 and
           -maxYawAcceleration dt <= w_k - w_{k-1} <= maxYawAcceleration dt;
         - containment: for each given (knot k, row (a, b), footprint vertex v_i) of a free knot,
           a . (p_k + R(yaw_k) v_i) <= b - margin.
@@ -174,8 +175,8 @@ namespace ompl_frtree
         int numVariables_{0};
         int numConstraints_{0};
         int speedBegin_{0};
-        int accelerationBegin_{0};     ///< the linear acceleration rows, then the yaw ones
-        int accelerationRows_{0};      ///< per block: N + 1 or 0
+        int accelerationBegin_{0};  ///< the linear acceleration rows, then the yaw ones
+        int accelerationRows_{0};   ///< per block: N + 1 or 0
         int containmentBegin_{0};
         std::vector<Containment> containment_;
         std::vector<int> jacRows_, jacCols_;

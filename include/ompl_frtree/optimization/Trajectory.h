@@ -25,9 +25,9 @@ namespace ompl_frtree
         the robot from the state before to this one (the command a controller sends, e.g. as cmd_vel). */
     struct TimedState
     {
-        Pose2 pose;                                 ///< where the robot is
-        double time{0.0};                           ///< s
-        Eigen::Vector3d velocity{0.0, 0.0, 0.0};    ///< body-frame command up to this state
+        Pose2 pose;                               ///< where the robot is
+        double time{0.0};                         ///< s
+        Eigen::Vector3d velocity{0.0, 0.0, 0.0};  ///< body-frame command up to this state
     };
 
     /** \brief A time-discretised SE(2) trajectory: knots k = 0..N at times k dt, body-frame controls between them,

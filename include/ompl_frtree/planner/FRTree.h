@@ -58,9 +58,11 @@ namespace ompl_frtree
         std::vector<double> cycleMs;                   ///< the three above together, per cycle
         std::vector<double> scanMs;                    ///< sensor time (not planning time)
         bool reached{false};                           ///< the goal position was reached within the goal tolerance
-        bool exhausted{false};  ///< the tree ran out of candidates: goal unreachable from what was seen
-        double travelTime{0.0};   ///< simulated time from the start to the end of the driven path (s)
-        double stoppedTime{0.0};  ///< of it, time the robot stood waiting for a plan (s)
+        bool exhausted{false};   ///< the tree ran out of candidates: goal unreachable from what was seen
+        double travelTime{0.0};  ///< simulated time from the start to the end of the driven path (s)
+        /** \brief Of it, time the robot stood still (s): waiting for a plan, or at the end of a trajectory
+            (MotionFigures::stoppedTime of the timed path). */
+        double stoppedTime{0.0};
         /** \brief Stops at once because the rest of a trajectory met a newly seen point (these may exceed the
             deceleration limit; the safety check comes first). */
         int emergencyStops{0};
