@@ -22,6 +22,7 @@
 #include "ompl_frtree/adapter/StatePose.h"
 #ifdef FRTREE_WITH_RENDER
 #include "ompl_frtree/render/NavigationPictures.h"
+#include "ompl_frtree/render/SpeedPlot.h"
 #endif
 #include "ompl_frtree/world/GroundTruth.h"
 #include "ompl_frtree/world/Scenario.h"
@@ -34,7 +35,7 @@ namespace
 {
     struct Options
     {
-        std::string scenario, json, png, svg, frames;
+        std::string scenario, json, png, svg, frames, speedPlot;
         std::vector<std::string> params;  // NAME=VALUE, planner parameters
         std::uint64_t seed{1};
         double timeLimit{60.0};
@@ -54,6 +55,7 @@ namespace
             "png", po::value(&o.png), "write a picture of the run (PNG)")("svg", po::value(&o.svg),
                                                                           "write a picture of the run (SVG)")(
             "frames", po::value(&o.frames), "write one PNG per replanning into this folder")(
+            "speed-plot", po::value(&o.speedPlot), "write speed and acceleration over time (PNG)")(
             "reference-length", po::value(&o.referenceLength),
             "length of a reference path (m, e.g. frtree_scenario_info --reference): adds the BARN score")(
             "param", po::value(&o.params)->composing(),
@@ -86,9 +88,10 @@ namespace
             return false;
         }
 #ifndef FRTREE_WITH_RENDER
-        if (!o.png.empty() || !o.svg.empty() || !o.frames.empty())
+        if (!o.png.empty() || !o.svg.empty() || !o.frames.empty() || !o.speedPlot.empty())
         {
-            std::cerr << "frtree_navigate: --png, --svg and --frames need the render component, and this build has "
+            std::cerr << "frtree_navigate: --png, --svg, --frames and --speed-plot need the render component, and this "
+                         "build has "
                          "none (configured with OMPL_FRTREE_WITH_RENDER=OFF or without Cairo)\n";
             return false;
         }
@@ -267,6 +270,9 @@ int main(int argc, char **argv)
         }
 #ifdef FRTREE_WITH_RENDER
         writeNavigationPictures(scenario, *planner, options.png, options.svg, options.frames);
+        if (!options.speedPlot.empty())
+            renderSpeedPlot(planner->getTimedPath(), planner->getMaxSpeed(), planner->getMaxAcceleration(),
+                            options.speedPlot);
 #endif
     }
     catch (const std::exception &e)

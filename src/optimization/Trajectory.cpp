@@ -92,55 +92,58 @@ namespace ompl_frtree
         return states;
     }
 
-    namespace
+    std::vector<MotionSegment> motionSegments(const std::vector<TimedState> &path, double tolerance)
     {
-        /** \brief One command segment of a timed path. */
-        struct Segment
+        // Steps with the same world velocity and yaw rate are one command; its body-frame velocity is the world
+        // velocity turned back by its midpoint heading (the dynamics' scheme).
+        std::vector<MotionSegment> out;
+        Eigen::Vector2d world(0.0, 0.0);
+        double startYaw = 0.0;
+        auto finish = [&]
         {
-            Eigen::Vector2d world;  // m/s
-            double yawRate;         // rad/s
-            double startYaw;
-            double duration;
-
-            Eigen::Vector2d body() const { return Eigen::Rotation2Dd(-(startYaw + 0.5 * yawRate * duration)) * world; }
+            MotionSegment &m = out.back();
+            m.body = Eigen::Rotation2Dd(-(startYaw + 0.5 * m.yawRate * m.duration)) * world;
+            if (out.size() < 2)
+                return;
+            const MotionSegment &before = out[out.size() - 2];
+            const double period = std::max(m.duration, before.duration);
+            m.acceleration = (m.body - before.body).norm() / period;
+            m.yawAcceleration = std::abs(m.yawRate - before.yawRate) / period;
         };
-
-        std::vector<Segment> segments(const std::vector<TimedState> &path, double tolerance)
+        for (std::size_t i = 1; i < path.size(); ++i)
         {
-            std::vector<Segment> out;
-            for (std::size_t i = 1; i < path.size(); ++i)
+            const double dt = path[i].time - path[i - 1].time;
+            if (!(dt > 0.0))
+                continue;
+            const Eigen::Vector2d v = (path[i].pose.position() - path[i - 1].pose.position()) / dt;
+            const double w = angleDifference(path[i].pose.yaw, path[i - 1].pose.yaw) / dt;
+            if (!out.empty() && (world - v).norm() <= tolerance && std::abs(out.back().yawRate - w) <= tolerance)
             {
-                const double dt = path[i].time - path[i - 1].time;
-                if (!(dt > 0.0))
-                    continue;
-                const Segment step{(path[i].pose.position() - path[i - 1].pose.position()) / dt,
-                                   angleDifference(path[i].pose.yaw, path[i - 1].pose.yaw) / dt, path[i - 1].pose.yaw,
-                                   dt};
-                if (!out.empty() && (out.back().world - step.world).norm() <= tolerance &&
-                    std::abs(out.back().yawRate - step.yawRate) <= tolerance)
-                    out.back().duration += dt;
-                else
-                    out.push_back(step);
+                out.back().duration += dt;
+                continue;
             }
-            return out;
+            if (!out.empty())
+                finish();
+            out.push_back({path[i - 1].time, dt, {0.0, 0.0}, w, 0.0, 0.0});
+            world = v;
+            startYaw = path[i - 1].pose.yaw;
         }
-    }  // namespace
+        if (!out.empty())
+            finish();
+        return out;
+    }
 
     MotionFigures measureMotion(const std::vector<TimedState> &path, double tolerance)
     {
         MotionFigures f;
-        const std::vector<Segment> s = segments(path, tolerance);
-        for (std::size_t i = 0; i < s.size(); ++i)
+        for (const MotionSegment &m : motionSegments(path, tolerance))
         {
-            f.maxSpeed = std::max(f.maxSpeed, s[i].world.norm());
-            f.maxYawRate = std::max(f.maxYawRate, std::abs(s[i].yawRate));
-            if (s[i].world.norm() <= tolerance && std::abs(s[i].yawRate) <= tolerance)
-                f.stoppedTime += s[i].duration;
-            if (i == 0)
-                continue;
-            const double period = std::max(s[i].duration, s[i - 1].duration);
-            f.maxAcceleration = std::max(f.maxAcceleration, (s[i].body() - s[i - 1].body()).norm() / period);
-            f.maxYawAcceleration = std::max(f.maxYawAcceleration, std::abs(s[i].yawRate - s[i - 1].yawRate) / period);
+            f.maxSpeed = std::max(f.maxSpeed, m.body.norm());
+            f.maxYawRate = std::max(f.maxYawRate, std::abs(m.yawRate));
+            f.maxAcceleration = std::max(f.maxAcceleration, m.acceleration);
+            f.maxYawAcceleration = std::max(f.maxYawAcceleration, m.yawAcceleration);
+            if (m.body.norm() <= tolerance && std::abs(m.yawRate) <= tolerance)
+                f.stoppedTime += m.duration;
         }
         return f;
     }

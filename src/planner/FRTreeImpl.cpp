@@ -323,6 +323,7 @@ namespace ompl_frtree
         velocity.setZero();
         motion.reset();
         planReady = false;
+        goalPosition = goal;
         NodeId current = tree->root();
         ConvexPolygon robotArea;  // the region holding the robot (empty before the first scan)
 

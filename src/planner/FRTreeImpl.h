@@ -106,6 +106,7 @@ namespace ompl_frtree
             double start{0.0};
         };
         std::optional<Motion> motion;
+        Eigen::Vector2d goalPosition{0.0, 0.0};  // of this navigation
         bool planReady{false};
         double sinceScan{0.0};  // m driven since the last rescan of the current motion  // a plan's latency has run
                                 // (startPlan) and no trajectory has taken over since

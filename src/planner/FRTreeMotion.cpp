@@ -122,8 +122,10 @@ namespace ompl_frtree
         sinceScan = 0.0;
         motion = Motion{trajectory, trajectory.densifyTimed(optimizerParams.denseStep, optimizerParams.denseYawStep), 1,
                         clock()};
-        const double until =
-            driveOn && trajectory.knots.size() > 3 ? clock() + trajectory.dt * cutKnot(trajectory) : INFINITY;
+        // One that ends at the goal is driven to its end: the robot stops there.
+        driveOn = driveOn && trajectory.knots.size() > 3 &&
+                  (trajectory.knots.back().position() - goalPosition).norm() > goalTolerance;
+        const double until = driveOn ? clock() + trajectory.dt * cutKnot(trajectory) : INFINITY;
         return follow(sensor, until, scanMs);
     }
 }  // namespace ompl_frtree

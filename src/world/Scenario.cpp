@@ -371,8 +371,12 @@ namespace ompl_frtree
         out << "  model: " << modelName(s.robot.model) << "\n";
         out << "  max_speed: " << num(s.robot.maxSpeed) << "\n";
         out << "  max_yaw_rate: " << num(s.robot.maxYawRate) << "\n";
-        out << "  max_acceleration: " << num(s.robot.maxAcceleration) << "\n";
-        out << "  max_yaw_acceleration: " << num(s.robot.maxYawAcceleration) << "\n";
+        // Acceleration limits only when set (files written before they existed stay as they were).
+        const RobotDescription defaults;
+        if (s.robot.maxAcceleration != defaults.maxAcceleration)
+            out << "  max_acceleration: " << num(s.robot.maxAcceleration) << "\n";
+        if (s.robot.maxYawAcceleration != defaults.maxYawAcceleration)
+            out << "  max_yaw_acceleration: " << num(s.robot.maxYawAcceleration) << "\n";
         out << "sensor: {range: " << num(s.sensor.range) << ", fov_deg: " << num(s.sensor.fovDeg)
             << ", beams: " << s.sensor.beams;
         if (offCentre(s.sensor))

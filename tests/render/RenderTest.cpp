@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ompl_frtree/render/Renderer.h"
+#include "ompl_frtree/render/SpeedPlot.h"
 
 using namespace ompl_frtree;
 using Point = Eigen::Vector2d;
@@ -488,4 +489,19 @@ TEST(Render, ALimitedFieldOfViewIsDrawnAsItsSector)
     EXPECT_FALSE(drawnAt(sector, behind));
     EXPECT_TRUE(drawnAt(sector, ahead));
     EXPECT_TRUE(drawnAt(sector, edge));
+}
+
+TEST(Render, SpeedPlotIsWrittenAndRefusesBadInput)
+{
+    // Speed and acceleration over time of a timed path: a PNG of the fixed size, blue lines on white.
+    const std::vector<TimedState> path{{Pose2(0, 0, 0), 0.0}, {Pose2(0.5, 0, 0), 1.0}, {Pose2(1.5, 0, 0), 2.0}};
+    const std::filesystem::path file = tempDir("speed") / "speed.png";
+    renderSpeedPlot(path, 1.0, 0.5, file.string());
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> image(
+        cairo_image_surface_create_from_png(file.c_str()), &cairo_surface_destroy);
+    ASSERT_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
+    EXPECT_EQ(cairo_image_surface_get_width(image.get()), 900);
+    EXPECT_THROW(renderSpeedPlot({path[0]}, 1.0, 0.5, file.string()), std::invalid_argument);
+    EXPECT_THROW(renderSpeedPlot(path, 0.0, 0.5, file.string()), std::invalid_argument);
+    EXPECT_THROW(renderSpeedPlot(path, 1.0, 0.5, "/nonexistent/dir/speed.png"), std::runtime_error);
 }

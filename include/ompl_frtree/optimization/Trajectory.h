@@ -89,6 +89,20 @@ namespace ompl_frtree
         double stoppedTime{0.0};         ///< s spent not moving
     };
 
+    /** \brief One command segment of a timed path (see measureMotion()). */
+    struct MotionSegment
+    {
+        double start{0.0};               ///< s
+        double duration{0.0};            ///< s
+        Eigen::Vector2d body{0.0, 0.0};  ///< body-frame linear velocity (m/s)
+        double yawRate{0.0};             ///< rad/s
+        double acceleration{0.0};        ///< change from the segment before, per second (m/s^2; 0 first)
+        double yawAcceleration{0.0};     ///< rad/s^2
+    };
+
+    /** \brief The command segments of a timed path by finite differences (see measureMotion()). */
+    std::vector<MotionSegment> motionSegments(const std::vector<TimedState> &path, double tolerance = 1e-6);
+
     /** \brief Finite differences of a timed path: between consecutive states the world velocity and yaw rate;
         consecutive steps with the same ones (within \e tolerance) form one command segment, whose body-frame
         velocity is the world velocity turned back by the segment's midpoint heading (the dynamics' scheme). An
