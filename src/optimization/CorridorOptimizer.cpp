@@ -692,10 +692,11 @@ namespace ompl_frtree
     CorridorOptimizer::CorridorOptimizer(const RobotDescription &robot, const OptimizerParams &params)
         : CorridorOptimizer(robot.footprint, robot.model, robot.maxSpeed, robot.maxYawRate, params)
     {
-        if (!(robot.maxAcceleration > 0.0) || !(robot.maxYawAcceleration > 0.0))
-            throw std::invalid_argument("CorridorOptimizer: maxAcceleration and maxYawAcceleration must be positive");
-        impl_->maxAcceleration = robot.maxAcceleration;
-        impl_->maxYawAcceleration = robot.maxYawAcceleration;
+        if (!(robot.maxAcceleration >= 0.0) || !(robot.maxYawAcceleration >= 0.0))
+            throw std::invalid_argument(
+                "CorridorOptimizer: maxAcceleration and maxYawAcceleration must be non-negative (0: no limit)");
+        impl_->maxAcceleration = robot.maxAcceleration > 0.0 ? robot.maxAcceleration : INFINITY;
+        impl_->maxYawAcceleration = robot.maxYawAcceleration > 0.0 ? robot.maxYawAcceleration : INFINITY;
     }
 
     CorridorOptimizer::~CorridorOptimizer() = default;

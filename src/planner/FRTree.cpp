@@ -41,14 +41,14 @@ namespace ompl_frtree
         };
 
         constexpr ParamRange kParamRanges[] = {
-            {"sensor_range", 0.5, 0.5, 100.0},      {"theta0", 0.1, 0.1, 3.14},
-            {"direction_bias", 0.0, 0.01, 0.5},     {"min_direction_angle", 0.0, 0.05, 1.5},
-            {"backward_angle", 0.1, 0.1, 3.14},     {"max_speed", 0.1, 0.1, 5.0},
-            {"max_yaw_rate", 0.1, 0.1, 6.0},        {"knots", 5, 1, 60},
-            {"goal_tolerance", 0.01, 0.01, 10.0},   {"safety_margin", 0.0, 0.005, 0.2},
-            {"sampled_directions", 0, 1, 360},      {"branch_switch_cost", 0.0, 0.1, 10.0},
-            {"cost_to_go_weight", 1.0, 0.1, 10.0},  {"max_replans", 1, 1, 5000},
-            {"max_acceleration", 0.05, 0.05, 20.0}, {"max_yaw_acceleration", 0.05, 0.05, 30.0},
+            {"sensor_range", 0.5, 0.5, 100.0},     {"theta0", 0.1, 0.1, 3.14},
+            {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
+            {"backward_angle", 0.1, 0.1, 3.14},    {"max_speed", 0.1, 0.1, 5.0},
+            {"max_yaw_rate", 0.1, 0.1, 6.0},       {"knots", 5, 1, 60},
+            {"goal_tolerance", 0.01, 0.01, 10.0},  {"safety_margin", 0.0, 0.005, 0.2},
+            {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
+            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
+            {"max_acceleration", 0.0, 0.05, 20.0}, {"max_yaw_acceleration", 0.0, 0.05, 30.0},
             {"planning_latency", 0.0, 0.01, 2.0}};
 
         const ParamRange &paramRange(const std::string &name)
@@ -107,6 +107,7 @@ namespace ompl_frtree
                              &FRTree::getMaxYawAcceleration, declaredRange("max_yaw_acceleration"));
         declareParam<double>("planning_latency", this, &FRTree::setPlanningLatency, &FRTree::getPlanningLatency,
                              declaredRange("planning_latency"));
+        declareParam<bool>("drive_on", this, &FRTree::setDriveOn, &FRTree::getDriveOn, "0,1");
         declareParam<unsigned int>("knots", this, &FRTree::setKnots, &FRTree::getKnots, declaredRange("knots"));
         declareParam<double>("goal_tolerance", this, &FRTree::setGoalTolerance, &FRTree::getGoalTolerance,
                              declaredRange("goal_tolerance"));
@@ -239,6 +240,14 @@ namespace ompl_frtree
     double FRTree::getPlanningLatency() const
     {
         return impl_->planningLatency;
+    }
+    void FRTree::setDriveOn(bool driveOn)
+    {
+        impl_->driveOn = driveOn;
+    }
+    bool FRTree::getDriveOn() const
+    {
+        return impl_->driveOn;
     }
     void FRTree::setKnots(unsigned int knots)
     {

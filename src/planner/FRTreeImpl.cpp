@@ -189,7 +189,7 @@ namespace ompl_frtree
             }
             rec.corridor.insert(rec.corridor.end(), problem.corridor.begin(), problem.corridor.end());
             double scanMs = 0.0;
-            const bool completed = execute(sensor, result.trajectory, scanMs, true);
+            const bool completed = execute(sensor, result.trajectory, scanMs, driveOn);
             stats.scanMs.push_back(scanMs);
             robotRegionOut = corridor[last].region;
             lastNode = corridor[last].node;

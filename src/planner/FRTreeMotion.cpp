@@ -84,7 +84,8 @@ namespace ompl_frtree
         }
         if (!motion && ready > clock())
             appendState(pose, ready, Eigen::Vector3d::Zero());
-        stats.scanMs.push_back(scanMs);
+        if (scanMs > 0.0)
+            stats.scanMs.push_back(scanMs);
         planReady = true;
     }
 
@@ -94,7 +95,8 @@ namespace ompl_frtree
         double scanMs = 0.0;
         if (motion)
             follow(sensor, INFINITY, scanMs);
-        stats.scanMs.push_back(scanMs);
+        if (scanMs > 0.0)
+            stats.scanMs.push_back(scanMs);
         planReady = false;
     }
 

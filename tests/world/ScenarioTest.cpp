@@ -141,8 +141,8 @@ TEST(Scenario, DefaultsApply)
     EXPECT_EQ(s.robot.model, RobotModel::Omnidirectional);
     EXPECT_DOUBLE_EQ(s.robot.maxSpeed, 1.0);
     EXPECT_DOUBLE_EQ(s.robot.maxYawRate, 1.5);
-    EXPECT_DOUBLE_EQ(s.robot.maxAcceleration, 1.0);
-    EXPECT_DOUBLE_EQ(s.robot.maxYawAcceleration, 2.0);
+    EXPECT_DOUBLE_EQ(s.robot.maxAcceleration, 0.0);  // no limit
+    EXPECT_DOUBLE_EQ(s.robot.maxYawAcceleration, 0.0);
     EXPECT_DOUBLE_EQ(s.sensor.range, 5.0);
     EXPECT_DOUBLE_EQ(s.sensor.fovDeg, 360.0);
     EXPECT_EQ(s.sensor.beams, 720);

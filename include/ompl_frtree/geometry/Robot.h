@@ -21,11 +21,11 @@ namespace ompl_frtree
         double maxYawRate{1.5};                         ///< rad/s
         /** \brief Limit on the change of the body-frame linear velocity command per second (m/s^2): each control
             step's (vx, vy) differs from the one before by at most maxAcceleration * the step's duration (the
-            convention of ROS local planners' acc_lim_x). 1 m/s^2: from rest to the default 1 m/s in a second,
-            loose enough that the forests and maze are driven as without a limit. */
-        double maxAcceleration{1.0};
-        /** \brief The same limit on the yaw rate command (rad/s^2). */
-        double maxYawAcceleration{2.0};
+            convention of ROS local planners' acc_lim_x). 0: no limit (the default, today's trajectories); the
+            FRTree authors' robot: 0.4. */
+        double maxAcceleration{0.0};
+        /** \brief The same limit on the yaw rate command (rad/s^2; 0: no limit). */
+        double maxYawAcceleration{0.0};
     };
 }  // namespace ompl_frtree
 

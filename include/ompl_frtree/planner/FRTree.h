@@ -175,6 +175,11 @@ namespace ompl_frtree
         void setPlanningLatency(double latency);
         /** \brief Simulated planning latency (s). */
         double getPlanningLatency() const;
+        /** \brief drive_on: the robot drives on while the next plan is made, which takes over from its state then
+            (off by default: each trajectory is driven to rest first, as before). */
+        void setDriveOn(bool driveOn);
+        /** \brief Whether the robot drives on while planning. */
+        bool getDriveOn() const;
         /** \brief Knots of each trajectory optimization (upper bound; the optimizer uses fewer on short
             corridors). */
         void setKnots(unsigned int knots);
