@@ -83,7 +83,14 @@ namespace ompl_frtree
             follow(sensor, motion->start + std::ceil((ready - motion->start) / dt - 1e-9) * dt, scanMs);
         }
         if (!motion && ready > clock())
+        {
+            // Without acceleration limits the next plan's smoothness starts from the last command, as it did
+            // before plans took time; with them the robot has stopped.
+            const Eigen::Vector3d last = velocity;
             appendState(pose, ready, Eigen::Vector3d::Zero());
+            if (robot.maxAcceleration == 0.0 && robot.maxYawAcceleration == 0.0)
+                velocity = last;
+        }
         if (scanMs > 0.0)
             stats.scanMs.push_back(scanMs);
         planReady = true;
