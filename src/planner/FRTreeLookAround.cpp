@@ -299,7 +299,9 @@ namespace ompl_frtree
             if (!planReady)
                 startPlan(sensor);
             step.start = pose;
-            step.startVelocity = velocity;
+            // With acceleration limits the turn starts from the robot's command; without, from rest as before.
+            if (robot.maxAcceleration > 0.0 || robot.maxYawAcceleration > 0.0)
+                step.startVelocity = velocity;
             if (leg == 2)
                 step.goal->x = pose.x, step.goal->y = pose.y;  // round where the first leg stopped
             auto t0 = Clock::now();
