@@ -7,7 +7,7 @@
 
 #include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/Scenario.h"
 

@@ -6,7 +6,7 @@
 
 #include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -6,7 +6,7 @@
 #include <ompl/base/Planner.h>
 
 #include "SuiteConfig.h"
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Sensor.h"
 
 namespace ompl_frtree
 {

@@ -142,41 +142,6 @@ namespace ompl_frtree
         setup_ = false;
     }
 
-    void RecedingHorizonPlanner::setInnerTime(double seconds)
-    {
-        RecedingHorizonParams p = params_;
-        p.innerTime = seconds;
-        setParams(p);
-    }
-
-    void RecedingHorizonPlanner::setInnerIterations(unsigned int iterations)
-    {
-        RecedingHorizonParams p = params_;
-        p.innerIterations = iterations;
-        setParams(p);
-    }
-
-    void RecedingHorizonPlanner::setHorizon(double horizon)
-    {
-        RecedingHorizonParams p = params_;
-        p.horizon = horizon;
-        setParams(p);
-    }
-
-    void RecedingHorizonPlanner::setMargin(double margin)
-    {
-        RecedingHorizonParams p = params_;
-        p.margin = margin;
-        setParams(p);
-    }
-
-    void RecedingHorizonPlanner::setMaxFailures(unsigned int failures)
-    {
-        RecedingHorizonParams p = params_;
-        p.maxFailures = failures;
-        setParams(p);
-    }
-
     void RecedingHorizonPlanner::setStayInSeenFree(bool stay)
     {
         params_.stayInSeenFree = stay;

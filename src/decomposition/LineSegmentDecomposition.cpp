@@ -179,9 +179,8 @@ namespace ompl_frtree
         requireNonNegative(params.extension, "DecompositionParams::extension");
         requireNonNegative(params.margin, "DecompositionParams::margin");
         requirePositive(params.seedRadius, "DecompositionParams::seedRadius");
-        if (!(params.maxShortAxis > 0.0))
-            fail("DecompositionParams::maxShortAxis must be positive (got " + std::to_string(params.maxShortAxis) +
-                 ")");
+        require(params.maxShortAxis > 0.0, "DecompositionParams::maxShortAxis", "must be positive",
+                params.maxShortAxis);
     }
 
     ConvexPolygon LineSegmentDecomposition::decompose(const Eigen::Vector2d &p1, const Eigen::Vector2d &p2,

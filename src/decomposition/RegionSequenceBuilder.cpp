@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_frtree/geometry/Validation.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -54,9 +56,7 @@ namespace ompl_frtree
     RegionSequenceBuilder::RegionSequenceBuilder(const RegionSequenceParams &params)
         : params_(params), decomposition_(params.decomposition)
     {
-        if (!(params.maxLength > 0.0) || !std::isfinite(params.maxLength))
-            fail("RegionSequenceParams::maxLength must be positive and finite (got " +
-                 std::to_string(params.maxLength) + ")");
+        requirePositive(params.maxLength, "RegionSequenceParams::maxLength");
         for (std::size_t k = 0; k < params.fractions.size(); ++k)
         {
             const auto &f = params.fractions[k];
@@ -66,8 +66,7 @@ namespace ompl_frtree
                 fail(fractionName(k) + " must start inside " + fractionName(k - 1) +
                      " (after its start, before its end)");
         }
-        if (params.maxRepairs < 0)
-            fail("RegionSequenceParams::maxRepairs must be >= 0 (got " + std::to_string(params.maxRepairs) + ")");
+        require(params.maxRepairs >= 0, "RegionSequenceParams::maxRepairs", "must be >= 0", params.maxRepairs);
     }
 
     RegionSequence RegionSequenceBuilder::build(const Eigen::Vector2d &origin, double angle, double length,
@@ -77,8 +76,7 @@ namespace ompl_frtree
             fail("RegionSequenceBuilder::build: origin must be finite");
         if (!std::isfinite(angle))
             fail("RegionSequenceBuilder::build: angle must be finite");
-        if (!(length >= 0.0))
-            fail("RegionSequenceBuilder::build: length must be >= 0 (got " + std::to_string(length) + ")");
+        require(length >= 0.0, "RegionSequenceBuilder::build: length", "must be >= 0", length);
         const double d = std::min(length, params_.maxLength);
         const Eigen::Vector2d u = unitVector(angle);
         RegionSequence sequence;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_frtree/geometry/Validation.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -144,9 +146,7 @@ namespace ompl_frtree
 
     std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing, const ConvexPolygon &knownFree)
     {
-        if (!(spacing > 0.0) || !std::isfinite(spacing))
-            throw std::invalid_argument("visibleBoundaryPoints: spacing must be positive and finite (got " +
-                                        std::to_string(spacing) + ")");
+        requirePositive(spacing, "visibleBoundaryPoints: spacing");
         if (scan.angles.size() != scan.ranges.size())
             throw std::invalid_argument("visibleBoundaryPoints: Scan angles (" + std::to_string(scan.angles.size()) +
                                         ") and ranges (" + std::to_string(scan.ranges.size()) + ") differ in size");

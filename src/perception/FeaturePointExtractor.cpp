@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_frtree/geometry/Validation.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -13,10 +15,9 @@ namespace ompl_frtree
         // A chord shorter than this (m) means the window folded onto itself.
         constexpr double kMinChord = 1e-12;
 
-        [[noreturn]] void fail(const std::string &field, const std::string &rule, double value)
+        void check(bool ok, const std::string &field, const std::string &rule, double value)
         {
-            throw std::invalid_argument("FeaturePointParams::" + field + " " + rule + " (got " + std::to_string(value) +
-                                        ")");
+            require(ok, "FeaturePointParams::" + field, rule, value);
         }
 
         // The order in which candidates are kept: edges (nearest first), then corners (sharpest first).
@@ -32,16 +33,14 @@ namespace ompl_frtree
 
     FeaturePointExtractor::FeaturePointExtractor(const FeaturePointParams &params) : params_(params)
     {
-        if (params.window < 1)
-            fail("window", "must be >= 1", params.window);
-        if (params.minWindow < 1 || params.minWindow > params.window)
-            fail("minWindow", "must be in [1, window]", params.minWindow);
-        if (!(params.smoothnessThreshold > 0.0) || !std::isfinite(params.smoothnessThreshold))
-            fail("smoothnessThreshold", "must be positive and finite", params.smoothnessThreshold);
-        if (params.maxPoints < 0)
-            fail("maxPoints", "must be >= 0", params.maxPoints);
-        if (!(params.suppressionRadius >= 0.0) || !std::isfinite(params.suppressionRadius))
-            fail("suppressionRadius", "must be finite and >= 0", params.suppressionRadius);
+        check(params.window >= 1, "window", "must be >= 1", params.window);
+        check(params.minWindow >= 1 && params.minWindow <= params.window, "minWindow", "must be in [1, window]",
+              params.minWindow);
+        check(params.smoothnessThreshold > 0.0 && std::isfinite(params.smoothnessThreshold), "smoothnessThreshold",
+              "must be positive and finite", params.smoothnessThreshold);
+        check(params.maxPoints >= 0, "maxPoints", "must be >= 0", params.maxPoints);
+        check(params.suppressionRadius >= 0.0 && std::isfinite(params.suppressionRadius), "suppressionRadius",
+              "must be finite and >= 0", params.suppressionRadius);
         ScanTopology::validate(params.discontinuity, "FeaturePointParams::discontinuity");
     }
 

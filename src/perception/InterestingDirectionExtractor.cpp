@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_frtree/geometry/Validation.h"
 #include "ompl_frtree/perception/ScanTopology.h"
 
 namespace ompl_frtree
@@ -18,11 +19,9 @@ namespace ompl_frtree
         // Rounding slack of the line-of-sight test (m).
         constexpr double kRangeTolerance = 1e-9;
 
-        void require(bool ok, const std::string &field, const std::string &rule, double value)
+        void check(bool ok, const std::string &field, const std::string &rule, double value)
         {
-            if (!ok)
-                throw std::invalid_argument("DirectionParams::" + field + " " + rule + " (got " +
-                                            std::to_string(value) + ")");
+            require(ok, "DirectionParams::" + field, rule, value);
         }
 
         enum class PairRule
@@ -166,13 +165,13 @@ namespace ompl_frtree
 
     InterestingDirectionExtractor::InterestingDirectionExtractor(const DirectionParams &params) : params_(params)
     {
-        require(params.theta0 > 0.0 && params.theta0 <= kTwoPi, "theta0", "must be in (0, 2 pi]", params.theta0);
-        require(params.bias >= 0.0 && params.bias < M_PI, "bias", "must be in [0, pi)", params.bias);
-        require(params.minAngle >= 0.0 && params.minAngle <= M_PI, "minAngle", "must be in [0, pi]", params.minAngle);
-        require(params.minGapWidth >= 0.0 && std::isfinite(params.minGapWidth), "minGapWidth",
-                "must be finite and >= 0", params.minGapWidth);
-        require(params.freeLengthHalfAngle >= 0.0 && params.freeLengthHalfAngle < M_PI, "freeLengthHalfAngle",
-                "must be in [0, pi)", params.freeLengthHalfAngle);
+        check(params.theta0 > 0.0 && params.theta0 <= kTwoPi, "theta0", "must be in (0, 2 pi]", params.theta0);
+        check(params.bias >= 0.0 && params.bias < M_PI, "bias", "must be in [0, pi)", params.bias);
+        check(params.minAngle >= 0.0 && params.minAngle <= M_PI, "minAngle", "must be in [0, pi]", params.minAngle);
+        check(params.minGapWidth >= 0.0 && std::isfinite(params.minGapWidth), "minGapWidth", "must be finite and >= 0",
+              params.minGapWidth);
+        check(params.freeLengthHalfAngle >= 0.0 && params.freeLengthHalfAngle < M_PI, "freeLengthHalfAngle",
+              "must be in [0, pi)", params.freeLengthHalfAngle);
         ScanTopology::validate(params.discontinuity, "DirectionParams::discontinuity");
     }
 

@@ -15,16 +15,11 @@ namespace ompl_frtree
     void CorridorParams::validate() const
     {
         // One region per window would end every window where it starts: the drive would never get on.
-        if (maxWindowRegions < 2)
-            throw std::invalid_argument("CorridorParams: maxWindowRegions must be at least 2 (got " +
-                                        std::to_string(maxWindowRegions) + ")");
-        if (bridgeOrientations < 1)
-            throw std::invalid_argument("CorridorParams: bridgeOrientations must be at least 1 (got " +
-                                        std::to_string(bridgeOrientations) + ")");
+        require(maxWindowRegions >= 2, "CorridorParams: maxWindowRegions", "must be at least 2", maxWindowRegions);
+        require(bridgeOrientations >= 1, "CorridorParams: bridgeOrientations", "must be at least 1",
+                bridgeOrientations);
         requirePositive(bridgeShortAxis, "CorridorParams: bridgeShortAxis");
-        if (placementYaws < 1)
-            throw std::invalid_argument("CorridorParams: placementYaws must be at least 1 (got " +
-                                        std::to_string(placementYaws) + ")");
+        require(placementYaws >= 1, "CorridorParams: placementYaws", "must be at least 1", placementYaws);
     }
 
     CorridorBuilder::CorridorBuilder(Footprint footprint, double margin, DecompositionParams decomposition,

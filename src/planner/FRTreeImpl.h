@@ -71,21 +71,6 @@ namespace ompl_frtree
         /** \brief Global choice: cell size of the cost-to-go grid over the seen obstacles (m). */
         double costToGoResolution{0.1};
 
-        Impl()
-        {
-            // Boundary points 3 cm apart and regions 2 cm from every point (more than half the spacing, so no
-            // region crosses the seen boundary), and 5 mm more for the footprint: 2.5 cm in all from what was
-            // seen, which leaves a 0.4 m wide robot through a 0.45 m gap.
-            treeParams.boundarySpacing = 0.03;
-            sequenceParams.decomposition.margin = 0.02;
-            optimizerParams.margin = 0.005;
-            sequenceParams.decomposition.maxShortAxis = 0.3;
-            // Dense forests hide passages the feature points do not point at: where none of the rules' children
-            // survives, 36 directions 10 degrees apart are tried (frtree_navigate on the 29 lattice-feasible
-            // 1.0 / m^2 forests of seeds 1-30: 18 reached with none, 26 with 36).
-            directionParams.sampledDirections = 36;
-        }
-
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
         std::vector<Pose2> path;

@@ -1,7 +1,7 @@
 #include "ompl_frtree/planner/ScenarioNavigation.h"
 
 #include "ompl_frtree/adapter/StatePose.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 
 namespace ompl_frtree
 {

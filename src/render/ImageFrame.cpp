@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_frtree/geometry/Validation.h"
+
 namespace ompl_frtree
 {
     namespace
@@ -14,13 +16,9 @@ namespace ompl_frtree
         /** \brief Scale bar row height in font sizes (bar, tick labels, spacing). */
         constexpr double scaleBarRowFontSizes = 3.0;
 
-        void require(bool ok, const std::string &field, double value, const char *rule)
+        void check(bool ok, const std::string &field, double value, const char *rule)
         {
-            if (ok)
-                return;
-            std::ostringstream os;
-            os << "RenderOptions::" << field << " must be " << rule << " (got " << value << ")";
-            throw std::invalid_argument(os.str());
+            require(ok, "RenderOptions::" + field, std::string("must be ") + rule, value);
         }
 
         void validate(const Box2 &world, const RenderOptions &o)
@@ -28,13 +26,13 @@ namespace ompl_frtree
             if (world.isEmpty() || !world.min().allFinite() || !world.max().allFinite() ||
                 (world.sizes().array() <= 0.0).any())
                 throw std::invalid_argument("RenderScene: the world bounds are empty or not finite");
-            require(std::isfinite(o.pixelsPerMetre) && o.pixelsPerMetre >= 0.0, "pixelsPerMetre", o.pixelsPerMetre,
-                    "non-negative (0: automatic)");
-            require(o.autoMapSide > 0, "autoMapSide", o.autoMapSide, "positive");
-            require(o.maxImageSide > 0, "maxImageSide", o.maxImageSide, "positive");
-            require(o.margin >= 0, "margin", o.margin, "non-negative");
-            require(o.legendWidth >= 0, "legendWidth", o.legendWidth, "non-negative");
-            require(std::isfinite(o.fontSize) && o.fontSize > 0.0, "fontSize", o.fontSize, "positive");
+            check(std::isfinite(o.pixelsPerMetre) && o.pixelsPerMetre >= 0.0, "pixelsPerMetre", o.pixelsPerMetre,
+                  "non-negative (0: automatic)");
+            check(o.autoMapSide > 0, "autoMapSide", o.autoMapSide, "positive");
+            check(o.maxImageSide > 0, "maxImageSide", o.maxImageSide, "positive");
+            check(o.margin >= 0, "margin", o.margin, "non-negative");
+            check(o.legendWidth >= 0, "legendWidth", o.legendWidth, "non-negative");
+            check(std::isfinite(o.fontSize) && o.fontSize > 0.0, "fontSize", o.fontSize, "positive");
         }
     }  // namespace
 

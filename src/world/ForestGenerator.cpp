@@ -18,26 +18,26 @@ namespace ompl_frtree
 
         void validate(const ForestParams &p)
         {
-            requirePositive(p.length, "length");
-            requirePositive(p.width, "width");
-            requireNonNegative(p.density, "density");
-            require(p.density * p.length * p.width <= kMaxObstacles, "density", "asks for too many obstacles",
+            requirePositive(p.length, "length:");
+            requirePositive(p.width, "width:");
+            requireNonNegative(p.density, "density:");
+            require(p.density * p.length * p.width <= kMaxObstacles, "density:", "asks for too many obstacles",
                     p.density);
-            require(p.circleFraction >= 0.0 && p.circleFraction <= 1.0, "circle_fraction", "must be in [0, 1]",
+            require(p.circleFraction >= 0.0 && p.circleFraction <= 1.0, "circle_fraction:", "must be in [0, 1]",
                     p.circleFraction);
-            require(positive(p.minRadius) && positive(p.maxRadius) && p.minRadius <= p.maxRadius, "radius",
-                    "needs 0 < min <= max", p.maxRadius);
-            require(positive(p.minBoxSide) && positive(p.maxBoxSide) && p.minBoxSide <= p.maxBoxSide, "box_side",
-                    "needs 0 < min <= max", p.maxBoxSide);
+            require(positive(p.minRadius) && positive(p.maxRadius) && p.minRadius <= p.maxRadius,
+                    "radius:", "needs 0 < min <= max", p.maxRadius);
+            require(positive(p.minBoxSide) && positive(p.maxBoxSide) && p.minBoxSide <= p.maxBoxSide,
+                    "box_side:", "needs 0 < min <= max", p.maxBoxSide);
             const double largest = std::max(p.maxRadius, p.maxBoxSide / std::sqrt(2.0));
-            require(2.0 * largest < std::min(p.length, p.width), "radius", "obstacles must fit inside the bounds",
+            require(2.0 * largest < std::min(p.length, p.width), "radius:", "obstacles must fit inside the bounds",
                     largest);
-            requireNonNegative(p.clearance, "clearance");
-            requireNonNegative(p.minGap, "gap");
-            require(positive(p.endMargin) && 2.0 * p.endMargin < p.length, "end_margin",
-                    "must be positive and below half the length", p.endMargin);
-            requireNonNegative(p.lateralMargin, "lateral_margin");
-            require(p.maxAttempts >= 1, "max_attempts", "must be >= 1", p.maxAttempts);
+            requireNonNegative(p.clearance, "clearance:");
+            requireNonNegative(p.minGap, "gap:");
+            require(positive(p.endMargin) && 2.0 * p.endMargin < p.length,
+                    "end_margin:", "must be positive and below half the length", p.endMargin);
+            requireNonNegative(p.lateralMargin, "lateral_margin:");
+            require(p.maxAttempts >= 1, "max_attempts:", "must be >= 1", p.maxAttempts);
         }
 
         // A circle or box of random size centred at the origin (moved into place by the caller).
@@ -82,7 +82,7 @@ namespace ompl_frtree
         s.start = Pose2(start, std::atan2(goal.y() - start.y(), goal.x() - start.x()));
         s.goal = goal;
         if (CollisionChecker(s.world, s.robot.footprint).inCollision(s.start))
-            require(false, "end_margin", "leaves no room for the robot at the start", p.endMargin);
+            require(false, "end_margin:", "leaves no room for the robot at the start", p.endMargin);
 
         const long count = std::lround(p.density * p.length * p.width);
         std::vector<BoundingCircle> placed;
@@ -103,7 +103,7 @@ namespace ompl_frtree
                     s.world.addObstacle(placedAt(shape, candidate.center));
                 }
             }
-            require(done, "density", "is too high to place every obstacle with the gaps and clearances asked",
+            require(done, "density:", "is too high to place every obstacle with the gaps and clearances asked",
                     p.density);
         }
         return s;

@@ -19,27 +19,27 @@ namespace ompl_frtree
 
         void validate(const MazeParams &p)
         {
-            require(p.rows >= 1 && p.rows <= kMaxCells, "rows", "must be between 1 and 10000", p.rows);
-            require(p.cols >= 1 && p.cols <= kMaxCells, "cols", "must be between 1 and 10000", p.cols);
-            require(p.rows * p.cols >= 2 && p.rows * p.cols <= kMaxCells, "cols",
-                    "rows x cols must be between 2 and 10000", p.rows * p.cols);
-            requirePositive(p.cell, "cell");
-            require(positive(p.wallThickness) && 2.0 * p.wallThickness < p.cell, "wall_thickness",
-                    "must be positive and below half the cell", p.wallThickness);
+            require(p.rows >= 1 && p.rows <= kMaxCells, "rows:", "must be between 1 and 10000", p.rows);
+            require(p.cols >= 1 && p.cols <= kMaxCells, "cols:", "must be between 1 and 10000", p.cols);
+            require(p.rows * p.cols >= 2 && p.rows * p.cols <= kMaxCells,
+                    "cols:", "rows x cols must be between 2 and 10000", p.rows * p.cols);
+            requirePositive(p.cell, "cell:");
+            require(positive(p.wallThickness) && 2.0 * p.wallThickness < p.cell,
+                    "wall_thickness:", "must be positive and below half the cell", p.wallThickness);
             const double minWidth = p.robot.footprint.minimumWidth();
-            require(p.cell - p.wallThickness >= 2.0 * p.robot.footprint.circumscribedRadius() + p.passMargin, "cell",
-                    "leaves the robot no room to turn inside a cell", p.cell);
-            require(p.extraOpenings >= 0, "extra_openings", "must be >= 0", p.extraOpenings);
-            require(p.impassableOpenings >= 0, "impassable_openings", "must be >= 0", p.impassableOpenings);
-            require(p.turnOnlyOpenings >= 0, "turn_only_openings", "must be >= 0", p.turnOnlyOpenings);
-            requireNonNegative(p.passMargin, "pass_margin");
-            require(positive(p.impassableGap) && p.impassableGap < minWidth, "impassable_gap",
-                    "must be positive and below the robot's minimum width", p.impassableGap);
+            require(p.cell - p.wallThickness >= 2.0 * p.robot.footprint.circumscribedRadius() + p.passMargin,
+                    "cell:", "leaves the robot no room to turn inside a cell", p.cell);
+            require(p.extraOpenings >= 0, "extra_openings:", "must be >= 0", p.extraOpenings);
+            require(p.impassableOpenings >= 0, "impassable_openings:", "must be >= 0", p.impassableOpenings);
+            require(p.turnOnlyOpenings >= 0, "turn_only_openings:", "must be >= 0", p.turnOnlyOpenings);
+            requireNonNegative(p.passMargin, "pass_margin:");
+            require(positive(p.impassableGap) && p.impassableGap < minWidth,
+                    "impassable_gap:", "must be positive and below the robot's minimum width", p.impassableGap);
             require(p.turnOnlyGap >= minWidth + p.passMargin && p.turnOnlyGap < p.cell - p.wallThickness,
-                    "turn_only_gap", "must be at least the robot's minimum width + pass_margin and fit the cell",
+                    "turn_only_gap:", "must be at least the robot's minimum width + pass_margin and fit the cell",
                     p.turnOnlyGap);
-            require(p.minDeadEnds >= 0, "min_dead_ends", "must be >= 0", p.minDeadEnds);
-            require(p.maxRedraws >= 1, "max_redraws", "must be >= 1", p.maxRedraws);
+            require(p.minDeadEnds >= 0, "min_dead_ends:", "must be >= 0", p.minDeadEnds);
+            require(p.maxRedraws >= 1, "max_redraws:", "must be >= 1", p.maxRedraws);
         }
 
         int pick(std::mt19937_64 &rng, std::size_t size)

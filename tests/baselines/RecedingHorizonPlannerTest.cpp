@@ -18,7 +18,7 @@
 #include "ompl_frtree/baselines/RecedingHorizonPlanner.h"
 #include "ompl_frtree/baselines/WorldValidityChecker.h"
 #include "ompl_frtree/adapter/StatePose.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
 #include "../support/YawCases.h"

@@ -235,7 +235,7 @@ TEST(Decomposition, DegenerateInputsDoNotBreakIt)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "DecompositionParams::halfWidth must be positive and finite (got 0.000000)");
+        EXPECT_STREQ(e.what(), "DecompositionParams::halfWidth must be positive and finite (got 0)");
     }
     bad = DecompositionParams();
     bad.margin = -0.1;
@@ -490,7 +490,11 @@ TEST(VisibleBoundary, RegionsAvoidTheWorldSeenByItsLidar)
     // The same guarantee with the world layer's lidar, boxes as well as circles, and 1 cm range noise.
     std::mt19937_64 rng(8);
     std::uniform_real_distribution<double> ux(-5.0, 5.0), size(0.2, 0.8), yaw(-M_PI, M_PI), radius(0.1, 0.3);
-    const RegionSequenceBuilder builder;
+    // The noise needs its share of the margin: 3 cm from points 5 cm apart leaves 5 mm, half a standard deviation
+    // (the defaults, 2 cm from points 3 cm apart, are for a noiseless scan).
+    RegionSequenceParams params;
+    params.decomposition.margin = 0.03;
+    const RegionSequenceBuilder builder(params);
     for (int trial = 0; trial < 100; ++trial)
     {
         World world(Box2(Vector2d(-5.0, -5.0), Vector2d(5.0, 5.0)));

@@ -349,7 +349,7 @@ TEST(Optimization, CorridorNarrowerThanRobotFails)
     EXPECT_FALSE(result.success);
     EXPECT_TRUE(result.trajectory.empty());
     EXPECT_EQ(result.message,
-              "corridor region 1 is narrower (0.350 m) than the robot's minimum width plus margins (0.420 m)");
+              "corridor region 1 is narrower (0.350 m) than the robot's minimum width plus margins (0.410 m)");
 }
 
 TEST(Optimization, BadInputIsReported)

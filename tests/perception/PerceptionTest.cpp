@@ -54,10 +54,18 @@ namespace
         return walls;
     }
 
+    // The paper's rules alone: DirectionParams' default also appends 36 sampled directions (FRTree's fallback).
+    InterestingDirectionExtractor paperRules()
+    {
+        DirectionParams p;
+        p.sampledDirections = 0;
+        return InterestingDirectionExtractor(p);
+    }
+
     std::vector<InterestingDirection> directionsOf(const Scan &scan, const std::optional<Vector2d> &goal = std::nullopt)
     {
         const auto features = FeaturePointExtractor().extract(scan);
-        return InterestingDirectionExtractor().extract(scan, features, goal);
+        return paperRules().extract(scan, features, goal);
     }
 
     // The direction closest to \e angle (rad), or nullptr.
@@ -262,7 +270,7 @@ TEST(FeaturePoints, DropoutInAWallIsNotAveragedAcross)
     EXPECT_NE(std::find(beams.begin(), beams.end(), hole + 1), beams.end());
     EXPECT_EQ(features.size(), 4u);  // the two wall ends and the two sides of the hole (3.5 cm apart)
     // The hole is no passage: no direction toward it.
-    for (const auto &d : InterestingDirectionExtractor().extract(scan, features))
+    for (const auto &d : paperRules().extract(scan, features))
         EXPECT_GT(std::abs(deg(d.angle)), 30.0);
 }
 
@@ -301,7 +309,7 @@ TEST(FeaturePoints, InvalidParametersAndScansAreRejected)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "FeaturePointParams::window must be >= 1 (got 0.000000)");
+        EXPECT_STREQ(e.what(), "FeaturePointParams::window must be >= 1 (got 0)");
     }
     p = FeaturePointParams();
     p.smoothnessThreshold = -1.0;
@@ -316,7 +324,7 @@ TEST(FeaturePoints, InvalidParametersAndScansAreRejected)
     catch (const std::invalid_argument &e)
     {
         EXPECT_STREQ(e.what(),
-                     "FeaturePointParams::discontinuity.maxBeamGap must be positive and finite (got 0.000000)");
+                     "FeaturePointParams::discontinuity.maxBeamGap must be positive and finite (got 0)");
     }
 
     Scan bad = uniformScan(1.0, 10);
@@ -396,7 +404,7 @@ TEST(InterestingDirections, Rule1SmoothSurfaceGivesNone)
     ASSERT_EQ(features.size(), 3u);
     EXPECT_FALSE(features[1].edge);
     EXPECT_NEAR(deg(features[1].angle), 90.0, 0.6);
-    const auto dirs = InterestingDirectionExtractor().extract(scan, features);
+    const auto dirs = paperRules().extract(scan, features);
     // Only the wide free gap around the back (307 deg): one direction beside each end, none across the wall.
     expectDirections(dirs, {{63.5 - kBias, DirectionRule::FreeGapSide}, {116.5 + kBias, DirectionRule::FreeGapSide}},
                      0.6);
@@ -452,10 +460,10 @@ TEST(InterestingDirections, Rule3FarHitsBetweenTwoPointsAreAFreeGap)
         if (f.range < 2.0)
             nearEdges.push_back(f);
     ASSERT_EQ(nearEdges.size(), 2u);
-    const auto dirs = InterestingDirectionExtractor().extract(scan, nearEdges);
+    const auto dirs = paperRules().extract(scan, nearEdges);
     expectDirections(dirs, {{80.0, DirectionRule::FreeGapMiddle}}, 1.0);
     // With all features, the two depth jumps into the gap (rule 2) instead.
-    expectDirections(InterestingDirectionExtractor().extract(scan, features),
+    expectDirections(paperRules().extract(scan, features),
                      {{110.0 - kBias, DirectionRule::DepthJump}, {50.0 + kBias, DirectionRule::DepthJump}}, 1.0);
 }
 
@@ -499,7 +507,7 @@ TEST(InterestingDirections, EmptyScanSpreadsDirectionsFromTheGoal)
 
     // No beams at all: nothing seen, no direction.
     Scan nothing;
-    EXPECT_TRUE(InterestingDirectionExtractor().extract(nothing, {}, goal).empty());
+    EXPECT_TRUE(paperRules().extract(nothing, {}, goal).empty());
 }
 
 TEST(InterestingDirections, SinglePointGivesDirectionsBesideIt)
@@ -509,7 +517,7 @@ TEST(InterestingDirections, SinglePointGivesDirectionsBesideIt)
     const auto features = FeaturePointExtractor().extract(scan);
     ASSERT_EQ(features.size(), 1u);
     EXPECT_TRUE(features[0].edge);
-    const auto dirs = InterestingDirectionExtractor().extract(scan, features, Vector2d(-3.0, 0.0));
+    const auto dirs = paperRules().extract(scan, features, Vector2d(-3.0, 0.0));
     // The 360 deg gap around it has a side direction bias on each side of the point; they are 2 bias < minAngle
     // apart, so one is kept; and the goal behind.
     ASSERT_EQ(dirs.size(), 2u);
@@ -525,10 +533,10 @@ TEST(InterestingDirections, WallAllAroundAtThirtyCentimetres)
     const Scan scan = uniformScan(0.3);
     const auto features = FeaturePointExtractor().extract(scan);
     EXPECT_TRUE(features.empty());
-    EXPECT_TRUE(InterestingDirectionExtractor().extract(scan, features).empty());
+    EXPECT_TRUE(paperRules().extract(scan, features).empty());
     // A goal beyond the wall is not in line of sight; one inside it is.
-    EXPECT_TRUE(InterestingDirectionExtractor().extract(scan, features, Vector2d(1.0, 0.0)).empty());
-    const auto inside = InterestingDirectionExtractor().extract(scan, features, Vector2d(0.0, 0.2));
+    EXPECT_TRUE(paperRules().extract(scan, features, Vector2d(1.0, 0.0)).empty());
+    const auto inside = paperRules().extract(scan, features, Vector2d(0.0, 0.2));
     ASSERT_EQ(inside.size(), 1u);
     EXPECT_EQ(inside[0].rule, DirectionRule::Goal);
     EXPECT_NEAR(inside[0].angle, 0.5 * M_PI, 1e-12);
@@ -539,7 +547,7 @@ TEST(InterestingDirections, GoalOnlyWhenInLineOfSight)
 {
     const Scan scan = castScan(figure3Scene(), kOrigin, kMaxRange);
     const auto features = FeaturePointExtractor().extract(scan);
-    const InterestingDirectionExtractor extractor;
+    const InterestingDirectionExtractor extractor = paperRules();
     const auto hidden = extractor.extract(scan, features, Vector2d(0.0, 3.0));  // behind wall A
     for (const auto &d : hidden)
         EXPECT_NE(d.rule, DirectionRule::Goal);
@@ -584,6 +592,7 @@ TEST(InterestingDirections, CloseDirectionsAreMerged)
     const auto features = FeaturePointExtractor().extract(scan);
     DirectionParams p;
     p.minAngle = 1.5;
+    p.sampledDirections = 0;  // the rules' directions, merged (sampled ones are never merged)
     const auto dirs = InterestingDirectionExtractor(p).extract(scan, features);
     ASSERT_GE(dirs.size(), 2u);
     EXPECT_LT(dirs.size(), 4u);
@@ -603,14 +612,14 @@ TEST(InterestingDirections, InvalidInputIsRejected)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "DirectionParams::theta0 must be in (0, 2 pi] (got 0.000000)");
+        EXPECT_STREQ(e.what(), "DirectionParams::theta0 must be in (0, 2 pi] (got 0)");
     }
     const Scan scan = uniformScan(1.0, 10);
     FeaturePoint f;
     f.beam = 10;
     try
     {
-        InterestingDirectionExtractor().extract(scan, {f});
+        paperRules().extract(scan, {f});
         FAIL() << "beam out of range accepted";
     }
     catch (const std::invalid_argument &e)
@@ -640,7 +649,7 @@ namespace
     RulesAndSampled withSampled(const Scan &scan, unsigned int n, const std::optional<Vector2d> &goal = std::nullopt)
     {
         const auto features = FeaturePointExtractor().extract(scan);
-        return {InterestingDirectionExtractor().extract(scan, features, goal),
+        return {paperRules().extract(scan, features, goal),
                 InterestingDirectionExtractor(sampled(n)).extract(scan, features, goal)};
     }
 
@@ -720,17 +729,23 @@ TEST(InterestingDirections, SampledDirectionsWhereTheRulesGiveNone)
 
 TEST(InterestingDirections, ZeroSampledDirectionsIsThePaper)
 {
-    EXPECT_EQ(DirectionParams().sampledDirections, 0u);
+    // On by default (FRTree's fallback); the rules' directions come first and are the same either way.
+    EXPECT_EQ(DirectionParams().sampledDirections, 36u);
     for (const Scan &scan : {castScan(figure3Scene(), kOrigin, kMaxRange), denseForestScan()})
     {
         const auto features = FeaturePointExtractor().extract(scan);
-        const auto paper = InterestingDirectionExtractor().extract(scan, features, Vector2d(-3.0, 0.0));
+        const auto all = InterestingDirectionExtractor().extract(scan, features, Vector2d(-3.0, 0.0));
         const auto zero = InterestingDirectionExtractor(sampled(0)).extract(scan, features, Vector2d(-3.0, 0.0));
-        ASSERT_EQ(zero.size(), paper.size());
-        for (std::size_t i = 0; i < paper.size(); ++i)
+        ASSERT_GT(all.size(), zero.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
         {
-            expectSameDirection(zero[i], paper[i]);
-            EXPECT_NE(zero[i].rule, DirectionRule::Sampled);
+            if (i < zero.size())
+            {
+                expectSameDirection(zero[i], all[i]);
+                EXPECT_NE(zero[i].rule, DirectionRule::Sampled);
+            }
+            else
+                EXPECT_EQ(all[i].rule, DirectionRule::Sampled);
         }
     }
     // Fig. 3(a) keeps exactly the paper's directions.

@@ -187,7 +187,7 @@ TEST(CorridorBuilder, ValidateRejectsABadFieldByName)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_EQ(std::string(e.what()), "CorridorParams: bridgeShortAxis must be positive and finite (got -0.100000)");
+        EXPECT_EQ(std::string(e.what()), "CorridorParams: bridgeShortAxis must be positive and finite (got -0.1)");
     }
     params = CorridorParams();
     params.maxWindowRegions = 1;

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "ompl_frtree/planner/FRTree.h"
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 #include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/tree/FreeRegionTree.h"
 #include "ompl_frtree/world/ForestGenerator.h"

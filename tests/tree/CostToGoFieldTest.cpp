@@ -100,7 +100,7 @@ TEST(CostToGoField, RejectsBadParametersAndBoundsNamingThem)
             }
             catch (const std::invalid_argument &e)
             {
-                EXPECT_STREQ(e.what(), "CostToGoParams: resolution must be positive and finite (got 0.000000)");
+                EXPECT_STREQ(e.what(), "CostToGoParams: resolution must be positive and finite (got 0)");
                 throw;
             }
         },

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "TreeTestUtils.h"
@@ -14,6 +15,14 @@ using namespace ompl_frtree::test;
 namespace
 {
     const Eigen::Vector2d kOrigin(0.0, 0.0);
+
+    // The paper's direction rules alone (DirectionParams' default also appends 36 sampled directions).
+    DirectionParams paperDirections()
+    {
+        DirectionParams p;
+        p.sampledDirections = 0;
+        return p;
+    }
 
     // Regions on either side of a thin wall along x = 0 with a gap |y| < gap / 2, as a decomposition against the
     // wall points would make them: Q_A tapers from 1.2 m wide at x = -3 to the gap's edges at x = 0 and reaches
@@ -399,8 +408,9 @@ namespace
 
 // Algorithm 1 end to end on a lidar scan of a wall with a gap 2 m ahead and the goal behind it: the goal
 // direction's regions squeeze through the gap between Q_B and Q_C. The decomposition pulls every half-plane in by
-// its margin, so the passage the regions leave is about gap - 2 margin - 0.02 m: with the 0.03 m default a 0.45 m
-// gap leaves 0.37 m (< 0.4 m, pruned), with 0.01 m it leaves 0.41 m (kept).
+// its margin, so the passage the regions leave is about gap - 2 margin - 0.02 m: with a 0.03 m margin a 0.45 m
+// gap leaves 0.37 m (< 0.4 m, pruned), with 0.01 m it leaves 0.41 m (kept). Boundary points 5 cm apart and the
+// plain disc of Liu et al., for which these cases were measured (not the planner's 3 cm and thin ellipse).
 TEST(DynamicTreeUpdate, ExpandsAScanOfAWallGap)
 {
     struct Case
@@ -415,7 +425,10 @@ TEST(DynamicTreeUpdate, ExpandsAScanOfAWallGap)
         const Scan scan = Lidar(world, LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
         RegionSequenceParams sequence;
         sequence.decomposition.margin = c.margin;
-        const DynamicTreeUpdate update(paperBox(), TreeParams(), FeaturePointParams(), DirectionParams(), sequence);
+        sequence.decomposition.maxShortAxis = std::numeric_limits<double>::infinity();
+        TreeParams treeParams;
+        treeParams.boundarySpacing = 0.05;
+        const DynamicTreeUpdate update(paperBox(), treeParams, FeaturePointParams(), paperDirections(), sequence);
         FreeRegionTree tree(Eigen::Vector2d::Zero());
         const ExpansionReport report = update.expand(tree, tree.root(), scan, Eigen::Vector2d(5.0, 0.0));
         const std::string label = "gap " + std::to_string(c.gap) + " margin " + std::to_string(c.margin);
@@ -562,7 +575,7 @@ TEST(DynamicTreeUpdate, SampledDirectionsAreTheFallbackWhenEveryRuleChildIsPrune
     EXPECT_TRUE(tree.deadRegions().empty());
 
     // Without sampled directions the same refusal leaves the node dead.
-    DynamicTreeUpdate paper(paperBox());
+    DynamicTreeUpdate paper(paperBox(), TreeParams(), FeaturePointParams(), paperDirections());
     paper.setTraversabilityCheck([](const FreeRegionTree &tree, NodeId id)
                                  { return tree.node(id).direction.rule == DirectionRule::Sampled; });
     FreeRegionTree paperTree(Eigen::Vector2d::Zero());

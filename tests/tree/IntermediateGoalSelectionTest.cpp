@@ -409,7 +409,7 @@ TEST(IntermediateGoalSelection, RejectsBadInput)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(), "TreeParams: visitedSeedHalfSize must be positive and finite (got 0.000000)");
+        EXPECT_STREQ(e.what(), "TreeParams: visitedSeedHalfSize must be positive and finite (got 0)");
     }
 }
 

@@ -13,7 +13,7 @@
 #include "ompl_frtree/baselines/SeenObstacleMap.h"
 #include "ompl_frtree/baselines/SeenObstacleValidityChecker.h"
 #include "ompl_frtree/geometry/Robot.h"
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Sensor.h"
 
 namespace ompl_frtree
 {
@@ -103,23 +103,26 @@ namespace ompl_frtree
         const RecedingHorizonParams &getParams() const { return params_; }
 
         /** \brief Time budget of each inner planning query (s, > 0). */
-        void setInnerTime(double seconds);
+        void setInnerTime(double seconds) { setField(&RecedingHorizonParams::innerTime, seconds); }
         /** \brief Time budget of each inner planning query (s). */
         double getInnerTime() const { return params_.innerTime; }
         /** \brief Inner query budget in termination-condition evaluations (0: use the inner time). */
-        void setInnerIterations(unsigned int iterations);
+        void setInnerIterations(unsigned int iterations)
+        {
+            setField(&RecedingHorizonParams::innerIterations, iterations);
+        }
         /** \brief Inner query budget in termination-condition evaluations (0: the inner time is used). */
         unsigned int getInnerIterations() const { return params_.innerIterations; }
         /** \brief Path length driven per cycle (m, >= 0; 0: half the sensor range). */
-        void setHorizon(double horizon);
+        void setHorizon(double horizon) { setField(&RecedingHorizonParams::horizon, horizon); }
         /** \brief Path length driven per cycle (m; 0: half the sensor range). */
         double getHorizon() const { return params_.horizon; }
         /** \brief Inflation of the footprint against seen points (m, >= 0). */
-        void setMargin(double margin);
+        void setMargin(double margin) { setField(&RecedingHorizonParams::margin, margin); }
         /** \brief Inflation of the footprint against seen points (m). */
         double getMargin() const { return params_.margin; }
         /** \brief Consecutive cycles without progress before giving up (>= 1). */
-        void setMaxFailures(unsigned int failures);
+        void setMaxFailures(unsigned int failures) { setField(&RecedingHorizonParams::maxFailures, failures); }
         /** \brief Consecutive cycles without progress before giving up. */
         unsigned int getMaxFailures() const { return params_.maxFailures; }
         /** \brief Whether driving stops where the footprint would leave seen-free space. */
@@ -137,6 +140,15 @@ namespace ompl_frtree
         const RecedingHorizonStats &getStats() const { return stats_; }
 
     private:
+        /** \brief setParams() with one field changed (checked like the rest). */
+        template <typename T>
+        void setField(T RecedingHorizonParams::*field, T value)
+        {
+            RecedingHorizonParams p = params_;
+            p.*field = value;
+            setParams(p);
+        }
+
         /** \brief Builds the inner problem (checker, motion validator, goal) for the outer problem's goal. */
         bool prepareInner();
         /** \brief Scans at \e pose and adds what it saw to the maps. */

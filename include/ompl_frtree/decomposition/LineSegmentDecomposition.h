@@ -15,15 +15,17 @@ namespace ompl_frtree
         double extension{0.3};  ///< local box: extension before the start and after the end (m)
         /** \brief Clearance (m): every obstacle half-plane is pulled in by this much, so every obstacle point is at
             least margin from the region. With points no more than 2 margin apart along a boundary (the default
-            visibleBoundaryPoints() spacing 0.05 < 2 x 0.03), no region can cross the boundary between them. */
-        double margin{0.03};
+            TreeParams::boundarySpacing 0.03 < 2 x 0.02), no region can cross the boundary between them; with
+            OptimizerParams::margin's 5 mm more for the footprint, 2.5 cm in all from what was seen, which leaves a
+            0.4 m wide robot through a 0.45 m gap. */
+        double margin{0.02};
         double seedRadius{0.1};  ///< seed variant: the disc it starts from; contained when the points are clear of it
         /** \brief Largest initial short semi-axis of the ellipse around a segment (m): the ellipse starts as the
             disc through the end points, no wider than this across the segment. A thin ellipse makes the tangent
             half-planes at points beside the segment nearly parallel to it, so a segment through a narrow gap
             gets a strip as wide as the gap rather than a lens that narrows on both sides of it.
-            The default, infinity, gives the plain disc of Liu et al. */
-        double maxShortAxis{std::numeric_limits<double>::infinity()};
+            Infinity gives the plain disc of Liu et al. */
+        double maxShortAxis{0.3};
     };
 
     /** \brief Convex free region around a segment or a point, excluding a set of obstacle points

@@ -31,7 +31,7 @@ namespace ompl_frtree
         disc's angular extent or next to it, by \e radius. A disc holding the sensor is not seen free. */
     bool seesFreeDisc(const Scan &scan, const Eigen::Vector2d &centre, double radius);
 
-    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing = 0.05,
+    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing = 0.03,
                                                        const ConvexPolygon &knownFree = ConvexPolygon());
 }  // namespace ompl_frtree
 

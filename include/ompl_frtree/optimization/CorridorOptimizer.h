@@ -42,7 +42,7 @@ namespace ompl_frtree
         /** \brief Every containment row is tightened by margin (m); after a failed dense check the margin grows
             by marginGrowth and the problem is re-solved from the last solution, at most maxRetries times (the same
             budget also covers re-solves after an omitted row turned out violated). */
-        double margin{0.01};
+        double margin{0.005};
         double marginGrowth{0.01};  ///< added to the margin after a failed dense check (m)
         int maxRetries{3};          ///< re-solves per solve() call after the first
 

@@ -1,6 +1,7 @@
 #ifndef OMPL_FRTREE_OPTIMIZATION_CORRIDOR_PATH_OPTIMIZER_
 #define OMPL_FRTREE_OPTIMIZATION_CORRIDOR_PATH_OPTIMIZER_
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ namespace ompl_frtree
             OptimizerParams o;
             o.weights.progress = 0.0;
             o.weights.speedSmoothness = 0.5;
+            o.margin = 0.01;  // the 1 cm it was measured with (FRTree's 5 mm sits on top of a 2 cm region margin)
             return o;
         }
 
@@ -72,6 +74,10 @@ namespace ompl_frtree
         {
             DecompositionParams d;
             d.extension = 0.6;
+            // 3 cm from the world's samples and the plain disc of Liu et al.: a known world's regions need no
+            // narrowing at gaps the robot does not aim through.
+            d.margin = 0.03;
+            d.maxShortAxis = std::numeric_limits<double>::infinity();
             return d;
         }
     };

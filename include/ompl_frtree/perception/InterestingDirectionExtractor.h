@@ -29,8 +29,9 @@ namespace ompl_frtree
         /** \brief This many directions evenly spread over the full circle (world angles 2 pi k / n) are appended
             to the rules' directions, unmerged, so that a passage the feature points do not point at can still be
             explored; 0 (the paper) adds none. DynamicTreeUpdate uses them only where the rules' children are all
-            pruned. */
-        unsigned int sampledDirections{0};
+            pruned. 36 (10 degrees apart): on the 29 lattice-feasible 1.0 / m^2 forests of seeds 1-30, FRTree
+            reached 18 with none and 26 with 36. */
+        unsigned int sampledDirections{36};
         DiscontinuityParams discontinuity;  ///< rule 1/2: what breaks a surface (depth jumps) between beams
     };
 

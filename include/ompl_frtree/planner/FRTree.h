@@ -11,7 +11,7 @@
 #include "ompl_frtree/geometry/ConvexPolygon.h"
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Robot.h"
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Sensor.h"
 
 namespace ompl_frtree
 {

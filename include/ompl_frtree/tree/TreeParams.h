@@ -55,7 +55,7 @@ namespace ompl_frtree
 
         /** \brief Spacing of the points filled in along shadow edges and the range arc of a scan
             (visibleBoundaryPoints) when regions are built from it (m). */
-        double boundarySpacing{0.05};
+        double boundarySpacing{0.03};
 
         /** \brief Numerical tolerance: a vertex of an intersection closer than this to both boundaries is a
             crossing point of the two boundaries (m). */

@@ -1,4 +1,4 @@
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 
 namespace ompl_frtree
 {

@@ -1,11 +1,11 @@
-#ifndef OMPL_FRTREE_PLANNER_LIDAR_SENSOR_
-#define OMPL_FRTREE_PLANNER_LIDAR_SENSOR_
+#ifndef OMPL_FRTREE_WORLD_LIDAR_SENSOR_
+#define OMPL_FRTREE_WORLD_LIDAR_SENSOR_
 
 #include <cstdint>
 #include <memory>
 #include <random>
 
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Sensor.h"
 #include "ompl_frtree/world/Lidar.h"
 
 namespace ompl_frtree

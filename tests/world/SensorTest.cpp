@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "ompl_frtree/planner/LidarSensor.h"
+#include "ompl_frtree/world/LidarSensor.h"
 
 using namespace ompl_frtree;
 
