@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "BoundedFile.h"
 #include "ompl_frtree/world/Scenario.h"
 
 namespace ompl_frtree
@@ -42,26 +43,9 @@ namespace ompl_frtree
 
     YamlReader::YamlReader(std::string path) : path_(std::move(path))
     {
-        // A device or a pipe could block or never end: only regular files of bounded size are read.
-        std::error_code error;
-        const auto status = std::filesystem::status(path_, error);
-        if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-            throw ScenarioError(path_, 0, "", "not a regular file");
-        std::ifstream in(path_, std::ios::binary);
-        if (!in)
-            throw ScenarioError(path_, 0, "", std::string("cannot open file: ") + std::strerror(errno));
-        const auto bytes = std::filesystem::file_size(path_, error);
-        if (!error && bytes > ScenarioLimits::maxFileBytes)
-            throw ScenarioError(path_, 0, "",
-                                "file too large (" + std::to_string(bytes) + " bytes, at most " +
-                                    std::to_string(ScenarioLimits::maxFileBytes) + ")");
-        std::stringstream text;
-        text << in.rdbuf();
-        if (in.bad())
-            throw ScenarioError(path_, 0, "", "cannot read file");
         try
         {
-            root_ = YAML::Load(text.str());
+            root_ = YAML::Load(readBoundedFile(path_));
         }
         catch (const YAML::Exception &e)
         {
