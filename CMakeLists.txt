@@ -83,6 +83,17 @@ foreach(dir tools demos)
     endif()
 endforeach()
 
+# The ROS 1 nodes (ros/, docs/ros.md) on top of the library. AUTO (the default) builds them where Debian's ROS 1
+# packages are found (scripts/install-deps.sh --ros) and says so either way; a machine without ROS configures and
+# builds exactly as without them.
+set(OMPL_FRTREE_WITH_ROS AUTO CACHE STRING "Build the ROS 1 nodes of ros/: AUTO (where ROS 1 is found), ON or OFF")
+set_property(CACHE OMPL_FRTREE_WITH_ROS PROPERTY STRINGS AUTO ON OFF)
+if(OMPL_FRTREE_WITH_ROS STREQUAL "AUTO" OR OMPL_FRTREE_WITH_ROS)
+    add_subdirectory(ros)
+else()
+    message(STATUS "ompl_frtree: ROS 1 nodes OFF (OMPL_FRTREE_WITH_ROS=${OMPL_FRTREE_WITH_ROS})")
+endif()
+
 if(FRTREE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
     add_subdirectory(benchmarks)
 endif()

@@ -2,22 +2,28 @@
 # below it; each installed shared library (ompl_frtree, ompl_frtree_baselines, ompl_frtree_render) is made of the
 # layers that name it as their LIBRARY.
 
-# Fails the configuration if a source or header of <layer> (src/<layer>, include/ompl_frtree/<layer>) includes a
-# header "ompl_frtree/<other>/..." of a layer that is not <layer> or below it (<closure>): the layering rule for
-# headers, which linking alone does not check.
-function(frtree_check_layer_includes layer closure)
-    file(GLOB files "${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp" "${PROJECT_SOURCE_DIR}/src/${layer}/*.h"
-         "${PROJECT_SOURCE_DIR}/include/ompl_frtree/${layer}/*.h")
-    foreach(file ${files})
+# Fails the configuration if one of <files> (of <what>, e.g. "layer planner") includes a header
+# "ompl_frtree/<other>/..." of a layer that is not in <closure>: the layering rule for headers, which linking alone
+# does not check.
+function(frtree_check_includes what closure)
+    foreach(file ${ARGN})
         file(STRINGS ${file} includes REGEX "^#include \"ompl_frtree/[a-z_]+/")
         foreach(line ${includes})
             string(REGEX REPLACE "^#include \"ompl_frtree/([a-z_]+)/.*" "\\1" used "${line}")
             if(NOT used IN_LIST closure)
-                message(FATAL_ERROR "layering: ${file} (layer ${layer}) includes ompl_frtree/${used}/, which is not "
-                                    "below ${layer} (${layer} may use: ${closure})")
+                message(FATAL_ERROR "layering: ${file} (${what}) includes ompl_frtree/${used}/, which ${what} may "
+                                    "not use (it may use: ${closure})")
             endif()
         endforeach()
     endforeach()
+endfunction()
+
+# The check above for the sources and headers of <layer> (src/<layer>, include/ompl_frtree/<layer>), which may use
+# <layer> and the layers below it (<closure>).
+function(frtree_check_layer_includes layer closure)
+    file(GLOB files "${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp" "${PROJECT_SOURCE_DIR}/src/${layer}/*.h"
+         "${PROJECT_SOURCE_DIR}/include/ompl_frtree/${layer}/*.h")
+    frtree_check_includes("layer ${layer}" "${closure}" ${files})
 endfunction()
 
 # frtree_layer(<name> [DEPENDS <lower layers>...] [PUBLIC <libs>...] [PRIVATE <libs>...] [LIBRARY <library>])
@@ -96,12 +102,7 @@ endfunction()
 
 # Links <target> with the object files of <layer> and of every layer below it (object files do not propagate).
 function(frtree_link_layers target)
-    set(all "")
-    foreach(layer ${ARGN})
-        get_property(closure GLOBAL PROPERTY FRTREE_CLOSURE_${layer})
-        list(APPEND all ${closure})
-    endforeach()
-    list(REMOVE_DUPLICATES all)
+    frtree_layer_closure(all ${ARGN})
     foreach(layer ${all})
         if(TARGET frtree_objects_${layer})
             target_link_libraries(${target} PRIVATE frtree_objects_${layer})
@@ -118,9 +119,33 @@ function(frtree_link_layers target)
     endforeach()
 endfunction()
 
-# frtree_executable(<name> SOURCES <files> LAYERS <layers> [LIBS <libs>]): a program in build/bin.
+# The layers <layers> use, themselves included, in <out>.
+function(frtree_layer_closure out)
+    set(all "")
+    foreach(layer ${ARGN})
+        get_property(closure GLOBAL PROPERTY FRTREE_CLOSURE_${layer})
+        list(APPEND all ${closure})
+    endforeach()
+    list(REMOVE_DUPLICATES all)
+    set(${out} ${all} PARENT_SCOPE)
+endfunction()
+
+# frtree_executable(<name> SOURCES <files> LAYERS <layers> [LIBS <libs>] [CHECK_INCLUDES]): a program in build/bin.
+# With CHECK_INCLUDES its sources (and the headers beside them) may include only the layers it links.
 function(frtree_executable name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LAYERS;LIBS" ${ARGN})
+    cmake_parse_arguments(ARG "CHECK_INCLUDES" "" "SOURCES;LAYERS;LIBS" ${ARGN})
+    if(ARG_CHECK_INCLUDES)
+        frtree_layer_closure(closure ${ARG_LAYERS})
+        set(files "")
+        foreach(source ${ARG_SOURCES})
+            get_filename_component(source ${source} ABSOLUTE)
+            get_filename_component(dir ${source} DIRECTORY)
+            file(GLOB headers "${dir}/*.h")
+            list(APPEND files ${source} ${headers})
+        endforeach()
+        list(REMOVE_DUPLICATES files)
+        frtree_check_includes("program ${name}" "${closure}" ${files})
+    endif()
     add_executable(${name} ${ARG_SOURCES})
     target_compile_options(${name} PRIVATE ${FRTREE_WARNINGS})
     frtree_link_layers(${name} ${ARG_LAYERS})

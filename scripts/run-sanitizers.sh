@@ -5,7 +5,8 @@
 # (the reports go to files, whatever the program's exit code). Tests labelled "slow" run their short seed lists
 # (FRTREE_SHORT_SEEDS=1); those labelled "timed" (tests/Labels.cmake: their expected end needs more speed than
 # this build has within their time limits), the doxygen check (label "docs", not compiled code) and the package
-# test (label "package": it installs the library, which this build does not link) are left out.
+# test and the ROS simulator test (label "package": they install the library, which this build does not link; the
+# ROS nodes are not configured here) are left out.
 # Usage: scripts/run-sanitizers.sh [extra ctest arguments, e.g. -R Scenario]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,11 +16,11 @@ start=$(date +%s)
 
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
-    -DFRTREE_BUILD_FUZZERS=ON
+    -DFRTREE_BUILD_FUZZERS=ON -DOMPL_FRTREE_WITH_ROS=OFF
 # Only what the tests run (test_*, the programs they call) and the fuzz targets: not the Google Benchmark programs,
 # the demo or frtree_soak.
 mapfile -t targets < <(cmake --build "$dir" --target help | sed -nE 's/^\.\.\. ((test|fuzz)_[A-Za-z_]+)$/\1/p')
-targets+=(frtree_benchmark frtree_navigate frtree_generate frtree_scenario_info)
+targets+=(frtree_benchmark frtree_navigate frtree_generate frtree_scenario_info frtree_import_world)
 cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}"
 built=$(date +%s)
 

@@ -25,7 +25,8 @@ foreach(layer ${frtree_layer_names})
 endforeach()
 
 # Tests that run the command-line programs need them built first.
-foreach(pair "test_GeneratorTest;frtree_generate" "test_GeneratorTest;frtree_scenario_info" "test_NavigateTest;frtree_navigate")
+foreach(pair "test_GeneratorTest;frtree_generate" "test_GeneratorTest;frtree_scenario_info" "test_NavigateTest;frtree_navigate"
+             "test_NavigateTest;frtree_import_world")
     list(GET pair 0 test_target)
     list(GET pair 1 program)
     if(TARGET ${test_target} AND TARGET ${program})

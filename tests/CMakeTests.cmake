@@ -20,3 +20,13 @@ set_tests_properties(Docs.DoxygenHasNoWarnings PROPERTIES TIMEOUT 120 SKIP_REGUL
 if(TARGET test_BenchmarkTest AND TARGET frtree_benchmark)
     add_dependencies(test_BenchmarkTest frtree_benchmark)
 endif()
+
+# RosSim.*: frtree_sim_node end to end through ROS (tests/ros/run_sim_test.sh: its own roscore on a free port,
+# roslaunch from an install of this build), where the ROS 1 nodes are built. Labels: ros; package, as it installs
+# the build (which the sanitizer pass does not link).
+get_property(frtree_with_ros GLOBAL PROPERTY FRTREE_WITH_ROS)
+if(frtree_with_ros)
+    add_test(NAME RosSim.DrivesAndReportsCollision
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_sim_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(RosSim.DrivesAndReportsCollision PROPERTIES TIMEOUT 300 LABELS "ros;package")
+endif()

@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""The client of RosSim.DrivesAndReportsCollision (tests/ros/run_sim_test.sh): checks frtree_sim_node on SCENARIO
+(tests/ros/sim_test.yaml) through its topics. Every wait is bounded; exit 0 when all checks pass, 1 otherwise."""
+import math
+import sys
+import time
+
+import rosgraph
+import rospy
+import yaml
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Bool
+from tf2_msgs.msg import TFMessage
+
+WAIT = 30.0  # wall-clock seconds any one wait may take before the test fails
+
+
+def check(ok, what):
+    if not ok:
+        raise AssertionError(what)
+    print("ok: " + what)
+
+
+def yaw_of(q):
+    return 2.0 * math.atan2(q.z, q.w)
+
+
+def wait_until(condition, what, timeout=WAIT):
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline or rospy.is_shutdown():
+            raise AssertionError("timed out waiting for " + what)
+        time.sleep(0.01)
+
+
+class Client:
+    def __init__(self):
+        self.odoms = []  # (stamp, Odometry), in arrival order
+        self.collisions = {}  # stamp -> bool
+        self.tf_children = set()
+        self.cmd = rospy.Publisher("cmd_vel", Twist, queue_size=10)
+        rospy.Subscriber("odom", Odometry, lambda m: self.odoms.append((m.header.stamp.to_sec(), m)))
+        rospy.Subscriber("collision", Bool, self.on_collision)
+        rospy.Subscriber("tf", TFMessage, lambda m: self.tf_children.update(t.child_frame_id for t in m.transforms))
+        self.last_stamp = None
+
+    def on_collision(self, msg):
+        # collision and odom of one step are published together, so the newest odom stamp is this one's
+        if self.odoms:
+            self.collisions[self.odoms[-1][0]] = msg.data
+
+    def drive(self, vx, vy, wz, seconds):
+        """Publishes the command at 20 Hz of sim time for \e seconds of sim time; returns the odoms meanwhile."""
+        twist = Twist()
+        twist.linear.x, twist.linear.y, twist.angular.z = vx, vy, wz
+        start = len(self.odoms)
+        end = rospy.get_time() + seconds
+        deadline = time.monotonic() + WAIT
+        while rospy.get_time() < end:
+            self.cmd.publish(twist)
+            self.last_stamp = rospy.get_time()
+            rospy.sleep(0.05)
+            if time.monotonic() > deadline:
+                raise AssertionError("sim time does not advance")
+        return self.odoms[start:]
+
+
+def steady(odoms, field, value):
+    """The odoms whose twist component \e field equals \e value (the command in effect)."""
+    return [(t, m) for t, m in odoms if abs(field(m.twist.twist) - value) < 1e-9]
+
+
+def main(scenario_file):
+    with open(scenario_file) as f:
+        scenario = yaml.safe_load(f)
+    sensor = scenario["sensor"]
+    offset = sensor["offset"]
+    start = scenario["start"]
+    wait_until(lambda: rosgraph.Master("/sim_client").hasParam("/use_sim_time"), "/use_sim_time (the launch)")
+    rospy.init_node("sim_client")
+    c = Client()
+    wait_until(lambda: len(c.odoms) > 0, "odom")
+
+    _, first = c.odoms[0]
+    check(first.header.frame_id == "odom" and first.child_frame_id == "base_link", "odom is odom -> base_link")
+    p = first.pose.pose
+    check(abs(p.position.x - start[0]) < 1e-9 and abs(p.position.y - start[1]) < 1e-9
+          and abs(yaw_of(p.orientation) - start[2]) < 1e-9, "odom starts at the scenario's start")
+
+    scan = rospy.wait_for_message("scan", LaserScan, timeout=WAIT)
+    half = math.radians(sensor["fov_deg"]) / 2.0
+    check(len(scan.ranges) == sensor["beams"], "scan has the scenario's %d beams" % sensor["beams"])
+    check(scan.header.frame_id == "base_scan", "scan is in base_scan")
+    check(abs(scan.angle_min + half) < 1e-5 and abs(scan.angle_max - half) < 1e-5, "scan spans the field of view")
+    check(abs(scan.range_max - sensor["range"]) < 1e-6, "scan range_max is the sensor's range")
+    # The beam straight ahead of the lidar (at start + offset, turned by the offset's yaw) meets the wall's face.
+    wall = scenario["obstacles"][0]["box"]
+    face = wall["center"][0] - wall["size"][0] / 2.0
+    ahead = (face - start[0] - offset[0]) / math.cos(offset[2])
+    middle = scan.ranges[len(scan.ranges) // 2]
+    check(abs(middle - ahead) < 1e-4, "the middle beam reads the wall %.4f m ahead (got %.4f)" % (ahead, middle))
+
+    static = rospy.wait_for_message("tf_static", TFMessage, timeout=WAIT)
+    mount = [t.transform for t in static.transforms if t.header.frame_id == "base_link"
+             and t.child_frame_id == "base_scan"]
+    check(len(mount) == 1, "tf_static has base_link -> base_scan")
+    m = mount[0]
+    check(abs(m.translation.x - offset[0]) < 1e-9 and abs(m.translation.y - offset[1]) < 1e-9
+          and abs(yaw_of(m.rotation) - offset[2]) < 1e-9, "base_scan sits at the scenario's sensor.offset")
+    wait_until(lambda: "base_link" in c.tf_children, "tf odom -> base_link")
+    check(True, "tf has odom -> base_link")
+
+    # Forward at 0.5 m/s: between two odoms with the command in effect the robot moves exactly 0.5 m/s x dt.
+    moving = steady(c.drive(0.5, 0.0, 0.0, 1.0), lambda t: t.linear.x, 0.5)
+    check(len(moving) >= 10, "the robot drives the commanded 0.5 m/s")
+    (t1, a), (t2, b) = moving[0], moving[-1]
+    dx = b.pose.pose.position.x - a.pose.pose.position.x
+    check(abs(dx - 0.5 * (t2 - t1)) < 1e-6 and abs(b.pose.pose.position.y - a.pose.pose.position.y) < 1e-9,
+          "odom moved 0.5 m/s x %.2f s along x" % (t2 - t1))
+
+    # Too fast: the speed is clamped to the robot's max_speed.
+    fast = steady(c.drive(3.0, 0.0, 0.0, 0.5), lambda t: t.linear.x, scenario["robot"]["max_speed"])
+    check(len(fast) >= 5, "a 3 m/s command is clamped to max_speed")
+
+    # A turn: the yaw follows the commanded rate.
+    turning = steady(c.drive(0.0, 0.0, 0.5, 1.0), lambda t: t.angular.z, 0.5)
+    check(len(turning) >= 10, "the robot turns at the commanded 0.5 rad/s")
+    (t1, a), (t2, b) = turning[0], turning[-1]
+    dyaw = yaw_of(b.pose.pose.orientation) - yaw_of(a.pose.pose.orientation)
+    check(abs(dyaw - 0.5 * (t2 - t1)) < 1e-6, "odom turned 0.5 rad/s x %.2f s" % (t2 - t1))
+
+    # No command for cmd_vel_timeout (0.5 s of sim time): the robot stops.
+    last = c.last_stamp
+    wait_until(lambda: rospy.get_time() > last + 1.0, "1 s of sim time")
+    after = [(t, m) for t, m in c.odoms if t > last]
+    stopped = [t for t, m in after if m.twist.twist.angular.z == 0.0]
+    check(bool(stopped) and 0.45 <= stopped[0] - last <= 0.7,
+          "a stale cmd_vel stops the robot %.2f s after the last command" % ((stopped or [math.inf])[0] - last))
+    check(c.odoms[-1][1].pose.pose == c.odoms[-2][1].pose.pose, "the stopped robot stays put")
+
+    # Into the wall, along the world's x axis: collision turns true exactly when the footprint reaches its face.
+    yaw = yaw_of(c.odoms[-1][1].pose.pose.orientation)
+    check(not any(c.collisions.values()), "no collision before driving into the wall")
+    deadline = rospy.get_time() + 15.0
+    while not any(c.collisions.values()) and rospy.get_time() < deadline:
+        c.drive(0.5 * math.cos(yaw), -0.5 * math.sin(yaw), 0.0, 0.2)
+    hits = sorted(t for t, v in c.collisions.items() if v)
+    check(bool(hits), "collision becomes true in the wall")
+    poses = {t: m.pose.pose for t, m in c.odoms}
+    before = max(t for t in poses if t < hits[0])
+
+    def front(pose):  # the largest x of the 0.6 x 0.4 footprint
+        length, width = scenario["robot"]["box"]["length"], scenario["robot"]["box"]["width"]
+        y = yaw_of(pose.orientation)
+        return pose.position.x + abs(math.cos(y)) * length / 2 + abs(math.sin(y)) * width / 2
+
+    check(front(poses[before]) < face <= front(poses[hits[0]]) + 1e-4,
+          "collision turns true as the footprint reaches the wall (front %.4f, face %.4f)"
+          % (front(poses[hits[0]]), face))
+    c.cmd.publish(Twist())
+    print("passed")
+
+
+if __name__ == "__main__":
+    try:
+        main(sys.argv[1])
+    except (AssertionError, rospy.ROSException) as e:
+        print("FAILED: %s" % e)
+        sys.exit(1)
