@@ -91,6 +91,21 @@ TEST(Navigate, NarrowGapRunWritesARecheckableJson)
     fs::remove_all(dir);
 }
 
+TEST(Navigate, ImportedGazeboWorldIsReachedCollisionFree)
+{
+    // frtree_import_world on the shipped Gazebo world (cylinders, boxes, an included model), then a navigation in
+    // the scenario it wrote.
+    const fs::path dir = tempDir();
+    const std::string scenario = (dir / "pillars.yaml").string(), worlds = FRTREE_SOURCE_DIR "/scenarios/worlds";
+    std::string output;
+    const std::string import = FRTREE_BINARY_DIR "/bin/frtree_import_world " + worlds + "/pillars.world -o " +
+                               scenario + " --model-path " + worlds + "/models --start 0.5,2.5,0 --goal 9.5,2.5";
+    ASSERT_EQ(std::system((import + " > " + (dir / "import.log").string() + " 2>&1").c_str()), 0);
+    EXPECT_EQ(loadScenario(scenario).world.obstacles().size(), 8u);
+    ASSERT_EQ(run("--scenario " + scenario, output), 0) << output;
+    EXPECT_NE(output.find("reached the goal, collision-free"), std::string::npos) << output;
+}
+
 TEST(Navigate, PictureOptionsNeedTheRenderComponent)
 {
     // With the render component --svg writes the picture; without it every picture option is refused, before
