@@ -131,7 +131,7 @@ namespace
         {
             // The world is fine but the start, goal or bounds the options gave are not: no file is left behind.
             std::filesystem::remove(output);
-            throw UsageError(std::string("the imported scenario is not valid: ") + e.what());
+            throw UsageError(std::string("the imported scenario is not valid (nothing written): ") + e.what());
         }
         return 0;
     }
@@ -156,27 +156,17 @@ int main(int argc, char **argv)
         "name", po::value<std::string>(), "scenario name (default: the world's name)");
     po::positional_options_description positional;
     positional.add("world", 1);
-    po::variables_map vm;
     try
     {
+        po::variables_map vm;
         po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
         if (vm.count("help"))
-        {
             std::cout << options << "\n";
-            return 0;
-        }
-        po::notify(vm);
-        return run(vm, commandLine(argc, argv));
+        else
+            po::notify(vm);
+        return vm.count("help") ? 0 : run(vm, commandLine(argc, argv));
     }
-    catch (const po::error &e)
-    {
-        std::cerr << "frtree_import_world: " << e.what() << "\n" << options << "\n";
-    }
-    catch (const UsageError &e)
-    {
-        std::cerr << "frtree_import_world: " << e.what() << "\n";
-    }
-    catch (const ScenarioError &e)
+    catch (const std::exception &e)  // a bad option (po::error, UsageError) or a bad world (ScenarioError)
     {
         std::cerr << "frtree_import_world: " << e.what() << "\n";
     }

@@ -23,13 +23,11 @@ namespace ompl_frtree_ros
             return value;
         }
 
-        // An acceleration limit: 0 (the default) for none.
-        double limitParam(const ros::NodeHandle &h, const std::string &name)
+        // An acceleration limit: 0 (the default) gives \e fallback.
+        double limitParam(const ros::NodeHandle &h, const std::string &name, double fallback)
         {
             const double value = h.param(name, 0.0);
-            if (value == 0.0)
-                return std::numeric_limits<double>::infinity();
-            return positiveParam(h, name, value);
+            return value == 0.0 ? fallback : positiveParam(h, name, value);
         }
 
         geometry_msgs::Quaternion yawQuaternion(double yaw)
@@ -63,8 +61,8 @@ namespace ompl_frtree_ros
         p.scanRate = positiveParam(h, "scan_rate", p.scanRate);
         p.realTimeFactor = positiveParam(h, "real_time_factor", p.realTimeFactor);
         p.cmdVelTimeout = positiveParam(h, "cmd_vel_timeout", p.cmdVelTimeout);
-        p.maxAcceleration = limitParam(h, "max_acceleration");
-        p.maxYawAcceleration = limitParam(h, "max_yaw_acceleration");
+        p.maxAcceleration = limitParam(h, "max_acceleration", p.maxAcceleration);
+        p.maxYawAcceleration = limitParam(h, "max_yaw_acceleration", p.maxYawAcceleration);
         p.worldFrame = h.param("world_frame", p.worldFrame);
         p.odomFrame = h.param("odom_frame", p.odomFrame);
         p.baseFrame = h.param("base_frame", p.baseFrame);
@@ -73,13 +71,15 @@ namespace ompl_frtree_ros
     }
 
     SimNode::SimNode(ros::NodeHandle &handle, const SimNodeParams &params)
-      : params_(params), scenario_(ompl_frtree::loadScenario(params.scenario))
+        : params_(params), scenario_(ompl_frtree::loadScenario(params.scenario))
     {
         lidar_ = std::make_unique<ompl_frtree::Lidar>(scenario_.world, scenario_.sensor);
         checker_ = std::make_unique<ompl_frtree::CollisionChecker>(scenario_.world, scenario_.robot.footprint);
-        ompl_frtree::SimulatedRobotParams robot;
-        robot.maxAcceleration = params.maxAcceleration;
-        robot.maxYawAcceleration = params.maxYawAcceleration;
+        ompl_frtree::SimulatedRobotParams robot = ompl_frtree::simulatedRobotParams(scenario_.robot);
+        if (std::isfinite(params.maxAcceleration))  // the parameter replaces the scenario's limit
+            robot.maxAcceleration = params.maxAcceleration;
+        if (std::isfinite(params.maxYawAcceleration))
+            robot.maxYawAcceleration = params.maxYawAcceleration;
         robot.commandTimeout = params.cmdVelTimeout;
         robot_ = std::make_unique<ompl_frtree::SimulatedRobot>(scenario_.robot, scenario_.start, robot);
         scanEvery_ = std::max(1L, std::lround(params.simRate / params.scanRate));

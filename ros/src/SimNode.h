@@ -6,6 +6,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -19,17 +20,20 @@ namespace ompl_frtree_ros
     /** \brief The private parameters of frtree_sim_node (docs/ros.md). */
     struct SimNodeParams
     {
-        std::string scenario;                  ///< the scenario file (required)
-        double simRate{50.0};                  ///< simulation steps per simulated second; odom, tf and collision each step
-        double scanRate{10.0};                 ///< scans per simulated second (rounded to a whole number of steps)
-        double realTimeFactor{1.0};            ///< simulated seconds per wall-clock second
-        double cmdVelTimeout{0.5};             ///< s of sim time without cmd_vel before the robot brakes to a stop
-        double maxAcceleration{0.0};           ///< m/s^2; 0: none
-        double maxYawAcceleration{0.0};        ///< rad/s^2; 0: none
-        std::string worldFrame{"map"};         ///< static identity world_frame -> odom_frame; empty: not published
-        std::string odomFrame{"odom"};         ///< the scenario's world frame
-        std::string baseFrame{"base_link"};    ///< the robot's reference point
-        std::string scanFrame{"base_scan"};    ///< the lidar, at the scenario's sensor.offset from base_frame
+        std::string scenario;        ///< the scenario file (required)
+        double simRate{50.0};        ///< simulation steps per simulated second; odom, tf and collision each step
+        double scanRate{10.0};       ///< scans per simulated second (rounded to a whole number of steps)
+        double realTimeFactor{1.0};  ///< simulated seconds per wall-clock second
+        double cmdVelTimeout{0.5};   ///< s of sim time without cmd_vel before the robot brakes to a stop
+        /** \brief m/s^2, replacing the scenario robot's limit; +infinity (param 0, the default): the scenario's
+            limit if its robot has one, else none. */
+        double maxAcceleration{std::numeric_limits<double>::infinity()};
+        /** \brief rad/s^2, likewise. */
+        double maxYawAcceleration{std::numeric_limits<double>::infinity()};
+        std::string worldFrame{"map"};       ///< static identity world_frame -> odom_frame; empty: not published
+        std::string odomFrame{"odom"};       ///< the scenario's world frame
+        std::string baseFrame{"base_link"};  ///< the robot's reference point
+        std::string scanFrame{"base_scan"};  ///< the lidar, at the scenario's sensor.offset from base_frame
 
         /** \brief The parameters from \e privateHandle (the defaults above where unset). Throws
             std::invalid_argument naming the parameter if one is out of range. */

@@ -45,7 +45,10 @@ while not rosgraph.is_master_online():
 fi
 # shellcheck source=/dev/null
 source "$work/install/share/ompl_frtree/setup.bash"
-setsid roslaunch ompl_frtree sim.launch scenario:="$source/tests/ros/sim_test.yaml" > "$work/roslaunch.log" 2>&1 &
+# The acceleration limits replace the scenario robot's, if it has any: the client checks the ramp at 2 m/s^2 and
+# takes the yaw rate (100 rad/s^2: within one 20 ms step) as instant.
+setsid roslaunch ompl_frtree sim.launch scenario:="$source/tests/ros/sim_test.yaml" max_acceleration:=2.0 \
+    max_yaw_acceleration:=100.0 > "$work/roslaunch.log" 2>&1 &
 groups+=($!)
 if ! timeout 120 /usr/bin/python3 "$source/tests/ros/sim_client.py" "$source/tests/ros/sim_test.yaml"; then
     show_logs; exit 1

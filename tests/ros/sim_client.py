@@ -112,8 +112,13 @@ def main(scenario_file):
     wait_until(lambda: "base_link" in c.tf_children, "tf odom -> base_link")
     check(True, "tf has odom -> base_link")
 
-    # Forward at 0.5 m/s: between two odoms with the command in effect the robot moves exactly 0.5 m/s x dt.
-    moving = steady(c.drive(0.5, 0.0, 0.0, 1.0), lambda t: t.linear.x, 0.5)
+    # Forward at 0.5 m/s: the speed ramps up at max_acceleration (2 m/s^2, the launch's); then, between two odoms
+    # with the command in effect, the robot moves exactly 0.5 m/s x dt.
+    odoms = c.drive(0.5, 0.0, 0.0, 1.0)
+    ramp = [(t, m.twist.twist.linear.x) for t, m in odoms]
+    check(all(v2 - v1 <= 2.0 * (t2 - t1) + 1e-9 for (t1, v1), (t2, v2) in zip(ramp, ramp[1:]))
+          and any(0.0 < v < 0.5 for _, v in ramp), "the speed ramps up at max_acceleration")
+    moving = steady(odoms, lambda t: t.linear.x, 0.5)
     check(len(moving) >= 10, "the robot drives the commanded 0.5 m/s")
     (t1, a), (t2, b) = moving[0], moving[-1]
     dx = b.pose.pose.position.x - a.pose.pose.position.x

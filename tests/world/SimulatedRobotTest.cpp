@@ -101,3 +101,13 @@ TEST(SimulatedRobot, BadArgumentsAreRefused)
     SimulatedRobot robot(RobotDescription{}, Pose2());
     EXPECT_THROW(robot.step(0.0), std::invalid_argument);
 }
+
+TEST(SimulatedRobot, ParametersFollowTheRobotDescription)
+{
+    const SimulatedRobotParams params = simulatedRobotParams(RobotDescription{});
+    EXPECT_EQ(params.commandTimeout, SimulatedRobotParams{}.commandTimeout);
+    // Without acceleration limits in the robot model there are none; with them (the timed-motion robot block) they
+    // are the robot's.
+    EXPECT_GT(params.maxAcceleration, 0.0);
+    EXPECT_GT(params.maxYawAcceleration, 0.0);
+}
