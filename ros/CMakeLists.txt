@@ -19,7 +19,7 @@ function(frtree_find_ros out)
     execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import catkin_pkg, em" RESULT_VARIABLE python_failed
                     OUTPUT_QUIET ERROR_QUIET)
     if(python_failed)
-        list(APPEND missing "catkin_pkg and em for ${PYTHON_EXECUTABLE}")
+        list(APPEND missing "catkin_pkg and em for ${PYTHON_EXECUTABLE} (-DPYTHON_EXECUTABLE=/usr/bin/python3)")
     endif()
     if(NOT missing)
         foreach(package rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros)
