@@ -1,5 +1,5 @@
 # libFuzzer targets over the file readers (clang only; scripts/run-fuzz.sh runs them): build/bin/fuzz_scenario,
-# fuzz_map_server and fuzz_benchmark_config. The readers' sources are compiled once more here with libFuzzer's
+# fuzz_map_server, fuzz_benchmark_config and fuzz_sdf_world. The readers' sources are compiled once more here with libFuzzer's
 # coverage instrumentation, so the library's own objects (and the tests) stay uninstrumented.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "FRTREE_BUILD_FUZZERS needs clang (-fsanitize=fuzzer); configure with CMAKE_CXX_COMPILER=clang++")
@@ -11,10 +11,10 @@ add_library(frtree_fuzz_readers OBJECT ${reader_sources} ${suite_dir}/IniFile.cp
                                        ${suite_dir}/NarrowGapGenerator.cpp)
 target_include_directories(frtree_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/benchmarks)
 target_compile_options(frtree_fuzz_readers PRIVATE ${FRTREE_WARNINGS} -fsanitize=fuzzer-no-link)
-target_link_libraries(frtree_fuzz_readers PUBLIC Eigen3::Eigen fcl yaml-cpp)
+target_link_libraries(frtree_fuzz_readers PUBLIC Eigen3::Eigen fcl yaml-cpp tinyxml2::tinyxml2)
 
 foreach(pair "fuzz_scenario;ScenarioFuzz.cpp" "fuzz_map_server;MapServerFuzz.cpp"
-             "fuzz_benchmark_config;BenchmarkConfigFuzz.cpp")
+             "fuzz_benchmark_config;BenchmarkConfigFuzz.cpp" "fuzz_sdf_world;SdfWorldFuzz.cpp")
     list(GET pair 0 target)
     list(GET pair 1 source)
     add_executable(${target} ${source})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of fuzz/ for a fixed number of inputs (about a minute each on 2 cores) from its seed
 # corpus: fuzz/corpus/<target>/ plus the shipped files (scenarios/*.yaml; scenarios/maps/*.yaml with their image;
-# benchmarks/configs/*.cfg). The targets are built by scripts/run-sanitizers.sh (build-asan, clang, ASan + UBSan).
+# benchmarks/configs/*.cfg; scenarios/worlds/*.world). The targets are built by scripts/run-sanitizers.sh (build-asan, clang, ASan + UBSan).
 # A finding fails it: a crash, a sanitizer report, an input taking over 10 s, an exception other than the reader's
 # error, an error that does not name the file (and the field), a single allocation over 512 MB or 2 GB in all;
 # the input is left in $FRTREE_FUZZ_ARTIFACTS (default build-asan/fuzz-artifacts).
@@ -11,9 +11,9 @@ cd "$(dirname "$0")/.."
 dir=${FRTREE_SANITIZER_BUILD_DIR:-build-asan}
 artifacts=${FRTREE_FUZZ_ARTIFACTS:-$dir/fuzz-artifacts}
 mkdir -p "$artifacts"
-declare -A runs=([scenario]=12000 [map_server]=30000 [benchmark_config]=150000)
+declare -A runs=([scenario]=12000 [map_server]=30000 [benchmark_config]=150000 [sdf_world]=20000)
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario map_server benchmark_config)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario map_server benchmark_config sdf_world)
 
 # The shipped files each target reads, copied into its corpus (a map is its YAML, a NUL byte, then its image).
 seed_shipped() {
@@ -21,6 +21,7 @@ seed_shipped() {
     case $target in
         scenario) cp scenarios/*.yaml "$corpus/" ;;
         benchmark_config) cp benchmarks/configs/*.cfg "$corpus/" ;;
+        sdf_world) cp scenarios/worlds/*.world "$corpus/" ;;
         map_server)
             for yaml in scenarios/maps/*.yaml; do
                 image=$(sed -n 's/^image: *//p' "$yaml")
