@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "BoundedFile.h"
@@ -172,17 +173,17 @@ namespace ompl_frtree
                 return {v[0], v[1], v[5]};
             }
 
-            // \e e's <static>, or \e inherited without one.
-            bool isStatic(const XMLElement *e, const Place &place, bool inherited) const
+            // \e e's <static>, if it has one.
+            std::optional<bool> staticFlag(const XMLElement *e, const Place &place) const
             {
                 const XMLElement *s = e->FirstChildElement("static");
                 if (!s)
-                    return inherited;
+                    return std::nullopt;
                 const std::string text = trimmed(s->GetText());
                 if (text == "true" || text == "1")
                     return true;
                 if (text == "false" || text == "0")
-                    return inherited;
+                    return false;
                 fail({place.file, place.path + "/static"}, s, "expected true or false, got '" + text + "'");
             }
 
@@ -201,13 +202,16 @@ namespace ompl_frtree
                 result_.obstacles.push_back(obstacle);
             }
 
-            // A model placed in its parent's frame at \e parent (its own pose is \e own when an include gives it).
+            // A model placed in its parent's frame at \e parent; an include gives its pose (\e own) and its
+            // <static> (\e ownStatic), which replace the model's. A static parent makes its models static.
             void readModel(const XMLElement *model, const Pose2 &parent, bool parentStatic, const Place &place,
-                           int depth, const Pose2 *own = nullptr)
+                           int depth, const Pose2 *own = nullptr, std::optional<bool> ownStatic = std::nullopt)
             {
                 checkDepth(model, place, depth);
                 const Pose2 at = parent.compose(own ? *own : pose(model, place));
-                if (!isStatic(model, place, parentStatic))
+                if (!ownStatic)
+                    ownStatic = staticFlag(model, place);
+                if (!parentStatic && !ownStatic.value_or(false))
                 {
                     warn(place, model, "not static: skipped (only static models are obstacles)");
                     return;
@@ -269,9 +273,8 @@ namespace ompl_frtree
                 const char *name = include->FirstChildElement("name") ? include->FirstChildElement("name")->GetText()
                                                                       : model->Attribute("name");
                 const Place inModel{file, place.path + "/model" + (name ? "[" + trimmed(name) + "]" : "")};
-                const bool includedStatic = isStatic(include, place, parentStatic);
                 const Pose2 own = include->FirstChildElement("pose") ? pose(include, place) : pose(model, inModel);
-                readModel(model, parent, includedStatic, inModel, depth, &own);
+                readModel(model, parent, parentStatic, inModel, depth, &own, staticFlag(include, place));
             }
 
             // The model file a model://NAME uri names, from the model path.

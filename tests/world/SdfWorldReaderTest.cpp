@@ -208,6 +208,23 @@ TEST(SdfWorldReader, AnIncludeCycleIsStoppedAtTheDepthLimit)
                          "than 4 levels (an include cycle?)");
 }
 
+TEST(SdfWorldReader, AnIncludesStaticReplacesTheModelsOwn)
+{
+    const fs::path dir = tempDir();
+    const std::string path = world(dir,
+                                   "<include><uri>model://pillar</uri><static>false</static></include>\n"
+                                   "<include><uri>model://pillar</uri><name>kept</name></include>\n");
+    SdfReadOptions options;
+    options.modelPath = {kWorlds + "/models"};
+    const SdfWorld w = readSdfWorld(path, options);
+    EXPECT_EQ(w.obstacles.size(), 2u);  // the second pillar only, at its model's own pose
+    EXPECT_EQ(circle(w, 1).center, Eigen::Vector2d(100.0, 100.0));
+    ASSERT_EQ(w.warnings.size(), 1u);
+    EXPECT_EQ(w.warnings[0], kWorlds +
+                                 "/models/pillar/model.sdf:3: world/include/model[pillar]: not static: skipped "
+                                 "(only static models are obstacles)");
+}
+
 TEST(SdfWorldReader, ModelPathSplitsLikeGazeboModelPath)
 {
     EXPECT_EQ(splitModelPath("/a:/b::c:"), (std::vector<std::string>{"/a", "/b", "c"}));
