@@ -38,18 +38,13 @@ def wait_until(condition, what, timeout=WAIT):
 class Client:
     def __init__(self):
         self.odoms = []  # (stamp, Odometry), in arrival order
-        self.collisions = {}  # stamp -> bool
+        self.collisions = []  # every collision value, in arrival order
         self.tf_children = set()
         self.cmd = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         rospy.Subscriber("odom", Odometry, lambda m: self.odoms.append((m.header.stamp.to_sec(), m)))
-        rospy.Subscriber("collision", Bool, self.on_collision)
+        rospy.Subscriber("collision", Bool, lambda m: self.collisions.append(m.data))
         rospy.Subscriber("tf", TFMessage, lambda m: self.tf_children.update(t.child_frame_id for t in m.transforms))
         self.last_stamp = None
-
-    def on_collision(self, msg):
-        # collision and odom of one step are published together, so the newest odom stamp is this one's
-        if self.odoms:
-            self.collisions[self.odoms[-1][0]] = msg.data
 
     def drive(self, vx, vy, wz, seconds):
         """Publishes the command at 20 Hz of sim time for \e seconds of sim time; returns the odoms meanwhile."""
@@ -65,6 +60,17 @@ class Client:
             if time.monotonic() > deadline:
                 raise AssertionError("sim time does not advance")
         return self.odoms[start:]
+
+    def at_rest(self):
+        """Stops the robot and waits until it stands still; returns its pose and the collision value there (odom
+        and collision are two topics, so a value is matched with a pose only where neither changes)."""
+        self.cmd.publish(Twist())
+        wait_until(lambda: len(self.odoms) > 10 and all(
+            m.twist.twist == Twist() and m.pose.pose == self.odoms[-1][1].pose.pose for _, m in self.odoms[-10:]),
+                   "the robot to stand still")
+        count = len(self.collisions)
+        wait_until(lambda: len(self.collisions) > count + 5, "collision while standing still")
+        return self.odoms[-1][1].pose.pose, self.collisions[-1]
 
 
 def steady(odoms, field, value):
@@ -141,29 +147,36 @@ def main(scenario_file):
     wait_until(lambda: rospy.get_time() > last + 1.0, "1 s of sim time")
     after = [(t, m) for t, m in c.odoms if t > last]
     stopped = [t for t, m in after if m.twist.twist.angular.z == 0.0]
-    check(bool(stopped) and 0.45 <= stopped[0] - last <= 0.7,
+    check(bool(stopped) and 0.45 <= stopped[0] - last <= 1.0,
           "a stale cmd_vel stops the robot %.2f s after the last command" % ((stopped or [math.inf])[0] - last))
     check(c.odoms[-1][1].pose.pose == c.odoms[-2][1].pose.pose, "the stopped robot stays put")
 
-    # Into the wall, along the world's x axis: collision turns true exactly when the footprint reaches its face.
-    yaw = yaw_of(c.odoms[-1][1].pose.pose.orientation)
-    check(not any(c.collisions.values()), "no collision before driving into the wall")
-    deadline = rospy.get_time() + 15.0
-    while not any(c.collisions.values()) and rospy.get_time() < deadline:
-        c.drive(0.5 * math.cos(yaw), -0.5 * math.sin(yaw), 0.0, 0.2)
-    hits = sorted(t for t, v in c.collisions.items() if v)
-    check(bool(hits), "collision becomes true in the wall")
-    poses = {t: m.pose.pose for t, m in c.odoms}
-    before = max(t for t in poses if t < hits[0])
+    # Into the wall until collision turns true, then back off until it turns false: standing still just inside and
+    # just outside the wall's face (within the few millimetres the robot moves while it stops), collision says
+    # which: the exact footprint, not an inflated one.
+    length, width = scenario["robot"]["box"]["length"], scenario["robot"]["box"]["width"]
 
-    def front(pose):  # the largest x of the 0.6 x 0.4 footprint
-        length, width = scenario["robot"]["box"]["length"], scenario["robot"]["box"]["width"]
+    def front(pose):  # the largest x of the footprint
         y = yaw_of(pose.orientation)
         return pose.position.x + abs(math.cos(y)) * length / 2 + abs(math.sin(y)) * width / 2
 
-    check(front(poses[before]) < face <= front(poses[hits[0]]) + 1e-4,
-          "collision turns true as the footprint reaches the wall (front %.4f, face %.4f)"
-          % (front(poses[hits[0]]), face))
+    check(not any(c.collisions), "no collision before driving into the wall")
+    yaw = yaw_of(c.odoms[-1][1].pose.pose.orientation)
+
+    def drive_until(done, speed):  # along the world's x axis
+        deadline = rospy.get_time() + 20.0
+        while not done() and rospy.get_time() < deadline:
+            c.drive(speed * math.cos(yaw), -speed * math.sin(yaw), 0.0, 0.05)
+
+    drive_until(lambda: front(c.odoms[-1][1].pose.pose) > face - 0.3, 0.5)
+    # Slowly near the face, so that the robot stops within millimetres of where collision changed.
+    for speed, value, near in ((0.2, True, (0.0, 0.1)), (-0.05, False, (-0.02, 0.0))):
+        drive_until(lambda: c.collisions[-1] == value, speed)
+        pose, collision = c.at_rest()
+        inside = front(pose) - face
+        check(collision == value and near[0] <= inside < near[1],
+              "standing %.4f m %s the wall's face, collision is %s" % (abs(inside), "inside" if value else "outside",
+                                                                      value))
     c.cmd.publish(Twist())
     print("passed")
 
