@@ -25,6 +25,7 @@ find_package(ompl 1.5 REQUIRED)
 include(cmake/FindOmplTarget.cmake)
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -43,7 +44,7 @@ include(cmake/FrtreeModules.cmake)
 
 # The layers, bottom up; each uses only those it names (and what they use).
 frtree_layer(geometry PUBLIC Eigen3::Eigen)
-frtree_layer(world DEPENDS geometry PRIVATE fcl yaml-cpp)
+frtree_layer(world DEPENDS geometry PRIVATE fcl yaml-cpp tinyxml2::tinyxml2)
 frtree_layer(perception DEPENDS geometry)
 frtree_layer(decomposition DEPENDS geometry)
 frtree_layer(tree DEPENDS perception decomposition)
@@ -81,6 +82,17 @@ foreach(dir tools demos)
         add_subdirectory(${dir})
     endif()
 endforeach()
+
+# The ROS 1 nodes (ros/, docs/ros.md) on top of the library. AUTO (the default) builds them where Debian's ROS 1
+# packages are found (scripts/install-deps.sh --ros) and says so either way; a machine without ROS configures and
+# builds exactly as without them.
+set(OMPL_FRTREE_WITH_ROS AUTO CACHE STRING "Build the ROS 1 nodes of ros/: AUTO (where ROS 1 is found), ON or OFF")
+set_property(CACHE OMPL_FRTREE_WITH_ROS PROPERTY STRINGS AUTO ON OFF)
+if(OMPL_FRTREE_WITH_ROS STREQUAL "AUTO" OR OMPL_FRTREE_WITH_ROS)
+    add_subdirectory(ros)
+else()
+    message(STATUS "ompl_frtree: ROS 1 nodes OFF (OMPL_FRTREE_WITH_ROS=${OMPL_FRTREE_WITH_ROS})")
+endif()
 
 if(FRTREE_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
     add_subdirectory(benchmarks)
