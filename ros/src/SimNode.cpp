@@ -75,11 +75,9 @@ namespace ompl_frtree_ros
     {
         lidar_ = std::make_unique<ompl_frtree::Lidar>(scenario_.world, scenario_.sensor);
         checker_ = std::make_unique<ompl_frtree::CollisionChecker>(scenario_.world, scenario_.robot.footprint);
-        ompl_frtree::SimulatedRobotParams robot = ompl_frtree::simulatedRobotParams(scenario_.robot);
-        if (std::isfinite(params.maxAcceleration))  // the parameter replaces the scenario's limit
-            robot.maxAcceleration = params.maxAcceleration;
-        if (std::isfinite(params.maxYawAcceleration))
-            robot.maxYawAcceleration = params.maxYawAcceleration;
+        ompl_frtree::SimulatedRobotParams robot;  // no acceleration limit unless the ROS parameters give one
+        robot.maxAcceleration = params.maxAcceleration;
+        robot.maxYawAcceleration = params.maxYawAcceleration;
         robot.commandTimeout = params.cmdVelTimeout;
         robot_ = std::make_unique<ompl_frtree::SimulatedRobot>(scenario_.robot, scenario_.start, robot);
         scanEvery_ = std::max(1L, std::lround(params.simRate / params.scanRate));

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <type_traits>
 
 #include "ompl_frtree/geometry/Validation.h"
 
@@ -24,38 +23,7 @@ namespace ompl_frtree
             if (value != std::numeric_limits<double>::infinity())
                 requirePositive(value, what);
         }
-
-        // Whether RobotDescription has the acceleration limits (the timed-motion work adds them to the robot block):
-        // the simulator follows them when they are there without a change here.
-        template <typename R, typename = void>
-        struct HasAccelerationLimits : std::false_type
-        {
-        };
-        template <typename R>
-        struct HasAccelerationLimits<R, std::void_t<decltype(R::maxAcceleration), decltype(R::maxYawAcceleration)>>
-            : std::true_type
-        {
-        };
-
-        template <typename R>
-        void takeAccelerationLimits(const R &robot, SimulatedRobotParams &params)
-        {
-            if constexpr (HasAccelerationLimits<R>::value)
-            {
-                params.maxAcceleration = robot.maxAcceleration;
-                params.maxYawAcceleration = robot.maxYawAcceleration;
-            }
-            else
-                static_cast<void>(robot);
-        }
     }  // namespace
-
-    SimulatedRobotParams simulatedRobotParams(const RobotDescription &robot)
-    {
-        SimulatedRobotParams params;
-        takeAccelerationLimits(robot, params);
-        return params;
-    }
 
     SimulatedRobot::SimulatedRobot(const RobotDescription &robot, const Pose2 &start,
                                    const SimulatedRobotParams &params)

@@ -2,6 +2,7 @@
 // limits and its motion model, and brakes to a stop when the commands go stale.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "ompl_frtree/world/SimulatedRobot.h"
@@ -104,10 +105,11 @@ TEST(SimulatedRobot, BadArgumentsAreRefused)
 
 TEST(SimulatedRobot, ParametersFollowTheRobotDescription)
 {
-    const SimulatedRobotParams params = simulatedRobotParams(RobotDescription{});
-    EXPECT_EQ(params.commandTimeout, SimulatedRobotParams{}.commandTimeout);
-    // Without acceleration limits in the robot model there are none; with them (the timed-motion robot block) they
-    // are the robot's.
+    // By default no acceleration limit (the robot description has none) and a 0.5 s command timeout.
+    const SimulatedRobotParams params;
+    EXPECT_EQ(params.commandTimeout, 0.5);
     EXPECT_GT(params.maxAcceleration, 0.0);
     EXPECT_GT(params.maxYawAcceleration, 0.0);
+    EXPECT_EQ(params.maxAcceleration, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(params.maxYawAcceleration, std::numeric_limits<double>::infinity());
 }

@@ -27,11 +27,6 @@ namespace ompl_frtree
         double commandTimeout{0.5};
     };
 
-    /** \brief The parameters for \e robot: its own acceleration limits where RobotDescription has them (the
-        scenario's robot.max_acceleration and robot.max_yaw_acceleration, once the robot model carries them), else
-        none; the default command timeout. */
-    SimulatedRobotParams simulatedRobotParams(const RobotDescription &robot);
-
     /** \brief The true robot of a simulation: integrates velocity commands for its motion model within its speed
         and yaw-rate limits (and acceleration limits, if any), in fixed time steps. Middleware-free: the ROS
         simulator node feeds it cmd_vel; tests feed it directly. It knows no obstacles (no contact physics): a
