@@ -151,12 +151,9 @@ namespace ompl_frtree
         while (true)
         {
             if (!planReady)
-                startPlan(sensor);        // the first window's plan started with the cycle
-            std::size_t holding = first;  // the last region of the previous window that holds the robot now
-            while (holding > previousFirst && !holdsRobot(corridor[holding].region))
-                --holding;
-            if (holdsRobot(corridor[holding].region))
-                first = holding;
+                startPlan(sensor);  // the first window's plan started with the cycle
+            if (driveOn)
+                first = holdingRegion(corridor, previousFirst, first);
             // The whole window, then shorter ones aiming nearer; the view anew, as the robot has moved.
             const std::vector<CorridorWindow> attempts =
                 builder->windowAttempts(corridor, first, target, corridorView());
@@ -203,9 +200,16 @@ namespace ompl_frtree
         }
     }
 
-    bool FRTree::Impl::holdsRobot(const ConvexPolygon &region) const
+    std::size_t FRTree::Impl::holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from,
+                                            std::size_t to) const
     {
-        return region.containsFootprint(robot.footprint, pose, -optimizerParams.margin);
+        // The robot drove on past the end of the previous window: the last of its regions that holds it now.
+        auto holds = [&](std::size_t i)
+        { return corridor[i].region.containsFootprint(robot.footprint, pose, -optimizerParams.margin); };
+        std::size_t holding = to;
+        while (holding > from && !holds(holding))
+            --holding;
+        return holds(holding) ? holding : to;
     }
 
     namespace

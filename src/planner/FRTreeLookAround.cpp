@@ -322,8 +322,9 @@ namespace ompl_frtree
             }
             rec.corridor.insert(rec.corridor.end(), step.corridor.begin(), step.corridor.end());
             double scanMs = 0.0;
-            const bool completed = execute(sensor, result.trajectory, scanMs, false);  // it stops to look
+            const bool completed = execute(sensor, result.trajectory, scanMs, false);
             stats.scanMs.push_back(scanMs);
+            velocity.setZero();  // it stops to look
             for (const ConvexPolygon &region : step.corridor)
                 if (region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
                     robotArea = region;

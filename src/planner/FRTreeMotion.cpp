@@ -18,7 +18,9 @@ namespace ompl_frtree
 
     void FRTree::Impl::appendState(const Pose2 &at, double time, const Eigen::Vector3d &command)
     {
-        path.push_back(at);
+        // The geometric path holds each pose once: waiting adds time, not a pose.
+        if (path.empty() || (path.back().position() - at.position()).norm() > 0.0 || path.back().yaw != at.yaw)
+            path.push_back(at);
         timedPath.push_back({at, time, command});
         pose = at;
         velocity = command;

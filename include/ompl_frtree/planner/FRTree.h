@@ -12,7 +12,7 @@
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Robot.h"
 #include "ompl_frtree/optimization/Trajectory.h"
-#include "ompl_frtree/planner/Sensor.h"
+#include "ompl_frtree/world/Sensor.h"
 
 namespace ompl_frtree
 {
