@@ -6,9 +6,13 @@
 #include <cmath>
 #include <random>
 
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include "ompl_frtree/adapter/StatePose.h"
 #include "ompl_frtree/optimization/CorridorNlp.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
 #include "ompl_frtree/optimization/CorridorReference.h"
+#include "ompl_frtree/optimization/TrajectoryControlPath.h"
 #include "ompl_frtree/world/CollisionChecker.h"
 #include "ompl_frtree/world/GroundTruth.h"
 
@@ -342,6 +346,67 @@ TEST(Optimization, TrajectoryIsSampledWithTimesAndCommands)
     const std::vector<TimedState> dense = t.densifyTimed(0.05, 0.1);
     EXPECT_DOUBLE_EQ(dense.back().time, 1.0);
     EXPECT_EQ(dense.size(), t.densify(0.05, 0.1).size());
+}
+
+TEST(Optimization, TrajectoryIsAnOmplControlPath)
+{
+    // For a controller in OMPL's terms: the knots as SE(2) states, each command as a control held for dt, the
+    // unicycle's (v, yaw rate) and the omnidirectional (vx, vy, yaw rate); propagating each command for dt with
+    // the space's propagator gives the next knot; a mismatched control space is refused.
+    const auto space = makeSE2StateSpace(Box2(Vector2d(-5, -5), Vector2d(5, 5)));
+    for (RobotModel model : {RobotModel::Omnidirectional, RobotModel::Unicycle})
+    {
+        const bool omni = model == RobotModel::Omnidirectional;
+        Trajectory t;  // integrated with the trajectories' own scheme
+        t.dt = 0.4;
+        t.knots = {Pose2(0.1, -0.2, 0.3)};
+        for (int k = 0; k < 5; ++k)
+        {
+            const Eigen::Vector3d u(0.3 + 0.05 * k, omni ? -0.2 : 0.0, 0.5 - 0.2 * k);
+            const Vector2d v = Eigen::Rotation2Dd(t.knots.back().yaw + 0.5 * t.dt * u.z()) * Vector2d(u.x(), u.y());
+            t.knots.emplace_back(t.knots.back().position() + t.dt * v, t.knots.back().yaw + t.dt * u.z());
+            t.controls.push_back(u);
+        }
+        RobotDescription robot;
+        robot.model = model;
+        const auto si = makeCommandSpaceInformation(space, robot, t.dt);
+        si->setup();
+        ompl::control::PathControl path = toControlPath(t, si);
+        ASSERT_EQ(path.getStateCount(), 6u);
+        ASSERT_EQ(path.getControlCount(), 5u);
+        EXPECT_DOUBLE_EQ(path.length(), 2.0);  // a control path's length is its duration
+        const auto *u4 = path.getControl(4)->as<ompl::control::RealVectorControlSpace::ControlType>();
+        EXPECT_DOUBLE_EQ(u4->values[0], 0.5);
+        EXPECT_DOUBLE_EQ(u4->values[omni ? 2 : 1], -0.3);
+        if (omni)
+            EXPECT_DOUBLE_EQ(u4->values[1], -0.2);
+        ompl::base::State *next = si->allocState();
+        for (std::size_t k = 0; k + 1 < t.knots.size(); ++k)
+        {
+            si->propagate(path.getState(k), path.getControl(k), 1, next);  // one step of dt
+            const Pose2 p = stateToPose(next);
+            EXPECT_LT((p.position() - t.knots[k + 1].position()).norm(), 1e-12) << "knot " << k + 1;
+            EXPECT_LT(std::abs(angleDifference(p.yaw, t.knots[k + 1].yaw)), 1e-12) << "knot " << k + 1;
+        }
+        si->freeState(next);
+    }
+    auto oneDim = std::make_shared<ompl::control::SpaceInformation>(
+        space, std::make_shared<ompl::control::RealVectorControlSpace>(space, 1));
+    Trajectory t;
+    t.dt = 0.5;
+    t.knots = {Pose2(0, 0, 0), Pose2(0.25, 0, 0)};
+    t.controls = {{0.5, 0, 0}};
+    try
+    {
+        toControlPath(t, oneDim);
+        FAIL() << "a one-dimensional control space was accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(),
+                     "toControlPath: the control space must be a RealVectorControlSpace of (v, yaw rate) or "
+                     "(vx, vy, yaw rate), see makeCommandSpaceInformation");
+    }
 }
 
 TEST(Optimization, MeasureMotionFindsSpeedsAndCommandChanges)
