@@ -21,7 +21,7 @@ MODULES = [("tree_construction_time", "tree construction"), ("goal_selection_tim
            ("trajectory_optimization_time", "trajectory optimization"), ("replanning_cycle_time", "whole cycle")]
 RUN_COLUMNS = ["reached_goal", "collision_free", "reached_safely", "length_scale", "length_over_optimal",
                "path_length", "optimal_length", "planning_time", "scan_time", "ground_truth_time", "time",
-               "replans"] + [m[0] for m in MODULES]
+               "replans", "travel_time", "stopped_time", "score"] + [m[0] for m in MODULES]
 # The paper's Table II (forest, five start-goal pairs per density): complete rate, length scale, collision free.
 PAPER = {"0.4": {"FRTree": (1.0, 1.12, True), "RRTX": (0.7, 1.46, True), "FASTER": (0.8, 1.45, True)},
          "0.7": {"FRTree": (1.0, 1.65, True), "RRTX": (0.0, None, None), "FASTER": (1.0, 1.73, False)},
@@ -112,6 +112,9 @@ def aggregate(runs):
             "scan_time_median": median([r["scan_time"] for r in feasible]),
             "ground_truth_time_median": median([r["ground_truth_time"] for r in feasible]),
             "replans_median": median([r["replans"] for r in feasible]),
+            "travel_time_median": median([r["travel_time"] for r in reached]),
+            "stopped_time_median": median([r["stopped_time"] for r in reached]),
+            "score_mean": mean([r["score"] for r in feasible]),
         }
         for col, _ in MODULES:
             rows[(group, planner)][col + "_ms_median"] = median([r[col] for r in feasible if r[col]])
@@ -136,7 +139,8 @@ def write_csv(rows, path):
     fields = ["group", "planner", "worlds", "feasible_worlds", "runs", "complete_rate", "collision_free_rate",
               "collisions", "safe_complete_rate", "length_scale_mean", "length_over_optimal_mean", "length_over_optimal_median",
               "length_over_optimal_p90", "length_over_optimal_max", "path_length_mean", "optimal_length_mean", "planning_time_median", "scan_time_median", "ground_truth_time_median",
-              "replans_median"] + [m[0] + "_ms_median" for m in MODULES]
+              "replans_median", "travel_time_median", "stopped_time_median", "score_mean"] + [
+                  m[0] + "_ms_median" for m in MODULES]
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
@@ -158,7 +162,9 @@ def markdown(rows, runs, info, args):
             "every returned path passed the dense exact-footprint check against the true world. *Length scale*: "
             "path length / straight-line start-goal distance (the paper's; paths stop within the goal tolerance, so "
             "it can dip below 1). *Length / optimal*: path length / reference length. Both are means over completed "
-            "runs. Planning time excludes the sensor scans. A sensor-based planner that returned no path is judged on the "
+            "runs. Planning time excludes the sensor scans. *Travel time*: the simulated time of the drive, waits "
+            "for plans included (FRTree; medians over completed runs). *Score*: the BARN challenge's, reached safely "
+            "x OT / clip(travel time, 2 OT, 8 OT), OT = optimal length / max speed, mean over all feasible runs. A sensor-based planner that returned no path is judged on the "
             "trajectory it drove.", ""]
     for g in groups:
         present = [p for p in planners if (g, p) in rows]
@@ -174,6 +180,9 @@ def markdown(rows, runs, info, args):
                      fmt(r["length_over_optimal_median"]), fmt(r["length_over_optimal_p90"]),
                      fmt(r["length_over_optimal_max"]))),
                  ("Planning time, median (s)", lambda r: fmt(r["planning_time_median"])),
+                 ("Travel time, median (s)", lambda r: fmt(r["travel_time_median"], 1)),
+                 ("Stopped time, median (s)", lambda r: fmt(r["stopped_time_median"])),
+                 ("Score (BARN), mean", lambda r: fmt(r["score_mean"], 3)),
                  ("Runs", lambda r: str(r["runs"]))]
         for label, cell in lines:
             out.append("| %s | " % label + " | ".join(cell(rows[(g, p)]) for p in present) + " |")

@@ -135,13 +135,6 @@ namespace
         return true;
     }
 
-    // The BARN challenge's score: reached x OT / clip(T, 2 OT, 8 OT), OT the reference length at the maximum speed.
-    double barnScore(bool reached, double travelTime, double referenceLength, double maxSpeed)
-    {
-        const double optimal = referenceLength / maxSpeed;
-        return reached ? optimal / std::clamp(travelTime, 2.0 * optimal, 8.0 * optimal) : 0.0;
-    }
-
     nlohmann::json runJson(const Scenario &scenario, const FRTree &planner, const ob::PlannerStatus &status,
                            const PathCheck &check, double planningTime, double referenceLength)
     {

@@ -84,6 +84,11 @@ namespace ompl_frtree
                     if (reference.feasible)
                         run["length over optimal REAL"] = real(check.length / reference.length);
                 }
+                // FRTree reports its travel time (planner data): with a reference, the BARN score of the run.
+                const auto travel = run.find("travel time REAL");
+                if (travel != run.end() && reference.feasible)
+                    run["score REAL"] = real(barnScore(reached && check.collisionFree, std::stod(travel->second),
+                                                       reference.length, s.robot.maxSpeed));
                 // The sensor-based planners report their scan time as a planner data property (already in run).
                 const auto scanTime = run.find("scan time REAL");
                 const double scan = scanTime != run.end() ? std::stod(scanTime->second) : 0.0;

@@ -35,4 +35,10 @@ namespace ompl_frtree
         }
         return result;
     }
+
+    double barnScore(bool reached, double travelTime, double referenceLength, double maxSpeed)
+    {
+        const double optimal = referenceLength / maxSpeed;
+        return reached ? optimal / std::clamp(travelTime, 2.0 * optimal, 8.0 * optimal) : 0.0;
+    }
 }  // namespace ompl_frtree

@@ -121,8 +121,18 @@ TEST(Benchmark, LogLoadsIntoTheDatabaseWithPlannersAndRunColumns)
               (std::vector<std::string>{"geometric_FRTree|1|1", "geometric_RRTstar|0|1",
                                         "geometric_RecedingHorizonRRTstar|1|1"}));
 
+    // FRTree's run carries its travel time and the BARN score from it (the forest's robot drives at 1 m/s).
+    EXPECT_EQ(sql(db,
+                  "SELECT r.travel_time > 0, abs(r.score - CASE WHEN r.reached_goal = 1 AND r.collision_free = 1 THEN "
+                  "r.optimal_length / max(min(r.travel_time, 8 * r.optimal_length), 2 * r.optimal_length) ELSE 0 "
+                  "END) < 1e-6, r.score > 0 FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name = "
+                  "'geometric_FRTree'"),
+              std::vector<std::string>{"1|1|1"});
+
     std::ifstream summary(dir / "out" / "tiny_summary.md");
     const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("| Score (BARN), mean | "), std::string::npos) << text;
+    EXPECT_NE(text.find("| Travel time, median (s) | "), std::string::npos) << text;
     EXPECT_NE(text.find("## forest 0.4 (1 worlds, 1 feasible)"), std::string::npos) << text;
     EXPECT_NE(text.find("| Complete rate |"), std::string::npos);
     EXPECT_NE(text.find("| Collision free |"), std::string::npos);

@@ -25,6 +25,11 @@ namespace ompl_frtree
 
     /** \brief Length of the positions of \e path (m). */
     double pathLength(const std::vector<Pose2> &path);
+
+    /** \brief The BARN challenge's score of a navigation: reached x OT / clip(\e travelTime, 2 OT, 8 OT), with the
+        optimal time OT = \e referenceLength / \e maxSpeed (the reference path driven at the maximum speed); 0 when
+        not reached (or not safely: pass reached && collision free). */
+    double barnScore(bool reached, double travelTime, double referenceLength, double maxSpeed);
 }  // namespace ompl_frtree
 
 #endif
