@@ -150,7 +150,12 @@ namespace ompl_frtree
         // RenderTrajectory.cpp: the trajectory and the robot: the driven path with footprints, headings, start, goal
         // and robot.
 
-        void drawPath(const Painter &p, const std::vector<Pose2> &path, const Footprint &footprint);
+        /** \brief The driven path with footprints; coloured by \e speeds (one per step, see RenderScene) if any. */
+        void drawPath(const Painter &p, const std::vector<Pose2> &path, const std::vector<double> &speeds,
+                      const RobotDescription &robot);
+        /** \brief The colour of \e speed on the path's scale: blue at rest through green and yellow to red at
+            \e maxSpeed and above. */
+        RenderColour speedColour(double speed, double maxSpeed);
 
         void drawStartGoal(const Painter &p, const Scenario &s);
 

@@ -137,6 +137,21 @@ namespace ompl_frtree
             };
         }
 
+        /** \brief The speed scale: four pieces of line from slow to fast. */
+        std::function<void(const Painter &, const Point &, double)> speedSwatch(double maxSpeed, double width)
+        {
+            return [maxSpeed, width](const Painter &p, const Point &c, double h)
+            {
+                for (int i = 0; i < 4; ++i)
+                {
+                    cairo_new_path(p.cr);
+                    cairo_move_to(p.cr, c.x() - h + 0.5 * h * i, c.y());
+                    cairo_line_to(p.cr, c.x() - h + 0.5 * h * (i + 1), c.y());
+                    stroke(p, speedColour((i + 0.5) / 4.0 * maxSpeed, maxSpeed), width, false);
+                }
+            };
+        }
+
         std::vector<LegendRow> legendRows(const RenderScene &scene, const RenderOptions &o)
         {
             const RenderPalette &c = o.palette;
@@ -156,6 +171,14 @@ namespace ompl_frtree
                                         {"start", areaSwatch(startFill, c.start)},
                                         {"goal", markerSwatch(Marker::Star, c.goal, o.markerRadius)},
                                         {"goal tolerance", lineSwatch(c.goal, 2.0 * o.outlineWidth, true)}};
+            if (!scene.pathSpeeds.empty())
+            {
+                std::ostringstream label;
+                label << "trajectory, speed 0 (blue) to " << scene.scenario->robot.maxSpeed << " m/s (red)";
+                for (LegendRow &row : rows)
+                    if (row.label == "trajectory")
+                        row = {label.str(), speedSwatch(scene.scenario->robot.maxSpeed, o.pathWidth)};
+            }
             if (o.drawPruned)
                 rows.insert(rows.begin() + 6, {"pruned node", statusSwatch(RenderNodeStatus::Pruned, o)});
             if (o.drawRays && !scene.scans.empty())

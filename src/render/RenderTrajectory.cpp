@@ -46,21 +46,56 @@ namespace ompl_frtree
             return poses;
         }
 
-        void drawPath(const Painter &p, const std::vector<Pose2> &path, const Footprint &footprint)
+        RenderColour speedColour(double speed, double maxSpeed)
+        {
+            // Piecewise linear through blue, cyan, green, yellow, red.
+            static const RenderColour stops[] = {
+                {0.1, 0.2, 0.9}, {0.0, 0.7, 0.9}, {0.1, 0.7, 0.2}, {0.95, 0.8, 0.0}, {0.9, 0.1, 0.1}};
+            const double s = 4.0 * std::clamp(maxSpeed > 0.0 ? speed / maxSpeed : 1.0, 0.0, 1.0);
+            const int i = std::min(3, static_cast<int>(s));
+            const double f = s - i;
+            const RenderColour &a = stops[i], &b = stops[i + 1];
+            return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b), 1.0};
+        }
+
+        void drawPath(const Painter &p, const std::vector<Pose2> &path, const std::vector<double> &speeds,
+                      const RobotDescription &robot)
         {
             cairo_new_path(p.cr);
             for (const Pose2 &pose : footprintPoses(path, p.options.footprintSpacing))
-                traceFootprint(p, footprint, pose);
+                traceFootprint(p, robot.footprint, pose);
             stroke(p, p.options.palette.footprint, p.options.outlineWidth, false);
 
-            cairo_new_path(p.cr);
-            std::vector<Point> points;
-            points.reserve(path.size());
-            for (const Pose2 &pose : path)
-                points.push_back(pose.position());
-            tracePoints(p, points, false);
             cairo_set_line_join(p.cr, CAIRO_LINE_JOIN_ROUND);
-            stroke(p, p.options.palette.path, p.options.pathWidth, false);
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_ROUND);
+            if (speeds.empty())
+            {
+                cairo_new_path(p.cr);
+                std::vector<Point> points;
+                points.reserve(path.size());
+                for (const Pose2 &pose : path)
+                    points.push_back(pose.position());
+                tracePoints(p, points, false);
+                stroke(p, p.options.palette.path, p.options.pathWidth, false);
+                return;
+            }
+            // Runs of steps in the same of 32 speed bands are one polyline (small SVGs, joined lines).
+            auto band = [&](std::size_t i)
+            { return std::lround(32.0 * std::clamp(speeds[i] / robot.maxSpeed, 0.0, 1.0)); };
+            for (std::size_t i = 0; i < speeds.size();)
+            {
+                std::size_t end = i + 1;
+                while (end < speeds.size() && band(end) == band(i))
+                    ++end;
+                std::vector<Point> points;
+                for (std::size_t k = i; k <= end; ++k)
+                    points.push_back(path[k].position());
+                cairo_new_path(p.cr);
+                tracePoints(p, points, false);
+                stroke(p, speedColour(band(i) / 32.0 * robot.maxSpeed, robot.maxSpeed), p.options.pathWidth, false);
+                i = end;
+            }
+            cairo_set_line_cap(p.cr, CAIRO_LINE_CAP_BUTT);
         }
 
         /** \brief An arrow from the pose's position along its heading, \e length pixels long. */

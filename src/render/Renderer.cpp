@@ -50,6 +50,14 @@ namespace ompl_frtree
             for (std::size_t i = 0; i < scene.path.size(); ++i)
                 if (!scene.path[i].isFinite())
                     throw std::invalid_argument("RenderScene::path[" + std::to_string(i) + "] is not finite");
+            if (!scene.pathSpeeds.empty() && scene.pathSpeeds.size() + 1 != scene.path.size())
+                throw std::invalid_argument("RenderScene::pathSpeeds has " + std::to_string(scene.pathSpeeds.size()) +
+                                            " values for a path of " + std::to_string(scene.path.size()) +
+                                            " poses (one per step wanted)");
+            for (double v : scene.pathSpeeds)
+                if (!std::isfinite(v) || v < 0.0)
+                    throw std::invalid_argument("RenderScene::pathSpeeds holds " + std::to_string(v) +
+                                                " (speeds are finite and non-negative)");
             for (const Point &q : scene.intermediateGoals)
                 requireFinite(q, "intermediateGoals");
             for (const RenderScan &scan : scene.scans)
@@ -78,7 +86,7 @@ namespace ompl_frtree
             cairo_restore(p.cr);
             drawBounds(p);
             drawTreeEdges(p, scene.nodes);
-            drawPath(p, scene.path, s.robot.footprint);
+            drawPath(p, scene.path, scene.pathSpeeds, s.robot);
             drawTreeNodes(p, scene.nodes);
             for (const Point &g : scene.intermediateGoals)
                 drawGoalRing(p, frame.toImage(g), options.markerRadius, options.palette.intermediateGoal);

@@ -104,6 +104,21 @@ namespace ompl_frtree
         }
     }  // namespace
 
+    std::vector<double> speedsAlong(const std::vector<TimedState> &timedPath)
+    {
+        std::vector<double> speeds;
+        for (std::size_t i = 1; i < timedPath.size(); ++i)
+        {
+            const Pose2 &a = timedPath[i - 1].pose, &b = timedPath[i].pose;
+            const double distance = (b.position() - a.position()).norm();
+            if (distance == 0.0 && a.yaw == b.yaw)
+                continue;  // waiting
+            const double dt = timedPath[i].time - timedPath[i - 1].time;
+            speeds.push_back(dt > 0.0 ? distance / dt : 0.0);
+        }
+        return speeds;
+    }
+
     RenderScene sceneFromRun(const Scenario &scenario, const FRTree &planner, std::size_t uptoReplan)
     {
         const std::vector<ReplanRecord> &history = planner.getReplanHistory();
@@ -133,6 +148,12 @@ namespace ompl_frtree
             scene.robot = r.pose;
             scene.title = scenario.name + ": replanning " + std::to_string(uptoReplan + 1) + " of " +
                           std::to_string(history.size());
+        }
+        std::vector<double> speeds = speedsAlong(planner.getTimedPath());
+        if (speeds.size() + 1 == path.size() && !scene.path.empty())
+        {
+            speeds.resize(scene.path.size() - 1);
+            scene.pathSpeeds = std::move(speeds);
         }
         for (std::size_t k = 0; k < last; ++k)
         {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ompl_frtree/render/Renderer.h"
+#include "ompl_frtree/render/SceneFromRun.h"
 #include "ompl_frtree/render/SpeedPlot.h"
 
 using namespace ompl_frtree;
@@ -433,6 +434,11 @@ TEST(Render, ErrorsNameTheFileOrField)
     RenderScene nanPath = t.scene;
     nanPath.path[4].x = std::nan("");
     EXPECT_EQ(messageOf([&] { imageFrame(nanPath); }), "RenderScene::path[4] is not finite");
+    RenderScene shortSpeeds = t.scene;
+    shortSpeeds.pathSpeeds.assign(3, 0.5);
+    EXPECT_EQ(messageOf([&] { imageFrame(shortSpeeds); }), "RenderScene::pathSpeeds has 3 values for a path of " +
+                                                               std::to_string(t.scene.path.size()) +
+                                                               " poses (one per step wanted)");
     RenderOptions badScale;
     badScale.pixelsPerMetre = -1.0;
     EXPECT_EQ(messageOf([&] { imageFrame(t.scene, badScale); }),
@@ -504,4 +510,31 @@ TEST(Render, SpeedPlotIsWrittenAndRefusesBadInput)
     EXPECT_THROW(renderSpeedPlot({path[0]}, 1.0, 0.5, file.string()), std::invalid_argument);
     EXPECT_THROW(renderSpeedPlot(path, 0.0, 0.5, file.string()), std::invalid_argument);
     EXPECT_THROW(renderSpeedPlot(path, 1.0, 0.5, "/nonexistent/dir/speed.png"), std::runtime_error);
+}
+
+TEST(Render, PathIsColouredBySpeed)
+{
+    // The first leg of the path at rest is blue, the last at the maximum speed red; the speeds of a timed path are
+    // those of its steps between distinct poses (a wait adds none).
+    TestScene t;
+    const RenderOptions options;
+    const std::size_t firstLeg = t.scene.path.size() / 3;
+    for (std::size_t i = 0; i + 1 < t.scene.path.size(); ++i)
+        t.scene.pathSpeeds.push_back(i < firstLeg ? 0.0 : 2.0 * t.scenario.robot.maxSpeed);
+    const std::filesystem::path file = tempDir("speed_path") / "run.png";
+    renderPng(t.scene, file.string(), options);
+    const Image image(file.string());
+    const ImageFrame frame = imageFrame(t.scene, options);
+    const RenderColour blue{0.1, 0.2, 0.9}, red{0.9, 0.1, 0.1};
+    const Point slow = t.scene.path[firstLeg / 2].position(), fast = Point(8.3, 3.9);  // on the last leg
+    EXPECT_TRUE(image.nearby(frame.toImage(slow), blue, 1)) << slow.transpose();
+    EXPECT_FALSE(image.nearby(frame.toImage(slow), options.palette.path, 1));
+    EXPECT_TRUE(image.nearby(frame.toImage(fast), red, 1)) << fast.transpose();
+
+    const std::vector<TimedState> timed{{Pose2(0, 0, 0), 0.0},
+                                        {Pose2(0, 0, 0), 0.5},
+                                        {Pose2(0.5, 0, 0), 1.5},
+                                        {Pose2(0.5, 0, 0.3), 2.0},
+                                        {Pose2(1.5, 0, 0.3), 2.5}};
+    EXPECT_EQ(speedsAlong(timed), (std::vector<double>{0.5, 0.0, 2.0}));
 }

@@ -55,6 +55,10 @@ namespace ompl_frtree
         std::string title;
         /** \brief The executed trajectory, drawn as a polyline with the footprint at intervals. */
         std::vector<Pose2> path;
+        /** \brief The robot's speed (m/s) along each step of \e path (path.size() - 1 values, e.g. from a timed path,
+            see speedsAlong): when given, the path is coloured by speed from blue (at rest) to red (the robot's
+            maximum speed) and the legend names the scale; otherwise it is drawn in the path colour. */
+        std::vector<double> pathSpeeds;
         /** \brief Free regions of the tree, drawn translucent. */
         std::vector<ConvexPolygon> regions;
         /** \brief The corridor the current trajectory was optimized in, highlighted above the regions. */

@@ -21,9 +21,14 @@ namespace ompl_frtree
         ReplanRecord::pathEnd, the scan of replanning k with the robot at the pose it was taken from, its
         corridor, and the intermediate goals chosen so far. Beams ending at the perception range (the smaller
         of the scenario's sensor range and the planner's) count as no-returns: their end points are not drawn
-        as dots. Throws std::out_of_range naming \e uptoReplan when it is neither WHOLE_RUN nor the index of a
-        replanning, and ompl::Exception when the planner has not solved. */
+        as dots. The path is coloured by speed (RenderScene::pathSpeeds, from FRTree::getTimedPath). Throws
+       std::out_of_range naming \e uptoReplan when it is neither WHOLE_RUN nor the index of a replanning, and
+       ompl::Exception when the planner has not solved. */
     RenderScene sceneFromRun(const Scenario &scenario, const FRTree &planner, std::size_t uptoReplan = WHOLE_RUN);
+
+    /** \brief The speed (m/s) of each step between the distinct poses of \e timedPath: the steps of the geometric
+        path it was driven along (FRTree::getExecutedPath holds each pose once; a wait adds time, not a pose). */
+    std::vector<double> speedsAlong(const std::vector<TimedState> &timedPath);
 
     /** \brief One scene per replanning of the last solve, for a step-by-step view: sceneFromRun(scenario,
         planner, k) for every k. */
