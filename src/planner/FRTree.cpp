@@ -378,6 +378,7 @@ namespace ompl_frtree
         impl_->passages.clear();
         impl_->looks.clear();
         impl_->recentScans.clear();
+        impl_->seenArea.reset();
         impl_->graph.reset();
         impl_->field.reset();
         impl_->passageEnd.clear();
@@ -504,6 +505,7 @@ namespace ompl_frtree
         data.properties["travel time REAL"] = std::to_string(stats.travelTime);
         data.properties["stopped time REAL"] = std::to_string(stats.stoppedTime);
         data.properties["emergency stops INTEGER"] = std::to_string(stats.emergencyStops);
+        data.properties["unseen refusals INTEGER"] = std::to_string(stats.unseenRefusals);
         if (!impl_->tree)
             return;
         // Vertices: the replan points of the nodes that were kept (tag = NodeStatus); edges: tree edges.

@@ -18,6 +18,9 @@ namespace ompl_frtree
     {
         // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
         constexpr int kMaxFacings = 2;
+        // A plan is checked against what was seen free at poses this far apart (m, rad).
+        constexpr double kSeenStep = 0.02;
+        constexpr double kSeenYawStep = 2.0 * M_PI / 180.0;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -171,6 +174,7 @@ namespace ompl_frtree
             }
             if (!result.success && result.message != "stopped")
                 result = m.patientOptimizer.solve(problem);
+            refuseUnseen(result);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             const bool final = last + 1 == corridor.size();
             if (!result.success)
@@ -253,6 +257,24 @@ namespace ompl_frtree
         return true;
     }
 
+    void FRTree::Impl::refuseUnseen(OptimizationResult &result)
+    {
+        // A limited view's regions rest on a few recent views (and a bridge on this cycle's): the last word is
+        // what every scan so far saw free, and the places the robot stood on.
+        if (!result.success || fullView || !seenArea)
+            return;
+        for (const Pose2 &q : result.trajectory.densify(kSeenStep, kSeenYawStep))
+            if (!seenArea->containsFootprint(robot.footprint, q))
+            {
+                OMPL_DEBUG("FRTree: the trajectory leaves what was seen free at (%.2f, %.2f, %.2f): refused", q.x, q.y,
+                           q.yaw);
+                result.success = false;
+                result.message = "the footprint leaves what the sensor saw free";
+                ++stats.unseenRefusals;
+                return;
+            }
+    }
+
     CorridorView FRTree::Impl::corridorView() const
     {
         // Bridges grow against this cycle's boundary, only where the recent scans saw free space.
@@ -321,6 +343,7 @@ namespace ompl_frtree
         tree = std::make_unique<FreeRegionTree>(start.position());
         if (goalSelection != GoalSelectionMode::Paper)
             startGlobalChoice(bounds);
+        seenArea.emplace(bounds);
         pose = start;
         path.assign(1, start);
         timedPath.assign(1, TimedState{start, 0.0, Eigen::Vector3d::Zero()});

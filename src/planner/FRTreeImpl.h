@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
+#include "ompl_frtree/decomposition/SeenFreeArea.h"
 #include "ompl_frtree/optimization/CorridorOptimizer.h"
 #include "ompl_frtree/planner/CorridorBuilder.h"
 #include "ompl_frtree/planner/FRTree.h"
@@ -131,6 +132,8 @@ namespace ompl_frtree
             ConvexPolygon place;
         };
         std::deque<SeenPlace> recentScans;
+        // Every limited-view scan of this navigation with the robot's place then: no plan leaves it.
+        std::optional<SeenFreeArea> seenArea;
         // The regions from the expanding node's anchor to where this view is taken (empty for the first view).
         std::vector<ConvexPolygon> viewApproach;
 
@@ -207,6 +210,7 @@ namespace ompl_frtree
                         const Eigen::Vector2d &goal, ReplanRecord &record, ConvexPolygon &robotArea);
         double bearingFromSensor(const Eigen::Vector2d &p) const;
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
+        void refuseUnseen(OptimizationResult &result);
         // Execution in time (FRTreeMotion.cpp).
         double clock() const;
         void appendState(const Pose2 &at, double time, const Eigen::Vector3d &command);

@@ -105,6 +105,8 @@ namespace ompl_frtree
     {
         recentScans.push_front(
             {limitRange(sensor.scan(at)), robot.footprint.polygonAt(at).inflated(ownPlaceClearance)});
+        if (seenArea && !coversFullCircle(recentScans.front().scan))
+            seenArea->add(recentScans.front().scan, robot.footprint.polygonAt(at));
         if (recentScans.size() > std::max<std::size_t>(unitedScans, 1))
             recentScans.pop_back();
         return recentScans.front().scan;
@@ -309,6 +311,7 @@ namespace ompl_frtree
             planReady = false;
             if (!result.success)
                 result = m.patientOptimizer.solve(step);
+            refuseUnseen(result);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             if (!result.success && leg == 0 && legs.size() > 1)
                 continue;  // try the two legs

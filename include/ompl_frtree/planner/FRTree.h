@@ -66,6 +66,9 @@ namespace ompl_frtree
         /** \brief Stops at once because the rest of a trajectory met a newly seen point (these may exceed the
             deceleration limit; the safety check comes first). */
         int emergencyStops{0};
+        /** \brief Plans refused because the footprint would have left what the scans saw free (a limited field
+            of view only: see SeenFreeArea); each counts as a failed optimization of its corridor. */
+        int unseenRefusals{0};
     };
 
     /** \brief A plan the robot drove: when it took over (simulated s), the robot's command then (the
