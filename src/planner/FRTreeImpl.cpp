@@ -53,10 +53,26 @@ namespace ompl_frtree
             [&] { return fullView ? ConvexPolygon() : ownPlaceRegion(decomposition, points); },
             [&] { return decomposition.decompose(pose.position() - axis, pose.position() + axis, points); },
             [&] { return decomposition.seed(pose.position(), points, 2.0 * fp.circumscribedRadius()); }};
+        const auto holds = [&](const ConvexPolygon &r)
+        { return r.containsFootprint(fp, pose, -optimizerParams.margin); };
+        if (!fullView && robot.model == RobotModel::Omnidirectional)
+        {
+            // A narrow view can leave a sliver about the robot (facing an obstacle up close): take the largest region
+            // that holds it, among these and the one the last trajectory ended in, so it can hand over behind it.
+            // A unicycle keeps the own place first: it reaches along the heading, the way a unicycle can drive.
+            ConvexPolygon best = holds(fallback) ? fallback : ConvexPolygon();
+            for (const auto &candidate : candidates)
+            {
+                ConvexPolygon region = candidate();
+                if (holds(region) && (best.isEmpty() || region.area() > best.area()))
+                    best = std::move(region);
+            }
+            return best.isEmpty() ? fallback : best;
+        }
         for (const auto &candidate : candidates)
         {
             ConvexPolygon region = candidate();
-            if (region.containsFootprint(fp, pose, -optimizerParams.margin))
+            if (holds(region))
                 return region;
         }
         return fallback;
