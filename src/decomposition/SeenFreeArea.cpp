@@ -34,7 +34,7 @@ namespace ompl_frtree
         // Newest first: the latest view usually holds the robot's next motion.
         for (auto v = views_.rbegin(); v != views_.rend(); ++v)
         {
-            if (v->place.slack(point) >= 0.0)
+            if (v->place.contains(point))
                 return true;
             const double reach = v->scan.maxRange + margin_;
             if ((point - v->scan.pose.position()).squaredNorm() < reach * reach &&

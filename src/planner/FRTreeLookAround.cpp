@@ -106,7 +106,7 @@ namespace ompl_frtree
         recentScans.push_front(
             {limitRange(sensor.scan(at)), robot.footprint.polygonAt(at).inflated(ownPlaceClearance)});
         if (seenArea && !coversFullCircle(recentScans.front().scan))
-            seenArea->add(recentScans.front().scan, robot.footprint.polygonAt(at));
+            seenArea->add(recentScans.front().scan, recentScans.front().place);
         if (recentScans.size() > std::max<std::size_t>(unitedScans, 1))
             recentScans.pop_back();
         return recentScans.front().scan;

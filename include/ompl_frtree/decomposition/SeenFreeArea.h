@@ -29,7 +29,8 @@ namespace ompl_frtree
         /** \brief Adds what \e scan saw free and \e place, where the robot stood then. */
         void add(const Scan &scan, const ConvexPolygon &place);
 
-        /** \brief True iff \e point is inside the bounds and inside a place, or seen free by a scan. */
+        /** \brief True iff \e point is inside the bounds and inside a place (its boundary included), or seen free
+            by a scan. */
         bool contains(const Eigen::Vector2d &point) const;
 
         /** \brief True iff every check point of \e footprint at \e pose is contained (see the constructor). */
