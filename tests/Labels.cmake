@@ -16,6 +16,7 @@ set(frtree_slow_tests
 set(frtree_timed_tests
     FRTree.EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution
     FRTree.GoalOnTheBoundsEndsCleanly
+    FRTree.ALimitedViewNeverPlansIntoSpaceNoScanSaw
     FRTree.ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
 set_tests_properties(${frtree_slow_tests} PROPERTIES LABELS slow)
 set_tests_properties(${frtree_timed_tests} PROPERTIES LABELS "slow;timed")

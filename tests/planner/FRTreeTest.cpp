@@ -1055,6 +1055,25 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
     }
 }
 
+TEST(FRTree, ALimitedViewNeverPlansIntoSpaceNoScanSaw)
+{
+    // The forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge region at
+    // a hand-over reached over a circle at (2.90, 4.35) that no scan had looked at, and past the world's bounds;
+    // the robot drove into it. Every plan is now checked against what was seen free (SeenFreeArea): that one is
+    // refused, and the run ends collision-free (measured: 1 refusal, 259 replannings, goal not reached).
+    ForestParams params;
+    params.density = 1.0;
+    params.seed = 69;
+    Scenario s = generateForest(params);
+    s.sensor.fovDeg = 270.0;
+    Navigation nav(s);
+    nav.planner->setGoalSelection("global");
+    nav.solve(600.0);
+    const PathCheck check = nav.check();
+    EXPECT_TRUE(check.collisionFree) << "collision at pose " << check.firstCollision;
+    EXPECT_GE(nav.planner->getStats().unseenRefusals, 1);
+}
+
 TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)
 {
     // A Clearpath Jackal-like setup (scenarios/jackal_forest.yaml): a 0.508 x 0.430 m unicycle with a 270 degree,
