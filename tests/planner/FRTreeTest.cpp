@@ -1045,7 +1045,8 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         nav.planner->setGoalSelection("global");
         const std::string what = std::string(c.world) + ", fov " + std::to_string(c.fov);
         expectReachedSafely(nav, nav.solve(600.0), what);
-        EXPECT_GT(nav.planner->getStats().looks, 0) << what;
+        if (c.fov <= 90.0)  // a 90 degree view must look around here (270 and 180 reach the goal without)
+            EXPECT_GT(nav.planner->getStats().looks, 0) << what;
         const auto &path = nav.planner->getExecutedPath();
         double driven = 0.0;
         for (std::size_t i = 1; i < path.size(); ++i)
