@@ -133,6 +133,11 @@ namespace ompl_frtree
         freeDataStates();
     }
 
+    void FRTree::setExecutionObserver(ExecutionObserver observer)
+    {
+        impl_->observer = std::move(observer);
+    }
+
     // ---------------------------------------------------------------------------------------------- parameters
 
     void FRTree::setRobot(const RobotDescription &robot)
@@ -455,7 +460,10 @@ namespace ompl_frtree
         {
             const ob::RealVectorBounds &b = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
             const Box2 bounds(Eigen::Vector2d(b.low[0], b.low[1]), Eigen::Vector2d(b.high[0], b.high[1]));
-            outcome = impl_->navigate(*sensor_, start, goal, bounds, ptc, progressReplans_, progressNodes_);
+            // The observer's stop ends the navigation as the termination condition does.
+            impl_->observerStopped = false;
+            const ob::PlannerTerminationCondition stop([this, &ptc] { return ptc() || impl_->observerStopped.load(); });
+            outcome = impl_->navigate(*sensor_, start, goal, bounds, stop, progressReplans_, progressNodes_);
         }
         catch (const std::exception &e)
         {

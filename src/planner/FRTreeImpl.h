@@ -136,6 +136,8 @@ namespace ompl_frtree
 
         Eigen::Vector3d velocity{0.0, 0.0, 0.0};
         Pose2 pose;
+        FRTree::ExecutionObserver observer;
+        std::atomic<bool> observerStopped{false};             // the observer returned false: this solve ends
         mutable std::vector<ompl::base::State *> dataStates;  // states handed out by getPlannerData()
 
         /** \brief Why a navigation ended. */

@@ -22,6 +22,8 @@ namespace ompl_frtree
         if (path.empty() || (path.back().position() - at.position()).norm() > 0.0 || path.back().yaw != at.yaw)
             path.push_back(at);
         timedPath.push_back({at, time, command});
+        if (observer && !observerStopped && !observer(timedPath.back()))
+            observerStopped = true;
         pose = at;
         velocity = command;
     }

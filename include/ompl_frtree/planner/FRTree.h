@@ -2,6 +2,7 @@
 #define OMPL_FRTREE_PLANNER_FRTREE_
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -127,6 +128,15 @@ namespace ompl_frtree
         void setSensor(const SensorPtr &sensor) { sensor_ = sensor; }
         /** \brief The sensor in use (may be null). */
         const SensorPtr &getSensor() const { return sensor_; }
+
+        /** \brief Called on the solving thread with each state of the timed path as the robot is to drive it, in
+            order (the start state excepted). It may block: a real-time driver (NavigationSession) waits there for
+            its clock to reach the state's time and sends the state's command. Returning false stops the
+            navigation: the observer is not called again and solve() ends as when its termination condition fires.
+            */
+        using ExecutionObserver = std::function<bool(const TimedState &)>;
+        /** \brief Set (or, with an empty function, remove) the execution observer. */
+        void setExecutionObserver(ExecutionObserver observer);
 
         /** \brief The robot: footprint, motion model, speed and yaw-rate limits. */
         void setRobot(const RobotDescription &robot);

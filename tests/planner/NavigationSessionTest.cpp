@@ -1,0 +1,223 @@
+// NavigationSession: FRTree driving a simulated robot through the session API on a simulated clock in lockstep with
+// the planner (deterministic), checked against the true world; cancel and stale data stop the command at once.
+#include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
+
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ompl_frtree/planner/NavigationSession.h"
+#include "ompl_frtree/world/CollisionChecker.h"
+#include "ompl_frtree/world/GroundTruth.h"
+#include "ompl_frtree/world/LidarSensor.h"
+#include "ompl_frtree/world/Scenario.h"
+#include "ompl_frtree/world/SimulatedRobot.h"
+
+using namespace ompl_frtree;
+
+namespace
+{
+    constexpr double kStep = 0.02;      // s: the simulated robot's step, odometry every step
+    constexpr int kStepsPerScan = 5;    // scans at 10 Hz
+    constexpr double kMaxTime = 150.0;  // s of simulated time
+
+    /** A scenario's true world, robot and lidar fed into a session, one simulated step at a time. */
+    struct SimulatedDrive
+    {
+        explicit SimulatedDrive(const std::string &file)
+            : scenario(loadScenario(FRTREE_SOURCE_DIR "/scenarios/" + file)),
+              world(std::make_shared<World>(scenario.world)),
+              lidar(world, scenario.sensor, 1),
+              robot(scenario.robot, scenario.start),
+              session(scenario.robot)
+        {
+            session.planner().setSensorRange(scenario.sensor.range);
+            session.planner().setGoalTolerance(scenario.goalTolerance);
+            feedOdometry();
+            feedScan();
+            driven.push_back(robot.pose());
+        }
+
+        void feedOdometry()
+        {
+            const BodyVelocity &v = robot.velocity();
+            session.feedOdometry(time, robot.pose(), Eigen::Vector3d(v.vx, v.vy, v.wz));
+        }
+        void feedScan() { session.feedScan(time, lidar.scan(robot.pose()), scenario.sensor.offset); }
+
+        /** One step: the planner gets to where it waits for the clock, the robot drives the command for kStep. */
+        Eigen::Vector3d step(bool withOdometry = true)
+        {
+            session.waitForPlanner();
+            const Eigen::Vector3d command = session.command();
+            robot.command({command.x(), command.y(), command.z()});
+            robot.step(kStep);
+            time += kStep;
+            driven.push_back(robot.pose());
+            if (withOdometry)
+                feedOdometry();
+            if (++steps % kStepsPerScan == 0)
+                feedScan();
+            session.advanceClock(time);
+            return command;
+        }
+
+        /** Steps until the navigation ends or the time runs out. */
+        void driveToEnd()
+        {
+            while (session.status() == NavigationStatus::Navigating && time < kMaxTime)
+                step();
+        }
+
+        /** Steps until the command moves the robot (false if the navigation ends first). */
+        bool driveUntilMoving()
+        {
+            while (session.status() == NavigationStatus::Navigating && time < kMaxTime)
+                if (step().head<2>().norm() > 0.1)
+                    return true;
+            return false;
+        }
+
+        Scenario scenario;
+        std::shared_ptr<World> world;
+        LidarSensor lidar;
+        SimulatedRobot robot;
+        NavigationSession session;
+        double time{0.0};
+        long steps{0};
+        std::vector<Pose2> driven;
+    };
+
+    void expectReachedCollisionFree(const std::string &file)
+    {
+        SimulatedDrive drive(file);
+        drive.session.setGoal(drive.scenario.goal);
+        ASSERT_EQ(drive.session.status(), NavigationStatus::Navigating) << drive.session.reason();
+        drive.driveToEnd();
+        EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << drive.session.reason();
+        EXPECT_LE((drive.robot.pose().position() - drive.scenario.goal).norm(), drive.scenario.goalTolerance + 0.05);
+        EXPECT_FALSE(drive.session.plan().empty());
+        EXPECT_FALSE(drive.session.freeRegions().empty());
+        EXPECT_GT(drive.session.tree().size(), 1u);
+        const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
+        const PathCheck check = checkPath(checker, drive.driven);
+        EXPECT_TRUE(check.collisionFree) << "first collision at " << drive.driven[check.firstCollision].x << ", "
+                                         << drive.driven[check.firstCollision].y;
+        EXPECT_TRUE(drive.session.command().isZero());
+        // The robot drove the planner's path: the planner's own (simulated) drive is as long.
+        const double planned = pathLength(drive.session.planner().getExecutedPath());
+        EXPECT_NEAR(check.length, planned, 0.05 * planned);
+        std::cout << file << ": driven " << check.length << " m in " << drive.time << " s, planned " << planned
+                  << " m in " << drive.session.planner().getStats().travelTime << " s" << std::endl;
+    }
+}  // namespace
+
+TEST(NavigationSession, ReachesTheSparseForestGoalCollisionFree)
+{
+    expectReachedCollisionFree("forest_sparse.yaml");
+}
+
+TEST(NavigationSession, ReachesTheMazeGoalCollisionFree)
+{
+    expectReachedCollisionFree("maze.yaml");
+}
+
+TEST(NavigationSession, ReachesTheJackalForestGoalWithAnOffset270DegreeLidar)
+{
+    expectReachedCollisionFree("jackal_forest.yaml");
+}
+
+TEST(NavigationSession, CancelStopsTheCommandAtOnceAndEndsTheNavigation)
+{
+    SimulatedDrive drive("forest_sparse.yaml");
+    drive.session.setGoal(drive.scenario.goal);
+    ASSERT_TRUE(drive.driveUntilMoving());
+    drive.session.cancel();
+    EXPECT_TRUE(drive.session.command().isZero());
+    EXPECT_EQ(drive.session.status(), NavigationStatus::Canceled);
+    EXPECT_FALSE(drive.session.waitForPlanner());  // solve() has returned
+    EXPECT_EQ(drive.session.status(), NavigationStatus::Canceled);
+    EXPECT_TRUE(drive.step().isZero());
+}
+
+TEST(NavigationSession, StaleOdometryGivesAZeroCommandAndAbortsWithTheReason)
+{
+    SimulatedDrive drive("forest_sparse.yaml");
+    drive.session.setGoal(drive.scenario.goal);
+    ASSERT_TRUE(drive.driveUntilMoving());
+    // Scans go on, odometry stops: the command stays until the timeout, then is zero.
+    const double lastOdometry = drive.time;
+    while (drive.time - lastOdometry <= 0.5 - 1e-9)
+    {
+        drive.step(false);
+        if (drive.time - lastOdometry < 0.5 - 1e-9)
+        {
+            EXPECT_EQ(drive.session.status(), NavigationStatus::Navigating) << drive.time - lastOdometry;
+        }
+    }
+    drive.step(false);
+    EXPECT_TRUE(drive.session.command().isZero());
+    EXPECT_EQ(drive.session.status(), NavigationStatus::Aborted);
+    EXPECT_NE(drive.session.reason().find("stale odometry"), std::string::npos) << drive.session.reason();
+    EXPECT_FALSE(drive.session.waitForPlanner());
+}
+
+TEST(NavigationSession, StaleScansAbortLikewise)
+{
+    SimulatedDrive drive("forest_sparse.yaml");
+    drive.session.setGoal(drive.scenario.goal);
+    ASSERT_TRUE(drive.driveUntilMoving());
+    for (int i = 0; i < 40; ++i)  // odometry only, through advanceClock-free feeding
+    {
+        drive.session.waitForPlanner();
+        drive.time += kStep;
+        drive.robot.step(kStep);
+        drive.feedOdometry();
+    }
+    EXPECT_TRUE(drive.session.command().isZero());
+    EXPECT_EQ(drive.session.status(), NavigationStatus::Aborted);
+    EXPECT_NE(drive.session.reason().find("stale scan"), std::string::npos) << drive.session.reason();
+}
+
+TEST(NavigationSession, GoalWithoutDataIsAbortedWithTheReason)
+{
+    NavigationSession session(RobotDescription{});
+    EXPECT_EQ(session.status(), NavigationStatus::Idle);
+    session.setGoal(Eigen::Vector2d(1.0, 0.0));
+    EXPECT_EQ(session.status(), NavigationStatus::Aborted);
+    EXPECT_EQ(session.reason(), "no odometry received");
+    session.feedOdometry(0.0, Pose2(), Eigen::Vector3d::Zero());
+    session.setGoal(Eigen::Vector2d(1.0, 0.0));
+    EXPECT_EQ(session.reason(), "no scan received");
+    EXPECT_TRUE(session.command().isZero());
+    EXPECT_THROW(session.setGoal(Eigen::Vector2d(NAN, 0.0)), std::invalid_argument);
+}
+
+TEST(NavigationSession, BadParametersAreRefusedByName)
+{
+    const auto message = [](const NavigationSessionParams &params)
+    {
+        try
+        {
+            NavigationSession session(RobotDescription{}, params);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    NavigationSessionParams p;
+    p.dataTimeout = 0.0;
+    EXPECT_NE(message(p).find("dataTimeout"), std::string::npos);
+    p = {};
+    p.boundsMargin = -1.0;
+    EXPECT_NE(message(p).find("boundsMargin"), std::string::npos);
+    p = {};
+    p.positionGain = NAN;
+    EXPECT_NE(message(p).find("positionGain"), std::string::npos);
+}
