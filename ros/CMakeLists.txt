@@ -22,7 +22,8 @@ function(frtree_find_ros out)
         list(APPEND missing "catkin_pkg and em for ${PYTHON_EXECUTABLE} (-DPYTHON_EXECUTABLE=/usr/bin/python3)")
     endif()
     if(NOT missing)
-        foreach(package rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros)
+        foreach(package rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros actionlib move_base_msgs
+                        visualization_msgs)
             find_package(${package} QUIET)
             if(NOT ${package}_FOUND)
                 list(APPEND missing ${package})
@@ -30,8 +31,9 @@ function(frtree_find_ros out)
         endforeach()
     endif()
     set(${out} ${missing} PARENT_SCOPE)
-    set(FRTREE_ROS_LIBRARIES ${roscpp_LIBRARIES} ${tf2_ros_LIBRARIES} PARENT_SCOPE)
-    set(FRTREE_ROS_INCLUDE_DIRS ${roscpp_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} PARENT_SCOPE)
+    set(FRTREE_ROS_LIBRARIES ${roscpp_LIBRARIES} ${tf2_ros_LIBRARIES} ${actionlib_LIBRARIES} PARENT_SCOPE)
+    set(FRTREE_ROS_INCLUDE_DIRS ${roscpp_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS}
+        ${move_base_msgs_INCLUDE_DIRS} ${visualization_msgs_INCLUDE_DIRS} PARENT_SCOPE)
 endfunction()
 
 frtree_find_ros(missing)
@@ -58,6 +60,8 @@ function(frtree_ros_node name)
 endfunction()
 
 frtree_ros_node(frtree_sim_node SOURCES src/frtree_sim_node.cpp src/SimNode.cpp LAYERS world)
+frtree_ros_node(frtree_navigation_node SOURCES src/navigation/frtree_navigation_node.cpp src/navigation/NavigationNode.cpp
+                LAYERS planner)  # its own directory: the sim node may not include its planner headers
 
 set(share ${CMAKE_INSTALL_DATADIR}/ompl_frtree)
 install(FILES package.xml setup.bash DESTINATION ${share})

@@ -16,6 +16,9 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
+  <depend>visualization_msgs</depend>
   <export>
     <build_type>cmake</build_type>
   </export>
