@@ -65,7 +65,7 @@ frtree_ros_node(frtree_navigation_node SOURCES src/navigation/frtree_navigation_
 
 set(share ${CMAKE_INSTALL_DATADIR}/ompl_frtree)
 install(FILES package.xml setup.bash DESTINATION ${share})
-install(DIRECTORY launch DESTINATION ${share})
+install(DIRECTORY launch rviz DESTINATION ${share})
 # roslaunch finds a package's executables under PREFIX/lib/<package> for /usr and for every CMAKE_PREFIX_PATH entry
 # holding a .catkin marker (catkin's find_in_workspaces): the marker makes any other prefix one of them.
 if(NOT CMAKE_INSTALL_PREFIX STREQUAL "/usr")

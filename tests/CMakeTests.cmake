@@ -30,3 +30,18 @@ if(frtree_with_ros)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_sim_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties(RosSim.DrivesAndReportsCollision PROPERTIES TIMEOUT 300 LABELS "ros;package")
 endif()
+
+# RosNavigation.*: frtree_navigation_node driving frtree_sim_node through the move_base action
+# (tests/ros/run_navigation_test.sh), one case per scenario; the Jackal forest has a 270 degree lidar mounted off the
+# robot's centre. Labels as RosSim.*.
+if(frtree_with_ros)
+    foreach(case "ForestSucceedsAndCancelStops;forest_sparse" "MazeSucceedsAndCancelStops;maze"
+                 "Jackal270DegreeOffsetScanSucceedsAndCancelStops;jackal_forest")
+        list(GET case 0 name)
+        list(GET case 1 scenario)
+        add_test(NAME RosNavigation.${name}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_navigation_test.sh ${PROJECT_BINARY_DIR}
+                         ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml ${scenario})
+        set_tests_properties(RosNavigation.${name} PROPERTIES TIMEOUT 300 LABELS "ros;package")
+    endforeach()
+endif()
