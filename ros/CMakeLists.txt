@@ -22,8 +22,8 @@ function(frtree_find_ros out)
         list(APPEND missing "catkin_pkg and em for ${PYTHON_EXECUTABLE} (-DPYTHON_EXECUTABLE=/usr/bin/python3)")
     endif()
     if(NOT missing)
-        foreach(package rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros actionlib move_base_msgs
-                        visualization_msgs)
+        foreach(package rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros tf2_msgs actionlib
+                        move_base_msgs visualization_msgs)
             find_package(${package} QUIET)
             if(NOT ${package}_FOUND)
                 list(APPEND missing ${package})
@@ -61,7 +61,36 @@ endfunction()
 
 frtree_ros_node(frtree_sim_node SOURCES src/frtree_sim_node.cpp src/SimNode.cpp LAYERS world)
 frtree_ros_node(frtree_navigation_node SOURCES src/navigation/frtree_navigation_node.cpp src/navigation/NavigationNode.cpp
+                src/navigation/OdometryHistory.cpp src/navigation/RosConversions.cpp
                 LAYERS planner)  # its own directory: the sim node may not include its planner headers
+# frtree_replay reads bags with librosbag directly: Debian's rosbag CMake config pulls in pluginlib's, which needs
+# ROS 2's ament at configure time.
+find_library(FRTREE_ROSBAG_LIBRARY rosbag)
+find_library(FRTREE_ROSBAG_STORAGE_LIBRARY rosbag_storage)
+find_path(FRTREE_ROSBAG_INCLUDE_DIR rosbag/bag.h)
+# bag.h includes pluginlib's headers, they class_loader's, rcpputils', rcutils' and ament_index_cpp's, which Debian
+# installs one directory down (/usr/include/NAME/NAME).
+set(rosbag_include_dirs ${FRTREE_ROSBAG_INCLUDE_DIR})
+set(rosbag_found TRUE)
+foreach(pair "pluginlib;class_loader.hpp" "class_loader;multi_library_class_loader.hpp" "rcpputils;shared_library.hpp"
+             "rcutils;types.h" "ament_index_cpp;get_package_prefix.hpp")
+    list(GET pair 0 package)
+    list(GET pair 1 header)
+    find_path(FRTREE_${package}_INCLUDE_DIR ${package}/${header} PATH_SUFFIXES ${package})
+    list(APPEND rosbag_include_dirs ${FRTREE_${package}_INCLUDE_DIR})
+    if(NOT FRTREE_${package}_INCLUDE_DIR)
+        set(rosbag_found FALSE)
+    endif()
+endforeach()
+if(FRTREE_ROSBAG_LIBRARY AND FRTREE_ROSBAG_STORAGE_LIBRARY AND FRTREE_ROSBAG_INCLUDE_DIR AND rosbag_found)
+    frtree_ros_node(frtree_replay SOURCES src/navigation/frtree_replay.cpp src/navigation/OdometryHistory.cpp
+                    src/navigation/RosConversions.cpp LAYERS planner)
+    target_link_libraries(frtree_replay PRIVATE ${FRTREE_ROSBAG_LIBRARY} ${FRTREE_ROSBAG_STORAGE_LIBRARY})
+    target_include_directories(frtree_replay SYSTEM PRIVATE ${rosbag_include_dirs})
+    set_property(GLOBAL PROPERTY FRTREE_WITH_REPLAY TRUE)
+else()
+    message(STATUS "ompl_frtree: frtree_replay OFF (librosbag not found; scripts/install-deps.sh --ros installs it)")
+endif()
 
 set(share ${CMAKE_INSTALL_DATADIR}/ompl_frtree)
 install(FILES package.xml setup.bash DESTINATION ${share})

@@ -19,6 +19,8 @@
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <export>
     <build_type>cmake</build_type>
   </export>

@@ -1,5 +1,7 @@
 #include "NavigationNode.h"
 
+#include "RosConversions.h"
+
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseActionGoal.h>
 #include <nav_msgs/Path.h>
@@ -83,33 +85,6 @@ namespace ompl_frtree_ros
             }
         }
 
-        double yawOf(const geometry_msgs::Quaternion &q)
-        {
-            return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-        }
-
-        Pose2 poseOf(const geometry_msgs::Pose &p)
-        {
-            return Pose2(p.position.x, p.position.y, yawOf(p.orientation));
-        }
-
-        Pose2 poseOf(const geometry_msgs::Transform &t)
-        {
-            return Pose2(t.translation.x, t.translation.y, yawOf(t.rotation));
-        }
-
-        geometry_msgs::PoseStamped stamped(const Pose2 &pose, const std::string &frame, const ros::Time &stamp)
-        {
-            geometry_msgs::PoseStamped p;
-            p.header.frame_id = frame;
-            p.header.stamp = stamp;
-            p.pose.position.x = pose.x;
-            p.pose.position.y = pose.y;
-            p.pose.orientation.z = std::sin(pose.yaw / 2.0);
-            p.pose.orientation.w = std::cos(pose.yaw / 2.0);
-            return p;
-        }
-
         geometry_msgs::Point point(const Eigen::Vector2d &p)
         {
             geometry_msgs::Point q;
@@ -127,31 +102,6 @@ namespace ompl_frtree_ros
             c.b = b;
             c.a = 1.0f;
             return c;
-        }
-
-        // The LaserScan's beams in increasing angle in [-pi, pi) (any angle range, either direction); a beam that
-        // is not a valid return (NaN, +inf, beyond range_max) has none, one nearer than range_min is at range_min.
-        ompl_frtree::Scan beams(const sensor_msgs::LaserScan &scan)
-        {
-            std::vector<std::pair<double, double>> beams;
-            for (std::size_t i = 0; i < scan.ranges.size(); ++i)
-            {
-                double r = scan.ranges[i];
-                if (std::isnan(r) || r > scan.range_max)
-                    r = INFINITY;
-                else if (r < scan.range_min)
-                    r = scan.range_min;
-                beams.emplace_back(ompl_frtree::wrapAngle(scan.angle_min + i * scan.angle_increment), r);
-            }
-            std::sort(beams.begin(), beams.end());
-            ompl_frtree::Scan out;
-            out.maxRange = scan.range_max;
-            for (const auto &[angle, range] : beams)
-            {
-                out.angles.push_back(angle);
-                out.ranges.push_back(range);
-            }
-            return out;
         }
 
         visualization_msgs::Marker marker(const std::string &frame, const std::string &ns, int id, int type)
@@ -273,27 +223,11 @@ namespace ompl_frtree_ros
         }
         const double time = odom.header.stamp.toSec();
         const Pose2 pose = poseOf(odom.pose.pose);
-        odomHistory_.emplace_back(time, pose);
-        while (odomHistory_.size() > 2 && odomHistory_.front().first < time - 1.0)
-            odomHistory_.pop_front();
+        odomHistory_.add(time, pose);
         const auto &twist = odom.twist.twist;
         session_.feedOdometry(time, pose, Eigen::Vector3d(twist.linear.x, twist.linear.y, twist.angular.z));
         if (pendingScan_ && feedScan(*pendingScan_))
             pendingScan_.reset();
-    }
-
-    std::optional<Pose2> NavigationNode::odomPoseAt(double time) const
-    {
-        for (std::size_t i = 1; i < odomHistory_.size(); ++i)
-        {
-            const auto &[t0, p0] = odomHistory_[i - 1];
-            const auto &[t1, p1] = odomHistory_[i];
-            if (time >= t0 && time <= t1)
-                return p0.interpolate(p1, t1 > t0 ? (time - t0) / (t1 - t0) : 1.0);
-        }
-        if (!odomHistory_.empty() && time == odomHistory_.back().first)
-            return odomHistory_.back().second;
-        return std::nullopt;
     }
 
     void NavigationNode::onScan(const sensor_msgs::LaserScan::ConstPtr &scan)
@@ -306,10 +240,10 @@ namespace ompl_frtree_ros
         // The scan's pose: the odometry pose at its stamp composed with the scan frame's mounting on the base (tf);
         // a scan newer than the odometry waits for it (false).
         const double time = msg.header.stamp.toSec();
-        const std::optional<Pose2> base = odomPoseAt(time);
+        const std::optional<Pose2> base = odomHistory_.at(time);
         if (!base)
         {
-            if (!odomHistory_.empty() && time > odomHistory_.back().first)
+            if (odomHistory_.ahead(time))
                 return false;
             ROS_WARN_THROTTLE(5.0, "frtree_navigation_node: a scan at %.3f s has no odometry around it: dropped", time);
             return true;
@@ -326,7 +260,7 @@ namespace ompl_frtree_ros
                               params_.baseFrame.c_str(), msg.header.frame_id.c_str(), e.what());
             return true;
         }
-        ompl_frtree::Scan scan = beams(msg);
+        ompl_frtree::Scan scan = toScan(msg);
         scan.pose = base->compose(mounting);
         session_.feedScan(time, scan, mounting);
         return true;
@@ -397,8 +331,8 @@ namespace ompl_frtree_ros
                 if (!odomHistory_.empty())
                 {
                     move_base_msgs::MoveBaseFeedback feedback;
-                    feedback.base_position =
-                        stamped(odomHistory_.back().second, params_.odomFrame, ros::Time(odomHistory_.back().first));
+                    const auto &[time, pose] = odomHistory_.latest();
+                    feedback.base_position = stamped(pose, params_.odomFrame, ros::Time(time));
                     server_.publishFeedback(feedback);
                 }
                 break;

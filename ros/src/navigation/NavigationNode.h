@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "OdometryHistory.h"
 #include "ompl_frtree/planner/NavigationSession.h"
 
 namespace ompl_frtree_ros
@@ -55,7 +56,6 @@ namespace ompl_frtree_ros
         void onSimpleGoal(const geometry_msgs::PoseStamped &goal);
         void onControl(const ros::TimerEvent &);
         void onVisualize(const ros::TimerEvent &);
-        std::optional<ompl_frtree::Pose2> odomPoseAt(double time) const;
 
         NavigationNodeParams params_;
         ompl_frtree::NavigationSession session_;
@@ -65,7 +65,7 @@ namespace ompl_frtree_ros
         ros::Subscriber odom_, scan_, simpleGoal_;
         ros::Publisher cmdVel_, plan_, regions_, tree_, actionGoal_;
         ros::Timer control_, visualize_;
-        std::deque<std::pair<double, ompl_frtree::Pose2>> odomHistory_;  // the last second, for scans' stamps
+        OdometryHistory odomHistory_;
         sensor_msgs::LaserScan::ConstPtr pendingScan_;  // newer than the latest odometry: fed once it arrives
         bool warnedStale_{false};
     };
