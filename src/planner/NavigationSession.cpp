@@ -122,7 +122,9 @@ namespace ompl_frtree
     void NavigationSession::advanceLocked(double time)
     {
         now_ = std::max(now_, time);
-        if (status_ == NavigationStatus::Navigating)
+        if (awaitingData_)
+            startIfReadyLocked();
+        else if (status_ == NavigationStatus::Navigating)
         {
             const std::string stale = staleLocked();
             if (!stale.empty())
@@ -168,35 +170,49 @@ namespace ompl_frtree
         plan_.clear();
         tree_.clear();
         plansSeen_ = historySeen_ = 0;
+        status_ = NavigationStatus::Navigating;
+        stop_ = false;
+        awaitingData_ = true;
+        goalTime_ = now_;
+        startIfReadyLocked();
+    }
+
+    void NavigationSession::startIfReadyLocked()
+    {
+        // A goal waits up to dataTimeout for fresh data (a node's subscriptions may still be coming up).
         const std::string stale = staleLocked();
         if (!stale.empty())
         {
-            status_ = NavigationStatus::Aborted;
-            reason_ = stale;
+            if (!std::isfinite(goalTime_))
+                goalTime_ = now_;  // the first clock after the goal
+            if (std::isfinite(goalTime_) && now_ - goalTime_ > params_.dataTimeout)
+            {
+                awaitingData_ = false;
+                abortLocked(stale);
+            }
             return;
         }
+        awaitingData_ = false;
         Box2 bounds(odomPose_.position());
-        bounds.extend(goal);
-        const Eigen::Vector2d margin = Eigen::Vector2d::Constant(params_.boundsMargin + planner_->getGoalTolerance());
+        bounds.extend(goal_);
+        const double margin = params_.boundsMargin + planner_->getGoalTolerance();
         ob::RealVectorBounds b(2);
         for (int i = 0; i < 2; ++i)
         {
-            b.low[i] = bounds.min()[i] - margin[i];
-            b.high[i] = bounds.max()[i] + margin[i];
+            b.low[i] = bounds.min()[i] - margin;
+            b.high[i] = bounds.max()[i] + margin;
         }
         si_->getStateSpace()->as<ob::SE2StateSpace>()->setBounds(b);
         auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
         pdef->setStartAndGoalStates(poseScopedState(si_->getStateSpace(), odomPose_),
-                                    poseScopedState(si_->getStateSpace(), Pose2(goal, 0.0)),
+                                    poseScopedState(si_->getStateSpace(), Pose2(goal_, 0.0)),
                                     planner_->getGoalTolerance());
         planner_->setProblemDefinition(pdef);
         if (!planner_->isSetup())
             planner_->setup();
         anchor_ = now_;
         from_ = to_ = TimedState{odomPose_, 0.0, Eigen::Vector3d::Zero()};
-        stop_ = false;
         running_ = true;
-        status_ = NavigationStatus::Navigating;
         worker_ = std::thread([this] { run(); });
     }
 
@@ -207,6 +223,7 @@ namespace ompl_frtree
             return;
         status_ = NavigationStatus::Canceled;
         stop_ = true;
+        awaitingData_ = false;
         changed_.notify_all();
     }
 
@@ -278,7 +295,7 @@ namespace ompl_frtree
     {
         std::lock_guard<std::mutex> lock(mutex_);
         advanceLocked(now_);
-        if (status_ != NavigationStatus::Navigating)
+        if (status_ != NavigationStatus::Navigating || awaitingData_)
             return Eigen::Vector3d::Zero();
         return trackLocked();
     }

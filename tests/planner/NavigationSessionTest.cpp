@@ -183,18 +183,45 @@ TEST(NavigationSession, StaleScansAbortLikewise)
     EXPECT_NE(drive.session.reason().find("stale scan"), std::string::npos) << drive.session.reason();
 }
 
-TEST(NavigationSession, GoalWithoutDataIsAbortedWithTheReason)
+TEST(NavigationSession, GoalWithoutDataWaitsForItUpToTheTimeoutThenAborts)
 {
     NavigationSession session(RobotDescription{});
     EXPECT_EQ(session.status(), NavigationStatus::Idle);
     session.setGoal(Eigen::Vector2d(1.0, 0.0));
+    session.advanceClock(0.0);
+    EXPECT_EQ(session.status(), NavigationStatus::Navigating);
+    EXPECT_TRUE(session.command().isZero());
+    session.advanceClock(0.5);
+    EXPECT_EQ(session.status(), NavigationStatus::Navigating);
+    session.advanceClock(0.52);
     EXPECT_EQ(session.status(), NavigationStatus::Aborted);
     EXPECT_EQ(session.reason(), "no odometry received");
-    session.feedOdometry(0.0, Pose2(), Eigen::Vector3d::Zero());
+    session.feedOdometry(1.0, Pose2(), Eigen::Vector3d::Zero());
     session.setGoal(Eigen::Vector2d(1.0, 0.0));
+    session.feedOdometry(1.5, Pose2(), Eigen::Vector3d::Zero());
+    EXPECT_EQ(session.status(), NavigationStatus::Navigating);
+    session.feedOdometry(1.52, Pose2(), Eigen::Vector3d::Zero());
+    EXPECT_EQ(session.status(), NavigationStatus::Aborted);
     EXPECT_EQ(session.reason(), "no scan received");
     EXPECT_TRUE(session.command().isZero());
     EXPECT_THROW(session.setGoal(Eigen::Vector2d(NAN, 0.0)), std::invalid_argument);
+}
+
+TEST(NavigationSession, GoalStartsWhenTheDataArrivesWithinTheTimeout)
+{
+    SimulatedDrive drive("forest_sparse.yaml");
+    NavigationSession &session = drive.session;
+    session.setGoal(drive.scenario.goal);  // data at t = 0: it starts at once
+    ASSERT_TRUE(session.waitForPlanner());
+    NavigationSession late(drive.scenario.robot);
+    late.planner().setSensorRange(drive.scenario.sensor.range);
+    late.advanceClock(0.0);
+    late.setGoal(drive.scenario.goal);
+    late.feedOdometry(0.2, drive.robot.pose(), Eigen::Vector3d::Zero());
+    EXPECT_FALSE(late.waitForPlanner());  // no scan yet: the planner has not started
+    late.feedScan(0.4, drive.lidar.scan(drive.robot.pose()), drive.scenario.sensor.offset);
+    EXPECT_EQ(late.status(), NavigationStatus::Navigating) << late.reason();
+    EXPECT_TRUE(late.waitForPlanner());  // started: it waits for the clock
 }
 
 TEST(NavigationSession, BadParametersAreRefusedByName)

@@ -8,6 +8,7 @@ import sys
 import time
 
 import actionlib
+import rosgraph
 import rospy
 import yaml
 from actionlib_msgs.msg import GoalStatus
@@ -103,8 +104,16 @@ def main(scenario_file):
     client = Client()
     check(client.action.wait_for_server(rospy.Duration(WAIT)), "the move_base action server is up")
     wait_until(lambda: client.odoms, "odometry")
-    # The navigation node's subscriptions come up with it: a goal before its first odometry and scan is aborted.
-    wait_until(lambda: client.odoms[-1][0] > 2.0, "2 s of sim time")
+    # The navigation node's subscriptions come up with it: a goal long before its first odometry and scan is aborted.
+    master = rosgraph.Master(rospy.get_name())
+
+    def subscribed():
+        subscribers = dict(master.getSystemState()[1])
+        return all("/frtree_navigation" in subscribers.get(t, []) for t in ("/scan", "/odom"))
+
+    wait_until(subscribed, "frtree_navigation to subscribe to scan and odom")
+    since = client.odoms[-1][0]
+    wait_until(lambda: client.odoms[-1][0] > since + 1.0, "1 s of sim time")
     client.cancel_stops(goal)
     client.navigate(goal, tolerance)
     check(not client.collided, "no collision message was true")

@@ -78,8 +78,9 @@ namespace ompl_frtree
         void advanceClock(double time);
 
         /** \brief Navigate to \e goal (odometry frame) from the latest odometry pose, ending any navigation under
-            way (it becomes Canceled). Without a fresh scan and odometry the new navigation is Aborted at once,
-            with the reason. Throws std::invalid_argument for a goal that is not finite. */
+            way (it becomes Canceled). Without a fresh scan and odometry it waits for them (Navigating, a zero
+            command) up to NavigationSessionParams::dataTimeout of the clock, then is Aborted with the reason. Throws
+            std::invalid_argument for a goal that is not finite. */
         void setGoal(const Eigen::Vector2d &goal);
         /** \brief End the navigation under way: the command is zero at once, the status Canceled. */
         void cancel();
@@ -110,6 +111,7 @@ namespace ompl_frtree
 
         bool onState(const TimedState &state);
         void run();
+        void startIfReadyLocked();
         void stopWorker();
         void advanceLocked(double time);
         void abortLocked(const std::string &reason);
@@ -134,8 +136,10 @@ namespace ompl_frtree
         NavigationStatus status_{NavigationStatus::Idle};
         std::string reason_;
         Eigen::Vector2d goal_{0.0, 0.0};
-        bool stop_{false};     // the worker is to end (cancel, abort)
-        bool running_{false};  // the worker is in solve()
+        bool stop_{false};          // the worker is to end (cancel, abort)
+        bool running_{false};       // the worker is in solve()
+        bool awaitingData_{false};  // a goal waits for fresh data (since goalTime_) to start
+        double goalTime_{-INFINITY};
         bool waiting_{false};  // the worker waits for the clock to reach waitUntil_
         double waitUntil_{0.0};
         // Planner time t is fed time anchor_ + t; the state driven last, the one being driven and its command.

@@ -271,10 +271,10 @@ namespace ompl_frtree_ros
         const auto goal = server_.acceptNewGoal();
         const auto &target = goal->target_pose;
         Eigen::Vector2d position;
-        try
+        try  // waiting briefly: the single-threaded callbacks (cmd_vel among them) wait meanwhile
         {
             const Pose2 frame = poseOf(
-                tfBuffer_.lookupTransform(params_.odomFrame, target.header.frame_id, ros::Time(0), ros::Duration(1.0))
+                tfBuffer_.lookupTransform(params_.odomFrame, target.header.frame_id, ros::Time(0), ros::Duration(0.2))
                     .transform);
             position = frame.transform(Eigen::Vector2d(target.pose.position.x, target.pose.position.y));
         }
