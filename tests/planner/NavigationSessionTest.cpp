@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ompl_frtree/planner/NavigationSession.h"
@@ -92,9 +93,21 @@ namespace
         std::vector<Pose2> driven;
     };
 
-    void expectReachedCollisionFree(const std::string &file)
+    void expectReachedCollisionFree(const std::string &file, bool driveOn = false)
     {
         SimulatedDrive drive(file);
+        if (driveOn)
+        {
+            // The robot drives on while planning, within acceleration limits the simulated robot shares.
+            for (const auto &[name, value] : {std::pair<const char *, const char *>{"drive_on", "1"},
+                                              {"max_acceleration", "1.0"},
+                                              {"max_yaw_acceleration", "2.0"}})
+                ASSERT_TRUE(drive.session.planner().params().setParam(name, value)) << name;
+            SimulatedRobotParams limits;
+            limits.maxAcceleration = 1.0;
+            limits.maxYawAcceleration = 2.0;
+            drive.robot = SimulatedRobot(drive.scenario.robot, drive.scenario.start, limits);
+        }
         drive.session.setGoal(drive.scenario.goal);
         ASSERT_EQ(drive.session.status(), NavigationStatus::Navigating) << drive.session.reason();
         drive.driveToEnd();
@@ -129,6 +142,11 @@ TEST(NavigationSession, ReachesTheMazeGoalCollisionFree)
 TEST(NavigationSession, ReachesTheJackalForestGoalWithAnOffset270DegreeLidar)
 {
     expectReachedCollisionFree("jackal_forest.yaml");
+}
+
+TEST(NavigationSession, ReachesTheSparseForestGoalDrivingOnWithAccelerationLimits)
+{
+    expectReachedCollisionFree("forest_sparse.yaml", true);
 }
 
 TEST(NavigationSession, CancelStopsTheCommandAtOnceAndEndsTheNavigation)
