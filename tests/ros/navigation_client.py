@@ -2,7 +2,7 @@
 """The client of RosNavigation.* (tests/ros/run_navigation_test.sh): on SCENARIO, a goal sent on
 move_base_simple/goal and canceled through the move_base action stops the robot within 0.5 s of sim time; then the
 scenario's goal, sent in the map frame through the move_base action, is SUCCEEDED with the robot within the goal
-tolerance and no collision message true. Every wait is bounded; exit 0 when all checks pass, 1 otherwise."""
+tolerance; a goal in an unknown frame is ABORTED with the reason; no collision message was true. Every wait is bounded; exit 0 when all checks pass, 1 otherwise."""
 import math
 import sys
 import time
@@ -68,18 +68,29 @@ class Client:
 
         def moving():
             for status in self.results[results:]:
-                raise AssertionError("the goal ended before the robot moved: state %d, '%s'" % (status.status, status.text))
+                if status.status == GoalStatus.ABORTED:
+                    raise AssertionError("the goal ended before the robot moved: state %d, '%s'" % (status.status, status.text))
             return any(speed(o) > 0.1 for _, o in self.odoms[start:])
 
         self.simple_goal.publish(self.goal_pose(*goal))
         wait_until(moving, "the robot to move", NAVIGATION_WAIT)
         self.action.cancel_all_goals()
-        canceled = self.odoms[-1][0]  # sim time (rospy may run on the wall clock: it started before /use_sim_time)
+        canceled = self.odoms[-1][0]  # the sim time of the cancel, by the odometry stamps the check uses
         wait_until(lambda: self.odoms[-1][0] > canceled + 1.0,
                    lambda: "1 s of odometry after the cancel at %.2f s (the last at %.2f s)" % (canceled, self.odoms[-1][0]))
         after = [(t, o) for t, o in self.odoms if t >= canceled + 0.5]
         check(all(speed(o) < 1e-3 for _, o in after),
               "at rest from 0.5 s of sim time after the cancel (max speed %.4f)" % max(speed(o) for _, o in after))
+
+    def unknown_frame_aborts(self):
+        """A goal in a frame tf does not know is ABORTED with the reason."""
+        target = MoveBaseGoal()
+        target.target_pose = self.goal_pose(1.0, 1.0, frame="nowhere")
+        self.action.send_goal(target)
+        wait_until(lambda: self.action.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE), "the goal to end")
+        text = self.action.get_goal_status_text()
+        check(self.action.get_state() == GoalStatus.ABORTED and "cannot transform the goal from frame 'nowhere'" in text,
+              "a goal in an unknown frame is ABORTED: '%s'" % text)
 
     def navigate(self, goal, tolerance):
         target = MoveBaseGoal()
@@ -100,12 +111,21 @@ def main(scenario_file):
         scenario = yaml.safe_load(f)
     goal = scenario["goal"][:2]
     tolerance = scenario.get("goal_tolerance", 0.3)
+    # On the simulator's clock like the nodes (goal stamps are compared with the node's): /use_sim_time before init.
+    master = rosgraph.Master("/navigation_client")
+
+    def sim_time_set():
+        try:
+            return master.getParam("/use_sim_time")
+        except rosgraph.MasterError:
+            return False
+
+    wait_until(sim_time_set, "/use_sim_time")
     rospy.init_node("navigation_client")
     client = Client()
     check(client.action.wait_for_server(rospy.Duration(WAIT)), "the move_base action server is up")
     wait_until(lambda: client.odoms, "odometry")
     # The navigation node's subscriptions come up with it: a goal long before its first odometry and scan is aborted.
-    master = rosgraph.Master(rospy.get_name())
 
     def subscribed():
         subscribers = dict(master.getSystemState()[1])
@@ -116,6 +136,7 @@ def main(scenario_file):
     wait_until(lambda: client.odoms[-1][0] > since + 1.0, "1 s of sim time")
     client.cancel_stops(goal)
     client.navigate(goal, tolerance)
+    client.unknown_frame_aborts()
     check(not client.collided, "no collision message was true")
 
 

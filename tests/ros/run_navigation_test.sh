@@ -48,11 +48,17 @@ if [ -x "$replay" ]; then
     fi
     echo "ok: frtree_replay without --goal ends with exit code 2 naming it"
 fi
-# A parameter out of FRTree's range ends the node with exit code 2 and the parameter's name.
-code=0
-timeout 30 "$work/install/lib/ompl_frtree/frtree_navigation_node" __name:=bad_parameter _max_speed:=-1 \
-    > "$work/bad_parameter.log" 2>&1 || code=$?
-if [ "$code" -ne 2 ] || ! grep -q "~max_speed" "$work/bad_parameter.log"; then
-    echo "FAILED: a bad ~max_speed gave exit code $code:"; cat "$work/bad_parameter.log"; exit 1
-fi
-echo "ok: a bad ~max_speed ends the node with exit code 2 naming it"
+# A parameter out of FRTree's range, or a footprint that is not a polygon, ends the node with exit code 2 and the
+# parameter's name.
+bad_parameter() {
+    local name=$1 code=0
+    shift
+    timeout 30 "$work/install/lib/ompl_frtree/frtree_navigation_node" __name:=bad_parameter "$@" \
+        > "$work/bad_parameter.log" 2>&1 || code=$?
+    if [ "$code" -ne 2 ] || ! grep -q "~$name" "$work/bad_parameter.log"; then
+        echo "FAILED: a bad ~$name gave exit code $code:"; cat "$work/bad_parameter.log"; exit 1
+    fi
+    echo "ok: a bad ~$name ends the node with exit code 2 naming it"
+}
+bad_parameter max_speed _max_speed:=-1
+bad_parameter footprint "_footprint:=[[0, 0], [1, 0]]"
