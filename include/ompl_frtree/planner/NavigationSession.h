@@ -72,7 +72,8 @@ namespace ompl_frtree
         /** \brief A scan taken at \e time; its Scan::pose is the sensor's pose in the odometry frame then, and
             \e mounting the sensor's pose on the robot (body frame). */
         void feedScan(double time, const Scan &scan, const Pose2 &mounting);
-        /** \brief The robot's pose (odometry frame) and body velocity (vx, vy, yaw rate) at \e time. */
+        /** \brief The robot's pose (odometry frame) and body velocity (vx, vy, yaw rate) at \e time. The velocity is
+            not used yet: the feedback is on the pose, and each plan starts from the planner's own command. */
         void feedOdometry(double time, const Pose2 &pose, const Eigen::Vector3d &velocity);
         /** \brief Advance the clock without data (a timer): stale data is noticed even when nothing arrives. */
         void advanceClock(double time);
