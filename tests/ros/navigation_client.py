@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The client of RosNavigation.* (tests/ros/run_navigation_test.sh): on SCENARIO, a goal sent on
 move_base_simple/goal and canceled through the move_base action stops the robot within 0.5 s of sim time; then the
-scenario's goal, sent in the map frame through the move_base action, is SUCCEEDED with the robot within the goal
+scenario's goal, sent in the map frame through the move_base action, gives feedback and is preempted by the same
+goal sent again, which is SUCCEEDED with the robot within the goal
 tolerance; a goal in an unknown frame is ABORTED with the reason; no collision message was true. Every wait is bounded; exit 0 when all checks pass, 1 otherwise."""
 import math
 import sys
@@ -13,7 +14,7 @@ import rospy
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
-from move_base_msgs.msg import MoveBaseAction, MoveBaseActionResult, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction, MoveBaseActionFeedback, MoveBaseActionResult, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool
 
@@ -48,6 +49,9 @@ class Client:
         rospy.Subscriber("collision", Bool, self.on_collision)
         self.results = []  # every move_base result's status
         rospy.Subscriber("move_base/result", MoveBaseActionResult, lambda m: self.results.append(m.status))
+        self.feedback = []  # every move_base feedback's base position
+        rospy.Subscriber("move_base/feedback", MoveBaseActionFeedback,
+                         lambda m: self.feedback.append(m.feedback.base_position))
         self.simple_goal = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
         self.action = actionlib.SimpleActionClient("move_base", MoveBaseAction)
 
@@ -93,9 +97,25 @@ class Client:
               "a goal in an unknown frame is ABORTED: '%s'" % text)
 
     def navigate(self, goal, tolerance):
+        """The goal through the action: a first one, under way with feedback, is preempted by a second (the same
+        goal), which is SUCCEEDED."""
         target = MoveBaseGoal()
         target.target_pose = self.goal_pose(*goal)
+        feedback, results = len(self.feedback), len(self.results)
         self.action.send_goal(target)
+        wait_until(lambda: len(self.feedback) > feedback + 5, "feedback of the first goal", NAVIGATION_WAIT)
+        latest = self.feedback[-1]
+        p = self.odoms[-1][1].pose.pose.position
+        check(latest.header.frame_id == "odom" and
+              math.hypot(latest.pose.position.x - p.x, latest.pose.position.y - p.y) < 0.5,
+              "feedback gives the robot's pose in odom (%.2f, %.2f)" % (latest.pose.position.x, latest.pose.position.y))
+        first = self.action.gh.comm_state_machine.action_goal.goal_id.id
+        self.action.send_goal(target)
+        def preempted():
+            return any(s.goal_id.id == first and s.status == GoalStatus.PREEMPTED for s in self.results[results:])
+
+        wait_until(preempted, "the first goal to be PREEMPTED")
+        check(preempted(), "a second goal preempts the first (PREEMPTED)")
         wait_until(lambda: self.action.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
                    "the navigation to end", NAVIGATION_WAIT)
         state = self.action.get_state()
