@@ -7,10 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "../support/ExceptionMessage.h"
 #include "ompl_frtree/decomposition/SeenFreeArea.h"
 
 using namespace ompl_frtree;
 using Eigen::Vector2d;
+using ompl_frtree::testing::messageOf;
 
 namespace
 {
@@ -31,19 +33,6 @@ namespace
         for (const auto &h : hits)
             scan.ranges[h.first] = h.second;
         return scan;
-    }
-
-    std::string messageOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::invalid_argument &e)
-        {
-            return e.what();
-        }
-        return "no exception";
     }
 }  // namespace
 

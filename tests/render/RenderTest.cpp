@@ -14,11 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "../support/ExceptionMessage.h"
 #include "ompl_frtree/render/Renderer.h"
 #include "ompl_frtree/render/SceneFromRun.h"
 #include "ompl_frtree/render/SpeedPlot.h"
 
 using namespace ompl_frtree;
+using ompl_frtree::testing::messageOf;
 using Point = Eigen::Vector2d;
 
 namespace
@@ -217,19 +219,6 @@ namespace
         std::ostringstream os;
         os << "rgb(" << 100 * c.r << "%," << 100 * c.g << "%," << 100 * c.b << "%)";
         return os.str();
-    }
-
-    std::string messageOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::exception &e)
-        {
-            return e.what();
-        }
-        return "no exception";
     }
 }  // namespace
 
