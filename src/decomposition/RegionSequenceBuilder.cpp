@@ -39,6 +39,15 @@ namespace ompl_frtree
             }
             return first.overlaps(second);
         }
+
+        // True iff the hand-over lens Q_A ∩ Q_B is at least \e area large and \e width wide.
+        bool holdsHandOver(const ConvexPolygon &qa, const ConvexPolygon &qb, double area, double width)
+        {
+            if (area <= 0.0 && width <= 0.0)
+                return true;
+            const ConvexPolygon lens = qa.intersection(qb);
+            return lens.area() >= area && lens.minimumWidth() >= width;
+        }
     }  // namespace
 
     bool RegionSequence::isValid() const
@@ -67,6 +76,8 @@ namespace ompl_frtree
                      " (after its start, before its end)");
         }
         require(params.maxRepairs >= 0, "RegionSequenceParams::maxRepairs", "must be >= 0", params.maxRepairs);
+        requireNonNegative(params.handOverArea, "RegionSequenceParams::handOverArea");
+        requireNonNegative(params.handOverWidth, "RegionSequenceParams::handOverWidth");
     }
 
     RegionSequence RegionSequenceBuilder::build(const Eigen::Vector2d &origin, double angle, double length,
@@ -87,10 +98,15 @@ namespace ompl_frtree
             const double end = params_.fractions[k][1] * d;
             ConvexPolygon &region = sequence.regions[k];
             region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
-            // Repair: reach back toward the previous sub-segment until the two regions overlap.
-            for (int attempt = 0; k > 0 && attempt < params_.maxRepairs &&
-                                  !overlapping(sequence.regions[k - 1], region, origin, u, previousEnd, start);
-                 ++attempt)
+            // Repair: reach back toward the previous sub-segment until the two regions overlap (the hand-over,
+            // k = 1: by enough to hold the robot).
+            const auto repaired = [&]
+            {
+                const ConvexPolygon &previous = sequence.regions[k - 1];
+                return overlapping(previous, region, origin, u, previousEnd, start) &&
+                       (k != 1 || holdsHandOver(previous, region, params_.handOverArea, params_.handOverWidth));
+            };
+            for (int attempt = 0; k > 0 && attempt < params_.maxRepairs && !repaired(); ++attempt)
             {
                 start = 0.5 * (start + previousStart);
                 region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);

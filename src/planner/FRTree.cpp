@@ -40,6 +40,10 @@ namespace ompl_frtree
             double low, step, high;
         };
 
+        // TreeParams::boundarySpacing per DecompositionParams::margin (their defaults 0.03 / 0.02): below 2, with
+        // room for the rounding of the filled-in points.
+        constexpr double kBoundarySpacingPerMargin = 1.5;
+
         constexpr ParamRange kParamRanges[] = {
             {"sensor_range", 0.5, 0.5, 100.0},     {"theta0", 0.1, 0.1, 3.14},
             {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
@@ -49,7 +53,7 @@ namespace ompl_frtree
             {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
             {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
             {"max_acceleration", 0.0, 0.05, 20.0}, {"max_yaw_acceleration", 0.0, 0.05, 30.0},
-            {"planning_latency", 0.0, 0.01, 2.0}};
+            {"planning_latency", 0.0, 0.01, 2.0},  {"region_margin", 0.005, 0.001, 0.1}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -113,6 +117,9 @@ namespace ompl_frtree
                              declaredRange("goal_tolerance"));
         declareParam<double>("safety_margin", this, &FRTree::setSafetyMargin, &FRTree::getSafetyMargin,
                              declaredRange("safety_margin"));
+        declareParam<double>("region_margin", this, &FRTree::setRegionMargin, &FRTree::getRegionMargin,
+                             declaredRange("region_margin"));
+        declareParam<bool>("hand_over_repair", this, &FRTree::setHandOverRepair, &FRTree::getHandOverRepair, "0,1");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, declaredRange("sampled_directions"));
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
@@ -281,6 +288,26 @@ namespace ompl_frtree
     double FRTree::getSafetyMargin() const
     {
         return impl_->optimizerParams.margin;
+    }
+    void FRTree::setRegionMargin(double margin)
+    {
+        requireInRange(margin, "region_margin");
+        impl_->sequenceParams.decomposition.margin = margin;
+        // Boundary points closer than twice the margin: no region keeping the margin from each can pass between
+        // two of them, so every region stays inside what the scans saw free (visibleBoundaryPoints).
+        impl_->treeParams.boundarySpacing = kBoundarySpacingPerMargin * margin;
+    }
+    double FRTree::getRegionMargin() const
+    {
+        return impl_->sequenceParams.decomposition.margin;
+    }
+    void FRTree::setHandOverRepair(bool repair)
+    {
+        impl_->handOverRepair = repair;
+    }
+    bool FRTree::getHandOverRepair() const
+    {
+        return impl_->handOverRepair;
     }
     void FRTree::setSampledDirections(unsigned int count)
     {

@@ -346,7 +346,13 @@ namespace ompl_frtree
         // The global choice tests V and D where a node leads (TreeParams::historyAtFurthestRegion).
         TreeParams treeRules = treeParams;
         treeRules.historyAtFurthestRegion = goalSelection == GoalSelectionMode::Global;
-        Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceParams),
+        RegionSequenceParams sequenceRules = sequenceParams;
+        if (handOverRepair)
+        {
+            sequenceRules.handOverArea = treeParams.areaSafetyFactor * robot.footprint.area();
+            sequenceRules.handOverWidth = robot.footprint.minimumWidth() + treeParams.passageClearance;
+        }
+        Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceRules),
                   IntermediateGoalSelection(treeRules), CorridorOptimizer(robot, optimizerParams),
                   CorridorOptimizer(robot, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });

@@ -53,6 +53,8 @@ namespace ompl_frtree
         double planningLatency{0.02};
         /** \brief drive_on: the robot drives on while the next plan is made (else it ends each trajectory at rest). */
         bool driveOn{false};
+        /** \brief Q_B reaches back until Q_A ∩ Q_B holds the footprint (FRTree::setHandOverRepair). */
+        bool handOverRepair{false};
         /** \brief A drive's trajectory is followed until the robot is this close to its end (m, the paper's
             replanning trigger), and the next plan starts there while the robot drives on. */
         double replanDistance{0.15};

@@ -368,6 +368,39 @@ TEST(RegionSequence, WallBetweenSubSegmentsMakesItInvalid)
     EXPECT_NEAR(open.replanPoint.y(), 0.0, 1e-9);
 }
 
+TEST(RegionSequence, HandOverGrowsUntilItHoldsTheRobot)
+{
+    // A corridor 0.48 m wide whose mouth (1.15 m) lies near the end of Q_A's sub-segment [0.15, 1.35]: Q_B is a
+    // strip inside the corridor, Q_A is cut off at the mouth, and the lens between them (0.22 m^2) is short of a
+    // 0.6 x 0.4 m robot. Reaching back, Q_B's strip covers the corridor's mouth and more of Q_A (0.44 m^2).
+    std::vector<Vector2d> corridor;
+    for (double x = 1.15; x <= 3.5; x += 0.03)
+    {
+        corridor.emplace_back(x, 0.24);
+        corridor.emplace_back(x, -0.24);
+    }
+    const double robotArea = 0.24, robotWidth = 0.4;
+    const RegionSequence plain = RegionSequenceBuilder().build({0.0, 0.0}, 0.0, 3.0, corridor);
+    ASSERT_TRUE(plain.isValid());
+    const ConvexPolygon plainLens = plain.regions[0].intersection(plain.regions[1]);
+    EXPECT_LT(plainLens.area(), robotArea);
+
+    RegionSequenceParams params;
+    params.handOverArea = robotArea;
+    params.handOverWidth = robotWidth;
+    const RegionSequence grown = RegionSequenceBuilder(params).build({0.0, 0.0}, 0.0, 3.0, corridor);
+    ASSERT_TRUE(grown.isValid());
+    const ConvexPolygon lens = grown.regions[0].intersection(grown.regions[1]);
+    EXPECT_GE(lens.area(), robotArea);
+    EXPECT_GE(lens.minimumWidth(), robotWidth);
+    // Q_A and Q_C are the plain ones; Q_B still holds its whole sub-segment and no point.
+    EXPECT_NEAR(grown.regions[0].area(), plain.regions[0].area(), 1e-12);
+    EXPECT_TRUE(grown.regions[1].contains({1.2, 0.0}, kTol) && grown.regions[1].contains({2.1, 0.0}, kTol));
+    for (const auto &r : grown.regions)
+        for (const auto &p : corridor)
+            EXPECT_FALSE(r.containsStrictly(p));
+}
+
 TEST(RegionSequence, InvalidParametersAreRejected)
 {
     RegionSequenceParams p;
@@ -382,6 +415,17 @@ TEST(RegionSequence, InvalidParametersAreRejected)
         EXPECT_STREQ(e.what(),
                      "RegionSequenceParams::fractions[1] must start inside RegionSequenceParams::fractions[0] "
                      "(after its start, before its end)");
+    }
+    p = RegionSequenceParams();
+    p.handOverArea = -0.1;
+    try
+    {
+        RegionSequenceBuilder b(p);
+        FAIL() << "negative hand-over area accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_STREQ(e.what(), "RegionSequenceParams::handOverArea must be finite and >= 0 (got -0.1)");
     }
     p = RegionSequenceParams();
     p.maxLength = 0.0;

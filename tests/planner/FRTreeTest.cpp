@@ -482,6 +482,33 @@ TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
     EXPECT_TRUE(nav.check().collisionFree);
 }
 
+TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
+{
+    // A wall across the world with one 0.44 m gap. The 0.4 m wide robot needs its width plus twice the regions'
+    // clearance from seen points (region_margin) and the footprint's own (safety_margin, 5 mm): 0.45 m at 2 cm,
+    // 0.43 m at 1 cm.
+    Scenario s = openWorld();
+    const double gap = 0.44;
+    for (const double sign : {-1.0, 1.0})
+        s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * gap + 1.5)}, {0.2, 3.0}, 0.0});
+    for (const double margin : {0.02, 0.01})
+    {
+        Navigation nav(s);
+        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(margin)));
+        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), margin);
+        const auto status = nav.solve(120.0);
+        const std::string what = "region_margin " + std::to_string(margin);
+        if (margin > 0.015)
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << what;
+            EXPECT_TRUE(nav.planner->getStats().exhausted) << what;
+            EXPECT_TRUE(nav.check().collisionFree) << what;
+        }
+        else
+            expectReachedSafely(nav, status, what);
+    }
+}
+
 TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
 {
     // Nothing FRTree decides may depend on the machine's load: Ipopt is bounded by iterations alone. The same

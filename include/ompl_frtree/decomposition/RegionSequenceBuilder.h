@@ -37,6 +37,13 @@ namespace ompl_frtree
             start moves halfway back to the previous start, at most this many times, before the sequence is left
             invalid. */
         int maxRepairs{3};
+        /** \brief The hand-over Q_A -> Q_B must hold the robot: when Q_A ∩ Q_B is smaller than this (m^2) or
+            narrower than handOverWidth, Q_B's sub-segment reaches back as in a repair (at most maxRepairs times),
+            so the lens between the two regions grows toward Q_A where the ray is clear. 0 (with handOverWidth 0):
+            only an empty overlap is repaired. */
+        double handOverArea{0.0};
+        /** \brief The least width (between parallel supporting lines) of Q_A ∩ Q_B before Q_B reaches back (m). */
+        double handOverWidth{0.0};
         DecompositionParams decomposition;  ///< for each region
     };
 
@@ -49,7 +56,8 @@ namespace ompl_frtree
 
         /** \brief The sequence along the ray from \e origin at world angle \e angle with free length \e length,
             excluding \e obstacles (see visibleBoundaryPoints()). Consecutive regions are repaired to overlap
-            (see RegionSequenceParams::maxRepairs); a sequence that still has an empty region or overlap is
+            (see RegionSequenceParams::maxRepairs), Q_A and Q_B to overlap by handOverArea and handOverWidth; a
+            sequence that still has an empty region or overlap is
             returned with isValid() false, for the tree to prune. The replan point is C(Q_B), or the middle of
             Q_B's sub-segment when Q_B is empty. Throws std::invalid_argument for a non-finite origin or angle,
             or a length that is NaN or negative. */

@@ -206,6 +206,18 @@ namespace ompl_frtree
         void setSafetyMargin(double margin);
         /** \brief The footprint's safety margin (m). */
         double getSafetyMargin() const;
+        /** \brief Clearance every free region keeps from every point a scan saw (m); the footprint keeps
+            safety_margin more from the regions. The scans' boundary points are then filled in 1.5 x margin apart
+            (TreeParams::boundarySpacing), so no region can reach between two of them into space no scan saw. */
+        void setRegionMargin(double margin);
+        /** \brief The free regions' clearance from seen points (m). */
+        double getRegionMargin() const;
+        /** \brief Grow the hand-over Q_A -> Q_B until it can hold the robot: where Q_A ∩ Q_B is smaller or
+            narrower than the footprint, Q_B's sub-segment reaches back along the direction
+            (RegionSequenceParams::handOverArea), instead of the child being pruned at once. */
+        void setHandOverRepair(bool repair);
+        /** \brief Whether the hand-over is grown to hold the robot. */
+        bool getHandOverRepair() const;
         /** \brief Directions evenly spread over the circle, tried at an expansion where none of the children of
             the paper's rules survives pruning (0: the paper's rules alone; default 36). Throws ompl::Exception
             above 3600. */
