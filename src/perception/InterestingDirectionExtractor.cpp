@@ -325,9 +325,10 @@ namespace ompl_frtree
 
         if (goalAngle && n > 0 &&
             topology.freeRange(*goalAngle, 0.0) >= std::min(goalDistance, scan.maxRange) - kRangeTolerance)
+            // Free as far as the ray is, past the goal too: a goal just ahead then lies well inside the regions
+            // along it, rather than at the tip of regions too short to hold the robot.
             candidates.list().push_back(
-                {*goalAngle, std::min(goalDistance, topology.freeRange(*goalAngle, params_.freeLengthHalfAngle)),
-                 DirectionRule::Goal});
+                {*goalAngle, topology.freeRange(*goalAngle, params_.freeLengthHalfAngle), DirectionRule::Goal});
         std::vector<InterestingDirection> directions = merge(std::move(candidates.list()), params_.minAngle);
         Candidates sampled(topology, params_.freeLengthHalfAngle);
         for (unsigned int k = 0; n > 0 && k < params_.sampledDirections; ++k)

@@ -44,6 +44,11 @@ namespace ompl_frtree
         // room for the rounding of the filled-in points.
         constexpr double kBoundarySpacingPerMargin = 1.5;
 
+        // region_margin's default (DecompositionParams' own is 0.02): with safety_margin, 1.5 cm in all from what
+        // was seen. Measured on the dense forests (docs/benchmarks.md, "Clearance"): 2 cm closes gaps the robot
+        // passes with 1.5 cm, and no run touched an obstacle at 1 cm.
+        constexpr double kDefaultRegionMargin = 0.01;
+
         constexpr ParamRange kParamRanges[] = {
             {"sensor_range", 0.5, 0.5, 100.0},     {"theta0", 0.1, 0.1, 3.14},
             {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
@@ -130,6 +135,8 @@ namespace ompl_frtree
                              declaredRange("cost_to_go_weight"));
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
                                    declaredRange("max_replans"));
+
+        setRegionMargin(kDefaultRegionMargin);
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
         addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(progressNodes_.load()); });

@@ -141,6 +141,24 @@ namespace ompl_frtree
         return m.selection.selectGlobal(*tree, current, goal, costs);
     }
 
+    void FRTree::Impl::endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
+                                 const Eigen::Vector2d &goal)
+    {
+        // The trajectory ends in the corridor's last region: the first that holds the goal, so the robot stops
+        // there instead of driving on past it (Q_C may lie beyond a goal just ahead).
+        const auto holder = std::find_if(corridor.begin(), corridor.end(),
+                                         [&goal](const CorridorRegion &c) { return c.region.contains(goal); });
+        if (holder != corridor.end())
+            corridor.erase(holder + 1, corridor.end());
+        else
+            for (const ConvexPolygon &q : chosen.sequence.regions)
+                if (q.contains(goal))
+                {
+                    corridor.push_back({q, chosen.id});
+                    return;
+                }
+    }
+
     FRTree::Impl::DriveOutcome FRTree::Impl::drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
                                                    const Eigen::Vector2d &target, ReplanRecord &rec,
                                                    ConvexPolygon &robotRegionOut, NodeId &lastNode)
@@ -481,8 +499,8 @@ namespace ompl_frtree
                     std::vector<CorridorRegion> &corridor = corridors[k];
                     if (corridor.empty())
                         continue;
-                    if (goalInReach && !chosen.sequence.regions[2].isEmpty())
-                        corridor.push_back({chosen.sequence.regions[2], chosen.id});
+                    if (goalInReach)
+                        endAtGoal(corridor, chosen, goal);
                     outcome = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
                 }
                 moved = plans.size() > plansBefore;
