@@ -142,21 +142,24 @@ namespace ompl_frtree
     }
 
     void FRTree::Impl::endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
-                                 const Eigen::Vector2d &goal)
+                                 const Eigen::Vector2d &goal) const
     {
-        // The trajectory ends in the corridor's last region: the first that holds the goal, so the robot stops
-        // there instead of driving on past it (Q_C may lie beyond a goal just ahead).
+        // The trajectory ends in the corridor's last region: the first that holds the robot at the goal (heading as
+        // now or along the chosen direction), so it stops there instead of driving on past the goal to the
+        // direction's last region. Where none does, Q_C is added, as in the paper.
+        const auto holdsRobotAtGoal = [&](const ConvexPolygon &q)
+        {
+            for (const double yaw : {pose.yaw, chosen.direction.angle})
+                if (q.containsFootprint(robot.footprint, Pose2(goal.x(), goal.y(), yaw), -optimizerParams.margin))
+                    return true;
+            return false;
+        };
         const auto holder = std::find_if(corridor.begin(), corridor.end(),
-                                         [&goal](const CorridorRegion &c) { return c.region.contains(goal); });
+                                         [&](const CorridorRegion &c) { return holdsRobotAtGoal(c.region); });
         if (holder != corridor.end())
             corridor.erase(holder + 1, corridor.end());
-        else
-            for (const ConvexPolygon &q : chosen.sequence.regions)
-                if (q.contains(goal))
-                {
-                    corridor.push_back({q, chosen.id});
-                    return;
-                }
+        else if (!chosen.sequence.regions[2].isEmpty())
+            corridor.push_back({chosen.sequence.regions[2], chosen.id});
     }
 
     FRTree::Impl::DriveOutcome FRTree::Impl::drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,

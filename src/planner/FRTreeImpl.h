@@ -221,9 +221,9 @@ namespace ompl_frtree
         bool follow(Sensor &sensor, double until, double &scanMs);
         void startPlan(Sensor &sensor);
         void brakeToRest(Sensor &sensor);
-        // Cuts the corridor after the first region holding the goal, or adds the chosen node's first one that does.
-        static void endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
-                              const Eigen::Vector2d &goal);
+        // Cuts the corridor after the first region that holds the robot at the goal, or adds the chosen node's Q_C.
+        void endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
+                       const Eigen::Vector2d &goal) const;
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs, bool driveOn);
         std::size_t cutKnot(const Trajectory &trajectory) const;
         std::size_t holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from, std::size_t to) const;

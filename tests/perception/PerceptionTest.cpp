@@ -323,8 +323,7 @@ TEST(FeaturePoints, InvalidParametersAndScansAreRejected)
     }
     catch (const std::invalid_argument &e)
     {
-        EXPECT_STREQ(e.what(),
-                     "FeaturePointParams::discontinuity.maxBeamGap must be positive and finite (got 0)");
+        EXPECT_STREQ(e.what(), "FeaturePointParams::discontinuity.maxBeamGap must be positive and finite (got 0)");
     }
 
     Scan bad = uniformScan(1.0, 10);
@@ -540,7 +539,7 @@ TEST(InterestingDirections, WallAllAroundAtThirtyCentimetres)
     ASSERT_EQ(inside.size(), 1u);
     EXPECT_EQ(inside[0].rule, DirectionRule::Goal);
     EXPECT_NEAR(inside[0].angle, 0.5 * M_PI, 1e-12);
-    EXPECT_NEAR(inside[0].freeLength, 0.2, 1e-12);
+    EXPECT_NEAR(inside[0].freeLength, 0.3, 1e-12);  // up to the wall, past the goal
 }
 
 TEST(InterestingDirections, GoalOnlyWhenInLineOfSight)
@@ -557,7 +556,7 @@ TEST(InterestingDirections, GoalOnlyWhenInLineOfSight)
     ASSERT_EQ(visible.size(), 5u);
     EXPECT_EQ(visible[0].rule, DirectionRule::Goal);
     EXPECT_NEAR(visible[0].angle, M_PI, 1e-12);
-    EXPECT_DOUBLE_EQ(visible[0].freeLength, 3.0);
+    EXPECT_DOUBLE_EQ(visible[0].freeLength, kMaxRange);  // the ray's whole free length, past the goal 3 m away
 
     // A far goal beyond the range, 1 deg from the 4 -> 5 bisector: the goal replaces it.
     const Vector2d far = 20.0 * unitVector(-33.25 * kDeg);

@@ -944,19 +944,32 @@ TEST(FRTree, GoalOnTheBoundsEndsCleanly)
     }
 }
 
+TEST(FRTree, StopsAtAGoalJustAheadInsteadOfDrivingPastIt)
+{
+    // An empty 5 x 3 m box, the goal 3 m straight ahead: the first trajectory ends 0.31 m short of it (outside the
+    // 0.3 m tolerance), so the final approach is a goal 0.31 m ahead. It ends in the region holding the goal, not in
+    // the goal direction's last region beyond it (the robot once drove 28.8 m in 30 replans here).
+    for (const double tolerance : {0.3, 0.01})
+    {
+        Navigation nav(smallWorld());
+        nav.planner->setGoalTolerance(tolerance);
+        const std::string what = "tolerance " + std::to_string(tolerance);
+        expectReachedSafely(nav, nav.solve(60.0), what);
+        EXPECT_LE(nav.check().length, 1.1 * 3.0) << what;
+        EXPECT_LE(nav.planner->getStats().replans, 6) << what;  // measured 2 and 5
+    }
+}
+
 TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
 {
     // In a 5 x 3 m world every end of every range (every value of a choice) ends cleanly, collision-free; these
     // do not reach the goal 3 m away (measured; each is a limit of the planner, not of the test): one replan ends
-    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's
-    // last trajectory towards the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with
-    // only the paper's directions (sampled_directions 0) the tree runs out in this box. Each that does not reach
-    // ends with the driven path as an approximate solution.
+    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands. Each ends
+    // with the driven path as an approximate solution. (Before the final approach ended in the region holding the
+    // goal, a 1 cm tolerance and sampled_directions 0 did not reach it either: the robot stopped 0.31 m short.)
     const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
         {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"goal_tolerance = 0.01", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"sampled_directions = 0", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
     const Navigation probe(smallWorld());
     for (const auto &[name, param] : probe.planner->params().getParams())
     {
