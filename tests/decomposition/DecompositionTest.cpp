@@ -9,6 +9,7 @@
 #include <random>
 
 #include "../support/AnalyticScan.h"
+#include "../support/ExceptionMessage.h"
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
 #include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
 #include "ompl_frtree/decomposition/VisibleBoundary.h"
@@ -418,15 +419,8 @@ TEST(RegionSequence, InvalidParametersAreRejected)
     }
     p = RegionSequenceParams();
     p.handOverArea = -0.1;
-    try
-    {
-        RegionSequenceBuilder b(p);
-        FAIL() << "negative hand-over area accepted";
-    }
-    catch (const std::invalid_argument &e)
-    {
-        EXPECT_STREQ(e.what(), "RegionSequenceParams::handOverArea must be finite and >= 0 (got -0.1)");
-    }
+    EXPECT_EQ(messageOf([&] { RegionSequenceBuilder b(p); }),
+              "RegionSequenceParams::handOverArea must be finite and >= 0 (got -0.1)");
     p = RegionSequenceParams();
     p.maxLength = 0.0;
     EXPECT_THROW(RegionSequenceBuilder{p}, std::invalid_argument);

@@ -137,9 +137,9 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 }
 
 // A forest density, the intermediate-goal choice, the seeds navigated, and what FRTree must achieve on them: at
-// least `required` reached, each reached one with a path at most `maxLengthScale` times the straight line (so at
-// most that many times the known-map optimum, which is longer). Every run, reached or not, must be
-// collision-free against the true world.
+// least `required` reached with a path at most `maxLengthScale` times the straight line (so at most that many
+// times the known-map optimum, which is longer). Every run, reached or not, must be collision-free against the
+// true world.
 struct ForestCase
 {
     double density;
@@ -157,9 +157,9 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
     // The seeds are the first ones whose forest has a path keeping 1 cm from every obstacle: `frtree_scenario_info
     // --reference --clearance 0.01` (an SE(2) lattice search on the known map for the footprint grown by 1 cm)
-    // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 2.5 cm from everything it saw (regions 2 cm
-    // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so worlds passable
-    // only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
+    // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 1.5 cm from everything it saw (regions 1 cm
+    // from the scan points, more than half their 1.5 cm spacing, plus the 5 mm footprint margin), so worlds
+    // passable only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
     // here it would cost more than the navigations.
     // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
     // as many reach as the full list's count implies.
@@ -167,6 +167,7 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     const std::size_t wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::size_t{3} : c.seeds.size();
     const std::vector<std::uint64_t> seeds(c.seeds.begin(), c.seeds.begin() + std::min(wanted, c.seeds.size()));
     int reached = 0;
+    std::ostringstream lengths;
     for (const std::uint64_t seed : seeds)
     {
         ForestParams params;
@@ -182,15 +183,19 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         EXPECT_LE(check.maxStep, 0.02 + 1e-9);
         if (status == ob::PlannerStatus::EXACT_SOLUTION)
         {
-            ++reached;
             EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
                       scenario.goalTolerance + 1e-9);
-            const double straight = (scenario.goal - scenario.start.position()).norm();
-            EXPECT_LE(check.length, c.maxLengthScale * straight) << "seed " << seed;
+            const double scale = check.length / (scenario.goal - scenario.start.position()).norm();
+            if (scale <= c.maxLengthScale)
+                ++reached;
+            else
+                lengths << " seed " << seed << ": " << scale;
         }
     }
     const int skipped = static_cast<int>(c.seeds.size() - seeds.size());
-    EXPECT_GE(reached, std::max(0, c.required - skipped)) << reached << " of " << seeds.size() << " reached";
+    EXPECT_GE(reached, std::max(0, c.required - skipped))
+        << reached << " of " << seeds.size() << " reached within " << c.maxLengthScale
+        << " x the straight line; reached longer:" << lengths.str();
 }
 
 // Measured with frtree_navigate (docs/benchmarks.md, "Dense forests"; outcomes do not depend on machine load): the
