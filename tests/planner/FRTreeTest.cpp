@@ -159,10 +159,9 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
     // --reference --clearance 0.01` (an SE(2) lattice search on the known map for the footprint grown by 1 cm)
     // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 1.5 cm from everything it saw (regions 1 cm
     // from the scan points, more than half their 1.5 cm spacing, plus the 5 mm footprint margin), so worlds
-    // passable only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
-    // here it would cost more than the navigations.
-    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
-    // as many reach as the full list's count implies.
+    // passable only with less are not passable for it by design. The lattice search itself is tested in
+    // LatticeSearchTest; here it would cost more than the navigations. Under FRTREE_SHORT_SEEDS (the sanitizer pass,
+    // tests/Labels.cmake) the first three seeds, of which at least as many reach as the full list's count implies.
     const ForestCase &c = GetParam();
     const std::size_t wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::size_t{3} : c.seeds.size();
     const std::vector<std::uint64_t> seeds(c.seeds.begin(), c.seeds.begin() + std::min(wanted, c.seeds.size()));
@@ -198,16 +197,17 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         << " x the straight line; reached longer:" << lengths.str();
 }
 
-// Measured with frtree_navigate (docs/benchmarks.md, "Dense forests"; outcomes do not depend on machine load): the
-// global choice reached 10 / 10 / 8 of 10 at 0.4 / 0.7 / 1.0 with a worst length scale of 1.10 / 2.10 / 2.53, and
-// 3 of 5 at 1.2 (worst 3.34); Algorithm 2 (paper) 10 of 10 at 1.0, worst 15.9 (one world explored end to end).
-// The counts are the measured ones, the length bounds about 20% above the measured worst.
+// Measured with frtree_navigate (docs/benchmarks.md, "Clearance and the final approach"; outcomes do not depend on
+// machine load), length over the straight line: the global choice reached 10 / 10 of 10 at 0.4 / 0.7 with a worst
+// of 1.12 / 1.58; at 1.0 all 10, 9 of them within 3.48 (seed 5 at 17.8, after exploring most of the forest); at
+// 1.2 4 of 5 (worst 2.81). Algorithm 2 (paper) 9 of 10 at 1.0, worst 1.99. The counts are the measured ones, the
+// bounds about 20% above the measured worst of the runs counted.
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                          ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
-                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 2.5},
-                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 8, 3.0},
-                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 10, 19.0},
-                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 3, 4.0}),
+                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.9},
+                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 4.2},
+                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 2.4},
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 4, 3.4}),
                          [](const ::testing::TestParamInfo<ForestCase> &info)
                          {
                              return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
