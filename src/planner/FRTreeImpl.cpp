@@ -141,6 +141,27 @@ namespace ompl_frtree
         return m.selection.selectGlobal(*tree, current, goal, costs);
     }
 
+    void FRTree::Impl::endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
+                                 const Eigen::Vector2d &goal) const
+    {
+        // The trajectory ends in the corridor's last region: the first that holds the robot at the goal (heading as
+        // now or along the chosen direction), so it stops there instead of driving on past the goal to the
+        // direction's last region. Where none does, Q_C is added, as in the paper.
+        const auto holdsRobotAtGoal = [&](const ConvexPolygon &q)
+        {
+            for (const double yaw : {pose.yaw, chosen.direction.angle})
+                if (q.containsFootprint(robot.footprint, Pose2(goal.x(), goal.y(), yaw), -optimizerParams.margin))
+                    return true;
+            return false;
+        };
+        const auto holder = std::find_if(corridor.begin(), corridor.end(),
+                                         [&](const CorridorRegion &c) { return holdsRobotAtGoal(c.region); });
+        if (holder != corridor.end())
+            corridor.erase(holder + 1, corridor.end());
+        else if (!chosen.sequence.regions[2].isEmpty())
+            corridor.push_back({chosen.sequence.regions[2], chosen.id});
+    }
+
     FRTree::Impl::DriveOutcome FRTree::Impl::drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
                                                    const Eigen::Vector2d &target, ReplanRecord &rec,
                                                    ConvexPolygon &robotRegionOut, NodeId &lastNode)
@@ -346,7 +367,13 @@ namespace ompl_frtree
         // The global choice tests V and D where a node leads (TreeParams::historyAtFurthestRegion).
         TreeParams treeRules = treeParams;
         treeRules.historyAtFurthestRegion = goalSelection == GoalSelectionMode::Global;
-        Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceParams),
+        RegionSequenceParams sequenceRules = sequenceParams;
+        if (handOverRepair)
+        {
+            sequenceRules.handOverArea = treeParams.areaSafetyFactor * robot.footprint.area();
+            sequenceRules.handOverWidth = robot.footprint.minimumWidth() + treeParams.passageClearance;
+        }
+        Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceRules),
                   IntermediateGoalSelection(treeRules), CorridorOptimizer(robot, optimizerParams),
                   CorridorOptimizer(robot, patientParams())};
         m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
@@ -475,8 +502,8 @@ namespace ompl_frtree
                     std::vector<CorridorRegion> &corridor = corridors[k];
                     if (corridor.empty())
                         continue;
-                    if (goalInReach && !chosen.sequence.regions[2].isEmpty())
-                        corridor.push_back({chosen.sequence.regions[2], chosen.id});
+                    if (goalInReach)
+                        endAtGoal(corridor, chosen, goal);
                     outcome = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
                 }
                 moved = plans.size() > plansBefore;

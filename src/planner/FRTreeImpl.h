@@ -53,6 +53,8 @@ namespace ompl_frtree
         double planningLatency{0.02};
         /** \brief drive_on: the robot drives on while the next plan is made (else it ends each trajectory at rest). */
         bool driveOn{false};
+        /** \brief Q_B reaches back until Q_A ∩ Q_B holds the footprint (FRTree::setHandOverRepair). */
+        bool handOverRepair{false};
         /** \brief A drive's trajectory is followed until the robot is this close to its end (m, the paper's
             replanning trigger), and the next plan starts there while the robot drives on. */
         double replanDistance{0.15};
@@ -219,6 +221,9 @@ namespace ompl_frtree
         bool follow(Sensor &sensor, double until, double &scanMs);
         void startPlan(Sensor &sensor);
         void brakeToRest(Sensor &sensor);
+        // Cuts the corridor after the first region that holds the robot at the goal, or adds the chosen node's Q_C.
+        void endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
+                       const Eigen::Vector2d &goal) const;
         bool execute(Sensor &sensor, const Trajectory &trajectory, double &scanMs, bool driveOn);
         std::size_t cutKnot(const Trajectory &trajectory) const;
         std::size_t holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from, std::size_t to) const;

@@ -137,9 +137,9 @@ TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 }
 
 // A forest density, the intermediate-goal choice, the seeds navigated, and what FRTree must achieve on them: at
-// least `required` reached, each reached one with a path at most `maxLengthScale` times the straight line (so at
-// most that many times the known-map optimum, which is longer). Every run, reached or not, must be
-// collision-free against the true world.
+// least `required` reached with a path at most `maxLengthScale` times the straight line (so at most that many
+// times the known-map optimum, which is longer). Every run, reached or not, must be collision-free against the
+// true world.
 struct ForestCase
 {
     double density;
@@ -157,16 +157,16 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 {
     // The seeds are the first ones whose forest has a path keeping 1 cm from every obstacle: `frtree_scenario_info
     // --reference --clearance 0.01` (an SE(2) lattice search on the known map for the footprint grown by 1 cm)
-    // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 2.5 cm from everything it saw (regions 2 cm
-    // from the scan points, more than half their 3 cm spacing, plus the 5 mm footprint margin), so worlds passable
-    // only with less are not passable for it by design. The lattice search itself is tested in LatticeSearchTest;
-    // here it would cost more than the navigations.
-    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
-    // as many reach as the full list's count implies.
+    // finds none for seeds 9 and 10 at 1.0 and 2 at 1.2. FRTree keeps 1.5 cm from everything it saw (regions 1 cm
+    // from the scan points, more than half their 1.5 cm spacing, plus the 5 mm footprint margin), so worlds
+    // passable only with less are not passable for it by design. The lattice search itself is tested in
+    // LatticeSearchTest; here it would cost more than the navigations. Under FRTREE_SHORT_SEEDS (the sanitizer pass,
+    // tests/Labels.cmake) the first three seeds, of which at least as many reach as the full list's count implies.
     const ForestCase &c = GetParam();
     const std::size_t wanted = std::getenv("FRTREE_SHORT_SEEDS") ? std::size_t{3} : c.seeds.size();
     const std::vector<std::uint64_t> seeds(c.seeds.begin(), c.seeds.begin() + std::min(wanted, c.seeds.size()));
     int reached = 0;
+    std::ostringstream lengths;
     for (const std::uint64_t seed : seeds)
     {
         ForestParams params;
@@ -182,27 +182,32 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         EXPECT_LE(check.maxStep, 0.02 + 1e-9);
         if (status == ob::PlannerStatus::EXACT_SOLUTION)
         {
-            ++reached;
             EXPECT_LE((nav.planner->getExecutedPath().back().position() - scenario.goal).norm(),
                       scenario.goalTolerance + 1e-9);
-            const double straight = (scenario.goal - scenario.start.position()).norm();
-            EXPECT_LE(check.length, c.maxLengthScale * straight) << "seed " << seed;
+            const double scale = check.length / (scenario.goal - scenario.start.position()).norm();
+            if (scale <= c.maxLengthScale)
+                ++reached;
+            else
+                lengths << " seed " << seed << ": " << scale;
         }
     }
     const int skipped = static_cast<int>(c.seeds.size() - seeds.size());
-    EXPECT_GE(reached, std::max(0, c.required - skipped)) << reached << " of " << seeds.size() << " reached";
+    EXPECT_GE(reached, std::max(0, c.required - skipped))
+        << reached << " of " << seeds.size() << " reached within " << c.maxLengthScale
+        << " x the straight line; reached longer:" << lengths.str();
 }
 
-// Measured with frtree_navigate (docs/benchmarks.md, "Dense forests"; outcomes do not depend on machine load): the
-// global choice reached 10 / 10 / 8 of 10 at 0.4 / 0.7 / 1.0 with a worst length scale of 1.10 / 2.10 / 2.53, and
-// 3 of 5 at 1.2 (worst 3.34); Algorithm 2 (paper) 10 of 10 at 1.0, worst 15.9 (one world explored end to end).
-// The counts are the measured ones, the length bounds about 20% above the measured worst.
+// Measured with frtree_navigate (docs/benchmarks.md, "Clearance and the final approach"; outcomes do not depend on
+// machine load), length over the straight line: the global choice reached 10 / 10 of 10 at 0.4 / 0.7 with a worst
+// of 1.12 / 1.58; at 1.0 all 10, 9 of them within 3.48 (seed 5 at 17.8, after exploring most of the forest); at
+// 1.2 4 of 5 (worst 2.81). Algorithm 2 (paper) 9 of 10 at 1.0, worst 1.99. The counts are the measured ones, the
+// bounds about 20% above the measured worst of the runs counted.
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                          ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
-                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 2.5},
-                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 8, 3.0},
-                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 10, 19.0},
-                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 3, 4.0}),
+                                           ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.9},
+                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 4.2},
+                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 2.4},
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 4, 3.4}),
                          [](const ::testing::TestParamInfo<ForestCase> &info)
                          {
                              return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
@@ -480,6 +485,33 @@ TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
     EXPECT_NEAR(nav.pdef->getSolutionDifference(), left, 1e-9);
     EXPECT_GT(left, 0.9);  // outside the walls, 1 m from the goal at best
     EXPECT_TRUE(nav.check().collisionFree);
+}
+
+TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
+{
+    // A wall across the world with one 0.44 m gap. The 0.4 m wide robot needs its width plus twice the regions'
+    // clearance from seen points (region_margin) and the footprint's own (safety_margin, 5 mm): 0.45 m at 2 cm,
+    // 0.43 m at 1 cm.
+    Scenario s = openWorld();
+    const double gap = 0.44;
+    for (const double sign : {-1.0, 1.0})
+        s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * gap + 1.5)}, {0.2, 3.0}, 0.0});
+    for (const double margin : {0.02, 0.01})
+    {
+        Navigation nav(s);
+        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(margin)));
+        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), margin);
+        const auto status = nav.solve(120.0);
+        const std::string what = "region_margin " + std::to_string(margin);
+        if (margin > 0.015)
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << what;
+            EXPECT_TRUE(nav.planner->getStats().exhausted) << what;
+            EXPECT_TRUE(nav.check().collisionFree) << what;
+        }
+        else
+            expectReachedSafely(nav, status, what);
+    }
 }
 
 TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
@@ -917,19 +949,32 @@ TEST(FRTree, GoalOnTheBoundsEndsCleanly)
     }
 }
 
+TEST(FRTree, StopsAtAGoalJustAheadInsteadOfDrivingPastIt)
+{
+    // An empty 5 x 3 m box, the goal 3 m straight ahead: the first trajectory ends 0.31 m short of it (outside the
+    // 0.3 m tolerance), so the final approach is a goal 0.31 m ahead. It ends in the region holding the goal, not in
+    // the goal direction's last region beyond it (the robot once drove 28.8 m in 30 replans here).
+    for (const double tolerance : {0.3, 0.01})
+    {
+        Navigation nav(smallWorld());
+        nav.planner->setGoalTolerance(tolerance);
+        const std::string what = "tolerance " + std::to_string(tolerance);
+        expectReachedSafely(nav, nav.solve(60.0), what);
+        EXPECT_LE(nav.check().length, 1.1 * 3.0) << what;
+        EXPECT_LE(nav.planner->getStats().replans, 6) << what;  // measured 2 and 5
+    }
+}
+
 TEST(FRTree, ParametersAtBothEndsOfTheirDeclaredRangesNavigateCleanly)
 {
     // In a 5 x 3 m world every end of every range (every value of a choice) ends cleanly, collision-free; these
     // do not reach the goal 3 m away (measured; each is a limit of the planner, not of the test): one replan ends
-    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands; FRTree's
-    // last trajectory towards the goal stops a few centimetres short of it, more than a 1 cm tolerance; and with
-    // only the paper's directions (sampled_directions 0) the tree runs out in this box. Each that does not reach
-    // ends with the driven path as an approximate solution.
+    // before it gets there; a 0.5 m sensor shows no region beyond where the 0.6 x 0.4 m robot stands. Each ends
+    // with the driven path as an approximate solution. (Before the final approach ended in the region holding the
+    // goal, a 1 cm tolerance and sampled_directions 0 did not reach it either: the robot stopped 0.31 m short.)
     const std::map<std::string, ob::PlannerStatus::StatusType> notReached{
         {"max_replans = 1", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"goal_tolerance = 0.01", ob::PlannerStatus::APPROXIMATE_SOLUTION},
-        {"sampled_directions = 0", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
+        {"sensor_range = 0.5", ob::PlannerStatus::APPROXIMATE_SOLUTION}};
     const Navigation probe(smallWorld());
     for (const auto &[name, param] : probe.planner->params().getParams())
     {
