@@ -45,8 +45,8 @@ namespace ompl_frtree
         constexpr double kBoundarySpacingPerMargin = 1.5;
 
         // region_margin's default (DecompositionParams' own is 0.02): with safety_margin, 1.5 cm in all from what
-        // was seen. Measured on the dense forests (docs/benchmarks.md, "Clearance"): 2 cm closes gaps the robot
-        // passes with 1.5 cm, and no run touched an obstacle at 1 cm.
+        // was seen. Measured on the dense forests (docs/benchmarks.md, "Clearance and the final approach"): 2 cm
+        // closes gaps the robot passes with 1.5 cm, and no run touched an obstacle at 1 cm.
         constexpr double kDefaultRegionMargin = 0.01;
 
         constexpr ParamRange kParamRanges[] = {

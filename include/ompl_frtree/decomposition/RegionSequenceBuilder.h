@@ -57,10 +57,9 @@ namespace ompl_frtree
         /** \brief The sequence along the ray from \e origin at world angle \e angle with free length \e length,
             excluding \e obstacles (see visibleBoundaryPoints()). Consecutive regions are repaired to overlap
             (see RegionSequenceParams::maxRepairs), Q_A and Q_B to overlap by handOverArea and handOverWidth; a
-            sequence that still has an empty region or overlap is
-            returned with isValid() false, for the tree to prune. The replan point is C(Q_B), or the middle of
-            Q_B's sub-segment when Q_B is empty. Throws std::invalid_argument for a non-finite origin or angle,
-            or a length that is NaN or negative. */
+            sequence that still has an empty region or overlap is returned with isValid() false, for the tree to
+            prune. The replan point is C(Q_B), or the middle of Q_B's sub-segment when Q_B is empty. Throws
+            std::invalid_argument for a non-finite origin or angle, or a length that is NaN or negative. */
         RegionSequence build(const Eigen::Vector2d &origin, double angle, double length,
                              const std::vector<Eigen::Vector2d> &obstacles) const;
 

@@ -69,8 +69,9 @@ namespace ompl_frtree
 
         /** \brief The directions of \e scan given its feature points (any order; duplicates ignored); \e goal, if
             given, is added as a Goal direction when the ray to it is free in the scan up to min(goal distance,
-            maxRange), with the ray's whole free length (past the goal). Output: the goal direction first, then by decreasing freeLength. Throws
-            std::invalid_argument for a malformed scan or a feature beam index out of range. */
+            maxRange), with the ray's whole free length (past the goal). Output: the goal direction first, then by
+            decreasing freeLength. Throws std::invalid_argument for a malformed scan or a feature beam index out of
+            range. */
         std::vector<InterestingDirection> extract(const Scan &scan, const std::vector<FeaturePoint> &features,
                                                   const std::optional<Eigen::Vector2d> &goal = std::nullopt) const;
 
