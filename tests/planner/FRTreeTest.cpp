@@ -286,11 +286,16 @@ TEST_P(FRTreeUntuned, NavigatesCollisionFree)
     // exact footprint, position and yaw steps included. The lidar's noise is seeded (kSensorSeed), and FRTree
     // decides nothing by the clock, so the outcome is the same on any machine; the time limit is far above the
     // measured CPU time and is never what stops a run.
+    // Under FRTREE_SHORT_SEEDS (the sanitizer pass, tests/Labels.cmake) the first three seeds, of which at least
+    // as many reach as the full list's count implies.
     const UntunedCase &c = GetParam();
+    const std::uint64_t lastSeed =
+        std::getenv("FRTREE_SHORT_SEEDS") ? std::min(c.lastSeed, c.firstSeed + 2) : c.lastSeed;
+    const int skipped = static_cast<int>(c.lastSeed - lastSeed);
     int reached = 0;
     double maxSideways = 0.0;
     std::ostringstream outcomes;
-    for (std::uint64_t seed = c.firstSeed; seed <= c.lastSeed; ++seed)
+    for (std::uint64_t seed = c.firstSeed; seed <= lastSeed; ++seed)
     {
         ForestParams params;
         params.density = c.density;
@@ -336,15 +341,15 @@ TEST_P(FRTreeUntuned, NavigatesCollisionFree)
     }
     RecordProperty("outcomes", outcomes.str());
     RecordProperty("max_sideways_step_um", static_cast<int>(std::lround(maxSideways * 1e6)));
-    EXPECT_GE(reached, c.required) << reached << " reached of seeds " << c.firstSeed << "-" << c.lastSeed << ":"
-                                   << outcomes.str();
+    EXPECT_GE(reached, std::max(0, c.required - skipped))
+        << reached << " reached of seeds " << c.firstSeed << "-" << lastSeed << ":" << outcomes.str();
 }
 
 // Seeds from 101 on: outside every range used to tune or measure the defaults (1-20 in the benchmark, 1-12 in the
 // README, 1-50 at density 1.0). The required counts come from what was measured on this branch (issue 20, with
 // goal_selection=global, all deterministic): where the README reports every world reached (omnidirectional at 0.4
 // and 0.7) the bound is the measured count; elsewhere it is one below it, as a margin for changes of the defaults.
-// CPU in Release, measured: about 1, 1.5, 22, 2.6, 18 and 1.6 s.
+// Wall time in Release, measured with region_margin 1 cm: about 1.3, 2.1, 24, 56, 1.6, 12.5 and 5 s.
 INSTANTIATE_TEST_SUITE_P(
     FRTree, FRTreeUntuned,
     ::testing::Values(
