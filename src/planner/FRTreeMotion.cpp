@@ -19,7 +19,7 @@ namespace ompl_frtree
     void FRTree::Impl::appendState(const Pose2 &at, double time, const Eigen::Vector3d &command)
     {
         // The geometric path holds each pose once: waiting adds time, not a pose.
-        if (path.empty() || (path.back().position() - at.position()).norm() > 0.0 || path.back().yaw != at.yaw)
+        if (path.empty() || path.back() != at)
             path.push_back(at);
         timedPath.push_back({at, time, command});
         if (observer && !observerStopped && !observer(timedPath.back()))

@@ -110,9 +110,9 @@ namespace ompl_frtree
         for (std::size_t i = 1; i < timedPath.size(); ++i)
         {
             const Pose2 &a = timedPath[i - 1].pose, &b = timedPath[i].pose;
+            if (a == b)
+                continue;  // waiting: the geometric path holds the pose once (FRTree::Impl::appendState)
             const double distance = (b.position() - a.position()).norm();
-            if (distance == 0.0 && a.yaw == b.yaw)
-                continue;  // waiting
             const double dt = timedPath[i].time - timedPath[i - 1].time;
             speeds.push_back(dt > 0.0 ? distance / dt : 0.0);
         }

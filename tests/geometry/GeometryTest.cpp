@@ -88,6 +88,17 @@ TEST(Geometry, HullVerticesAreCounterClockwiseAndRowsAreUnitNonRedundant)
     EXPECT_EQ(clipped.b().size(), 4);
 }
 
+TEST(Geometry, PosesAreEqualOnlyWhenEveryComponentIs)
+{
+    const Pose2 p(1.0, 2.0, 0.5);
+    EXPECT_TRUE(p == Pose2(1.0, 2.0, 0.5));
+    EXPECT_FALSE(p != Pose2(1.0, 2.0, 0.5));
+    // The smallest difference in any component counts (a drive of 1e-200 m is still a move).
+    EXPECT_TRUE(p != Pose2(1.0 + 1e-15, 2.0, 0.5));
+    EXPECT_TRUE(Pose2(1e-200, 0.0, 0.0) != Pose2());
+    EXPECT_TRUE(p != Pose2(1.0, 2.0, 0.5 + 2.0 * M_PI));  // the same heading, not the same pose value
+}
+
 TEST(Geometry, AreaAndCentroidMatchMonteCarlo)
 {
     std::mt19937_64 rng(7);

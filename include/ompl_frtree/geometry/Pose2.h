@@ -45,6 +45,11 @@ namespace ompl_frtree
         /** \brief The position as a vector. */
         Eigen::Vector2d position() const { return {x, y}; }
 
+        /** \brief Exactly the same pose (every component equal): a robot standing still, waiting. */
+        bool operator==(const Pose2 &other) const { return x == other.x && y == other.y && yaw == other.yaw; }
+        /** \brief Not exactly the same pose. */
+        bool operator!=(const Pose2 &other) const { return !(*this == other); }
+
         /** \brief Rotation matrix R(yaw). */
         Eigen::Matrix2d rotation() const { return Eigen::Rotation2Dd(yaw).toRotationMatrix(); }
 
