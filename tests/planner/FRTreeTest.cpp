@@ -1108,21 +1108,30 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
 
 TEST(FRTree, ALimitedViewNeverPlansIntoSpaceNoScanSaw)
 {
-    // The forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge region at
-    // a hand-over reached over a circle at (2.90, 4.35) that no scan had looked at, and past the world's bounds;
-    // the robot drove into it. Every plan is now checked against what was seen free (SeenFreeArea): that one is
-    // refused, and the run ends collision-free (measured: 1 refusal, 259 replannings, goal not reached).
-    ForestParams params;
-    params.density = 1.0;
-    params.seed = 69;
-    Scenario s = generateForest(params);
-    s.sensor.fovDeg = 270.0;
-    Navigation nav(s);
-    nav.planner->setGoalSelection("global");
-    nav.solve(600.0);
-    const PathCheck check = nav.check();
-    EXPECT_TRUE(check.collisionFree) << "collision at pose " << check.firstCollision;
-    EXPECT_GE(nav.planner->getStats().unseenRefusals, 1);
+    // Found on the forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge
+    // region at a hand-over reached over a circle that no scan had looked at, and past the world's bounds; the robot
+    // drove into it. Every plan is now checked against what was seen free (SeenFreeArea). Since the drives changed
+    // that world no longer makes such a plan; the Jackal-like robot (270 degrees, lidar 0.1 m ahead) in the forests
+    // of density 0.7, seeds 1 and 16 does (measured: 1 and 3 refusals, both reached). Every run ends
+    // collision-free.
+    const Scenario jackal = loadScenario(FRTREE_SOURCE_DIR "/scenarios/jackal_forest.yaml");
+    int refusals = 0;
+    for (std::uint64_t seed : {1, 16})
+    {
+        ForestParams params;
+        params.density = 0.7;
+        params.seed = seed;
+        Scenario s = generateForest(params);
+        s.robot = jackal.robot;
+        s.sensor = jackal.sensor;
+        Navigation nav(s);
+        nav.planner->setGoalSelection("global");
+        nav.solve(600.0);
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
+        refusals += nav.planner->getStats().unseenRefusals;
+    }
+    EXPECT_GE(refusals, 1);
 }
 
 TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)
