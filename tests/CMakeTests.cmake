@@ -28,12 +28,14 @@ get_property(frtree_with_ros GLOBAL PROPERTY FRTREE_WITH_ROS)
 if(frtree_with_ros)
     add_test(NAME RosSim.DrivesAndReportsCollision
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_sim_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-    set_tests_properties(RosSim.DrivesAndReportsCollision PROPERTIES TIMEOUT 300 LABELS "ros;package")
+    set_tests_properties(RosSim.DrivesAndReportsCollision PROPERTIES TIMEOUT 300 LABELS "ros;package"
+                                                                     RESOURCE_LOCK ros_real_time)
 endif()
 
 # RosNavigation.*: frtree_navigation_node driving frtree_sim_node through the move_base action
 # (tests/ros/run_navigation_test.sh), one case per scenario; the Jackal forest has a 270 degree lidar mounted off the
-# robot's centre. Labels as RosSim.*.
+# robot's centre. Labels as RosSim.*. These run against the wall clock (the simulator paces itself by it), so they
+# hold the lock ros_real_time and run one at a time (in a -j2 run another test may run beside one).
 if(frtree_with_ros)
     foreach(case "ForestSucceedsAndCancelStops;forest_sparse" "MazeSucceedsAndCancelStops;maze"
                  "Jackal270DegreeOffsetScanSucceedsAndCancelStops;jackal_forest")
@@ -42,6 +44,7 @@ if(frtree_with_ros)
         add_test(NAME RosNavigation.${name}
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/run_navigation_test.sh ${PROJECT_BINARY_DIR}
                          ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml ${scenario})
-        set_tests_properties(RosNavigation.${name} PROPERTIES TIMEOUT 300 LABELS "ros;package")
+        set_tests_properties(RosNavigation.${name} PROPERTIES TIMEOUT 300 LABELS "ros;package"
+                                                                    RESOURCE_LOCK ros_real_time)
     endforeach()
 endif()
