@@ -8,6 +8,8 @@
   <arg name="max_acceleration" default="0.0"/>
   <arg name="max_yaw_acceleration" default="0.0"/>
   <arg name="rviz" default="false"/>
+  <!-- FRTree's safety_margin (m) when given: raise it to cover the robot's tracking error. -->
+  <arg name="safety_margin" default=""/>
   <include file="$(find ompl_frtree)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -18,6 +20,7 @@
        parameter (docs/parameters.md) can be set here by its name, e.g. <param name="drive_on" value="true"/>. -->
   <node pkg="ompl_frtree" type="frtree_navigation_node" name="frtree_navigation" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>
+    <param if="$(eval arg('safety_margin') != '')" name="safety_margin" value="$(arg safety_margin)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find ompl_frtree)/rviz/navigation.rviz"/>
 </launch>
