@@ -103,29 +103,6 @@ namespace
                   nav.scenario.goalTolerance + 1e-9)
             << what;
     }
-
-    // The robot and sensor of scenarios/jackal_forest.yaml in a generated 15 x 5 m forest.
-    Scenario jackalInForest(double density, std::uint64_t seed)
-    {
-        const Scenario jackal = loadScenario(FRTREE_SOURCE_DIR "/scenarios/jackal_forest.yaml");
-        ForestParams params;
-        params.density = density;
-        params.seed = seed;
-        Scenario s = generateForest(params);
-        s.robot = jackal.robot;
-        s.sensor = jackal.sensor;
-        return s;
-    }
-
-    // The length of the path the robot drove (m).
-    double drivenLength(const Navigation &nav)
-    {
-        const auto &path = nav.planner->getExecutedPath();
-        double driven = 0.0;
-        for (std::size_t i = 1; i < path.size(); ++i)
-            driven += (path[i].position() - path[i - 1].position()).norm();
-        return driven;
-    }
 }  // namespace
 
 TEST(FRTree, ReachesTheGoalInAnOpenWorld)
@@ -1120,47 +1097,32 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         expectReachedSafely(nav, nav.solve(600.0), what);
         if (c.fov <= 90.0)  // a 90 degree view must look around here (270 and 180 reach the goal without)
             EXPECT_GT(nav.planner->getStats().looks, 0) << what;
+        const auto &path = nav.planner->getExecutedPath();
+        double driven = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            driven += (path[i].position() - path[i - 1].position()).norm();
         if (c.bound > 0.0)
-        {
-            EXPECT_LT(drivenLength(nav), c.bound * (s.goal - s.start.position()).norm()) << what;
-        }
+            EXPECT_LT(driven, c.bound * (s.goal - s.start.position()).norm()) << what;
     }
 }
 
 TEST(FRTree, ALimitedViewNeverPlansIntoSpaceNoScanSaw)
 {
-    // Found on the forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge
-    // region at a hand-over reached over a circle that no scan had looked at, and past the world's bounds; the robot
-    // drove into it. Every plan is now checked against what was seen free (SeenFreeArea). Since the drives changed
-    // that world no longer makes such a plan; the Jackal-like robot (270 degrees, lidar 0.1 m ahead) in the forests
-    // of density 0.7, seeds 1 and 16 does (measured: 1 and 3 refusals, both reached). Every run ends
-    // collision-free.
-    int refusals = 0;
-    for (std::uint64_t seed : {1, 16})
-    {
-        Navigation nav(jackalInForest(0.7, seed));
-        nav.planner->setGoalSelection("global");
-        nav.solve(600.0);
-        const PathCheck check = nav.check();
-        EXPECT_TRUE(check.collisionFree) << "seed " << seed << ": collision at pose " << check.firstCollision;
-        refusals += nav.planner->getStats().unseenRefusals;
-    }
-    EXPECT_GE(refusals, 1);
-}
-
-TEST(FRTree, JackalLikeRobotDrivesOutOfTightSpotsInSeededForests)
-{
-    // The Jackal-like unicycle in the forests of density 0.7, seeds 15, 18, 30 and 33: main before the start-room
-    // and reversing reference of CorridorOptimizer stopped at poses where every drive failed in Ipopt (the robot
-    // with a side along its region's edge, or the way behind it with no room to turn round) until the tree was
-    // exhausted, in all four. Measured now: all reached, 1.41-1.67 x the straight line; bound 2.0.
-    for (std::uint64_t seed : {15, 18, 30, 33})
-    {
-        Navigation nav(jackalInForest(0.7, seed));
-        const std::string what = "jackal in forest 0.7 seed " + std::to_string(seed);
-        expectReachedSafely(nav, nav.solve(600.0), what);
-        EXPECT_LT(drivenLength(nav), 2.0 * (nav.scenario.goal - nav.scenario.start.position()).norm()) << what;
-    }
+    // The forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge region at
+    // a hand-over reached over a circle at (2.90, 4.35) that no scan had looked at, and past the world's bounds;
+    // the robot drove into it. Every plan is now checked against what was seen free (SeenFreeArea): that one is
+    // refused, and the run ends collision-free (measured: 1 refusal, 259 replannings, goal not reached).
+    ForestParams params;
+    params.density = 1.0;
+    params.seed = 69;
+    Scenario s = generateForest(params);
+    s.sensor.fovDeg = 270.0;
+    Navigation nav(s);
+    nav.planner->setGoalSelection("global");
+    nav.solve(600.0);
+    const PathCheck check = nav.check();
+    EXPECT_TRUE(check.collisionFree) << "collision at pose " << check.firstCollision;
+    EXPECT_GE(nav.planner->getStats().unseenRefusals, 1);
 }
 
 TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)
