@@ -17,8 +17,8 @@ mkdir -p "$work"
 source "$source/tests/ros/common.sh"
 
 install_and_start_roscore
-# The simulator is paced by the wall clock: on a loaded machine the robot lags its plan. A CI run's Jackal touched
-# the world's bound with the default 5 mm safety margin (1.5 cm from what the scans saw, in all); 2 cm covers it.
+# The simulator is paced by the wall clock, so on a loaded machine the robot can lag its plan: a CI run's Jackal
+# touched the world's bound with the default 5 mm safety margin (1.5 cm from what the scans saw, in all). 2 cm.
 start_roslaunch navigation.launch scenario:="$scenario" real_time_factor:=2.0 safety_margin:=0.02
 replay=$work/install/lib/ompl_frtree/frtree_replay
 if [ -x "$replay" ]; then
