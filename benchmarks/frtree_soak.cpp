@@ -1,7 +1,8 @@
 // frtree_soak: many seeded random navigations with FRTree, each in its own child process, every driven path
-// re-checked against the true world. Reports runs, reached, not reached (with the reason), collisions, crashes,
-// hangs, termination-condition overruns and peak memory. Exit 0: no collision, crash, hang or overrun over the
-// limit; 1: some; 2: bad arguments. See docs/reliability.md.
+// re-checked against the true world and, with a limited field of view, against what the scans saw free. Reports
+// runs, reached, not reached (with the reason), collisions, unseen motions, crashes, hangs, termination-condition
+// overruns and peak memory. Exit 0: none of these but reached and not reached, no overrun over the limit; 1: some;
+// 2: bad arguments. See docs/reliability.md.
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -67,7 +68,8 @@ namespace
     {
         int index{0};
         std::uint64_t seed{0};
-        // outcome: reached, not reached, collision, wrong (a reach claimed away from the goal), crash, hang, skipped
+        // outcome: reached, not reached, collision, unseen (the footprint left what the scans saw free), wrong (a
+        // reach claimed away from the goal), crash, hang, skipped
         std::string kind, outcome, reason;
         nlohmann::json details;
         double overrun{0.0};     // s past the time limit when solve returned (0 if it returned before)
@@ -207,7 +209,9 @@ namespace
     }
 
     // A random collision-free start pose and goal position at least 2 m apart with a lattice path between them
-    // (so the problem is feasible); false after 30 draws without one.
+    // (so the problem is feasible); false after 30 draws without one. With a limited field of view the start keeps
+    // FRTree's start clearance from every obstacle and wall: the planner assumes that much free about the start,
+    // where its sensor has not looked (a start closer than that is outside what it promises).
     bool drawFeasiblePair(Scenario &s, std::mt19937_64 &rng)
     {
         const CollisionChecker checker(s.world, s.robot.footprint);
@@ -221,10 +225,11 @@ namespace
         lattice.resolution = 0.1;
         lattice.headings = 16;
         const LatticeSearch search(checker, lattice);
+        const double startRoom = s.sensor.fovDeg < 360.0 ? FRTree::kDefaultStartClearance : 0.0;
         for (int draw = 0; draw < 30; ++draw)
         {
             Pose2 start = randomPose(), goal = randomPose();
-            if (checker.inCollision(start) || checker.inCollision(goal) ||
+            if (checker.inCollision(start) || checker.inCollision(goal) || checker.signedDistance(start) < startRoom ||
                 (goal.position() - start.position()).norm() < 2.0)
                 continue;
             if (!search.search(start, goal.position(), s.goalTolerance).found)
@@ -238,6 +243,13 @@ namespace
 
     // ------------------------------------------------------------------------------------------ one navigation
 
+    // The outcomes that fail the soak (their worlds' files are kept).
+    bool unsafeOutcome(const std::string &outcome)
+    {
+        return outcome == "collision" || outcome == "unseen" || outcome == "wrong" || outcome == "crash" ||
+               outcome == "hang";
+    }
+
     nlohmann::json navigate(const Scenario &s, double timeLimit, bool cut)
     {
         auto world = std::make_shared<const World>(s.world);
@@ -248,6 +260,7 @@ namespace
         si->setup();
         const ob::ProblemDefinitionPtr pdef = scenarioProblem(si, s);
         auto planner = scenarioPlanner(si, s, world, pdef);
+        const auto scans = recordScans(*planner);
         planner->setup();
 
         const auto t0 = Clock::now();
@@ -258,6 +271,7 @@ namespace
 
         const std::vector<Pose2> &driven = planner->getExecutedPath();
         const double left = driven.empty() ? -1.0 : (driven.back().position() - s.goal).norm();
+        const std::size_t unseen = firstUnseenPose(*planner, *scans, world->bounds());
 
         nlohmann::json j;
         j["status"] = status.asString();
@@ -271,6 +285,8 @@ namespace
         j["replans"] = stats.replans;
         if (!check.collisionFree)
             j["outcome"] = "collision", j["reason"] = "pose " + std::to_string(check.firstCollision);
+        else if (unseen < driven.size())
+            j["outcome"] = "unseen", j["reason"] = "pose " + std::to_string(unseen) + " leaves what the scans saw free";
         else if (status == ob::PlannerStatus::CRASH)
             j["outcome"] = "crash", j["reason"] = "the planner reported a crash";
         else if (driven.empty() || (driven.front().position() - s.start.position()).norm() > 1e-9)
@@ -331,8 +347,7 @@ namespace
         }
         std::ofstream(out) << j.dump() << "\n";
         const std::string outcome = j.value("outcome", "");
-        if (outcome != "collision" && outcome != "wrong" && outcome != "crash" &&
-            !(j.value("overrun_s", 0.0) > o.overrunLimit))
+        if (!unsafeOutcome(outcome) && !(j.value("overrun_s", 0.0) > o.overrunLimit))
             fs::remove_all(dir);
     }
 
@@ -430,7 +445,8 @@ namespace
 
     struct Tally
     {
-        int runs{0}, reached{0}, notReached{0}, collisions{0}, wrong{0}, crashes{0}, hangs{0}, skipped{0}, overruns{0};
+        int runs{0}, reached{0}, notReached{0}, collisions{0}, unseen{0}, wrong{0}, crashes{0}, hangs{0}, skipped{0};
+        int overruns{0};
         double maxOverrun{0.0}, peakMemoryMb{0.0};
         std::map<std::string, int> reasons;
 
@@ -439,6 +455,7 @@ namespace
             ++runs;
             reached += r.outcome == "reached";
             collisions += r.outcome == "collision";
+            unseen += r.outcome == "unseen";
             wrong += r.outcome == "wrong";
             crashes += r.outcome == "crash";
             hangs += r.outcome == "hang";
@@ -458,8 +475,8 @@ namespace
                 why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + reason;
             out << std::fixed << std::setprecision(2) << "| " << name << " | " << runs << " | " << skipped << " | "
                 << reached << " | " << notReached << (why.empty() ? "" : " (" + why + ")") << " | " << collisions
-                << " | " << wrong << " | " << crashes << " | " << hangs << " | " << overruns << " | " << maxOverrun
-                << " s | " << std::setprecision(0) << peakMemoryMb << " MB |";
+                << " | " << unseen << " | " << wrong << " | " << crashes << " | " << hangs << " | " << overruns << " | "
+                << maxOverrun << " s | " << std::setprecision(0) << peakMemoryMb << " MB |";
             return out.str();
         }
     };
@@ -475,9 +492,9 @@ namespace
         }
         std::ostringstream out;
         out << "| worlds | runs | skipped (no feasible pair) | reached | not reached (reason) | collisions | "
-               "wrong results | crashes | hangs | overruns > "
+               "unseen motions | wrong results | crashes | hangs | overruns > "
             << o.overrunLimit
-            << " s | max overrun | peak memory |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            << " s | max overrun | peak memory |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const std::string &kind : o.kinds)
             if (byKind.count(kind))
                 out << byKind[kind].row(kind) << "\n";
@@ -488,8 +505,7 @@ namespace
     bool safe(const std::vector<Run> &runs, double overrunLimit)
     {
         for (const Run &r : runs)
-            if (r.outcome == "collision" || r.outcome == "wrong" || r.outcome == "crash" || r.outcome == "hang" ||
-                r.overrun > overrunLimit)
+            if (unsafeOutcome(r.outcome) || r.overrun > overrunLimit)
                 return false;
         return true;
     }

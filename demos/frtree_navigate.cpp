@@ -1,5 +1,7 @@
-// frtree_navigate: one navigation with FRTree on a scenario file, checked against the true world.
-// Exit 0: reached and collision-free; 1: not reached (or a collision); 2: bad input.
+// frtree_navigate: one navigation with FRTree on a scenario file, checked against the true world (and, with a
+// limited field of view, against what its scans saw free).
+// Exit 0: reached, collision-free and only where its scans saw free; 1: not reached (or a collision, or a motion
+// where no scan had looked); 2: bad input.
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -136,7 +138,7 @@ namespace
     }
 
     nlohmann::json runJson(const Scenario &scenario, const FRTree &planner, const ob::PlannerStatus &status,
-                           const PathCheck &check, double planningTime, double referenceLength)
+                           const PathCheck &check, std::size_t unseen, double planningTime, double referenceLength)
     {
         const NavigationStats &stats = planner.getStats();
         const double straight = (scenario.goal - scenario.start.position()).norm();
@@ -144,6 +146,8 @@ namespace
         j["scenario"] = scenario.name;
         j["reached"] = stats.reached;
         j["collision_free"] = check.collisionFree;
+        // With a limited field of view: the first driven pose that left what the scans saw free (-1: none).
+        j["first_unseen_pose"] = unseen < planner.getExecutedPath().size() ? static_cast<long>(unseen) : -1L;
         j["path_length"] = check.length;
         j["straight_line_distance"] = straight;
         j["length_scale"] = straight > 0.0 ? check.length / straight : 0.0;
@@ -222,6 +226,7 @@ int main(int argc, char **argv)
     auto planner = scenarioPlanner(si, scenario, world, pdef, options.seed);
     if (!applyParams(options.params, *planner))
         return 2;
+    const auto scans = recordScans(*planner);
     planner->setup();
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -229,15 +234,19 @@ int main(int argc, char **argv)
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const PathCheck check = checkPath(truth, planner->getExecutedPath());
+    const std::size_t unseen = firstUnseenPose(*planner, *scans, world->bounds());
+    const bool seenFree = unseen == planner->getExecutedPath().size();
     const NavigationStats &stats = planner->getStats();
     double scanSeconds = 0.0;
     for (double ms : stats.scanMs)
         scanSeconds += ms / 1000.0;
-    const nlohmann::json j = runJson(scenario, *planner, status, check, wall - scanSeconds, options.referenceLength);
+    const nlohmann::json j =
+        runJson(scenario, *planner, status, check, unseen, wall - scanSeconds, options.referenceLength);
 
     std::cout << std::fixed << std::setprecision(2) << "scenario " << scenario.name << ": "
               << (stats.reached ? "reached the goal" : "did NOT reach the goal") << ", "
-              << (check.collisionFree ? "collision-free" : "COLLISION") << " (checked against the true world)\n"
+              << (check.collisionFree ? "collision-free" : "COLLISION") << " (checked against the true world)"
+              << (seenFree ? "" : ", LEFT WHAT ITS SCANS SAW FREE at pose " + std::to_string(unseen)) << "\n"
               << "  path " << check.length << " m, length scale " << j["length_scale"].get<double>() << ", "
               << stats.replans << " replans, " << stats.treeNodes << " tree nodes (" << stats.deadNodes
               << " dead), status " << j["status"].get<std::string>();
@@ -274,5 +283,5 @@ int main(int argc, char **argv)
         std::cerr << "frtree_navigate: " << e.what() << "\n";
         return 2;
     }
-    return stats.reached && check.collisionFree ? 0 : 1;
+    return stats.reached && check.collisionFree && seenFree ? 0 : 1;
 }

@@ -27,6 +27,11 @@ namespace ompl_frtree
         views_.push_back({scan, place});
     }
 
+    void SeenFreeArea::addPlace(const ConvexPolygon &place)
+    {
+        views_.push_back({Scan(), place});  // an empty scan sees nothing free (seesFreeDisc)
+    }
+
     bool SeenFreeArea::contains(const Eigen::Vector2d &point) const
     {
         if (!bounds_.contains(point))
@@ -75,5 +80,13 @@ namespace ompl_frtree
             if (!contains(pose.position() + r * p))
                 return false;
         return true;
+    }
+
+    std::size_t SeenFreeArea::firstPoseOutside(const Footprint &footprint, const std::vector<Pose2> &path) const
+    {
+        for (std::size_t i = 0; i < path.size(); ++i)
+            if (!containsFootprint(footprint, path[i]))
+                return i;
+        return path.size();
     }
 }  // namespace ompl_frtree

@@ -58,7 +58,8 @@ namespace ompl_frtree
             {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
             {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
             {"max_acceleration", 0.0, 0.05, 20.0}, {"max_yaw_acceleration", 0.0, 0.05, 30.0},
-            {"planning_latency", 0.0, 0.01, 2.0},  {"region_margin", 0.005, 0.001, 0.1}};
+            {"planning_latency", 0.0, 0.01, 2.0},  {"region_margin", 0.005, 0.001, 0.1},
+            {"start_clearance", 0.0, 0.005, 0.1}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -116,6 +117,8 @@ namespace ompl_frtree
                              &FRTree::getMaxYawAcceleration, declaredRange("max_yaw_acceleration"));
         declareParam<double>("planning_latency", this, &FRTree::setPlanningLatency, &FRTree::getPlanningLatency,
                              declaredRange("planning_latency"));
+        declareParam<double>("start_clearance", this, &FRTree::setStartClearance, &FRTree::getStartClearance,
+                             declaredRange("start_clearance"));
         declareParam<bool>("drive_on", this, &FRTree::setDriveOn, &FRTree::getDriveOn, "0,1");
         declareParam<unsigned int>("knots", this, &FRTree::setKnots, &FRTree::getKnots, declaredRange("knots"));
         declareParam<double>("goal_tolerance", this, &FRTree::setGoalTolerance, &FRTree::getGoalTolerance,
@@ -259,6 +262,15 @@ namespace ompl_frtree
     double FRTree::getPlanningLatency() const
     {
         return impl_->planningLatency;
+    }
+    void FRTree::setStartClearance(double clearance)
+    {
+        requireInRange(clearance, "start_clearance");
+        impl_->ownPlaceClearance = clearance;
+    }
+    double FRTree::getStartClearance() const
+    {
+        return impl_->ownPlaceClearance;
     }
     void FRTree::setDriveOn(bool driveOn)
     {

@@ -18,9 +18,6 @@ namespace ompl_frtree
     {
         // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
         constexpr int kMaxFacings = 2;
-        // A plan is checked against what was seen free at poses this far apart (m, rad).
-        constexpr double kSeenStep = 0.02;
-        constexpr double kSeenYawStep = 2.0 * M_PI / 180.0;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -300,7 +297,8 @@ namespace ompl_frtree
         // what every scan so far saw free, and the places the robot stood on.
         if (!result.success || fullView || !seenArea)
             return;
-        for (const Pose2 &q : result.trajectory.densify(kSeenStep, kSeenYawStep))
+        // At every pose the robot will drive through (execute densifies the same way).
+        for (const Pose2 &q : result.trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep))
             if (!seenArea->containsFootprint(robot.footprint, q))
             {
                 OMPL_DEBUG("FRTree: the trajectory leaves what was seen free at (%.2f, %.2f, %.2f): refused", q.x, q.y,

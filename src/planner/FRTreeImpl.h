@@ -60,9 +60,10 @@ namespace ompl_frtree
         double replanDistance{0.15};
         /** \brief While driving, rescan every this many metres and stop if the rest of the motion meets a point. */
         double recheckDistance{0.5};
-        /** \brief The robot's own place counts as free up to this far beyond its footprint, so that a region around
-            it can hold it with the margins though the sensor does not see all of it (m). */
-        double ownPlaceClearance{0.03};
+        /** \brief The robot's own place reaches this far beyond its footprint (m), so that a region around it can
+            hold it with the margins though the sensor does not see all of it: at the start by assumption
+            (start_clearance), later only where earlier scans saw it free (ownPlaceAt). */
+        double ownPlaceClearance{FRTree::kDefaultStartClearance};
         /** \brief A place to turn in must hold the disc the footprint sweeps, with this clearance beyond the
             optimizer's margin (m). */
         double turnClearance{0.01};
@@ -195,6 +196,7 @@ namespace ompl_frtree
         Scan scanAt(Sensor &sensor, const Pose2 &at);
         std::vector<Eigen::Vector2d> visibleBoundary();
         ConvexPolygon ownPlace() const;
+        ConvexPolygon ownPlaceAt(const Pose2 &at) const;
         ConvexPolygon ownPlaceRegion(const LineSegmentDecomposition &decomposition,
                                      const std::vector<Eigen::Vector2d> &points) const;
         double sensorCentre() const;

@@ -36,6 +36,10 @@ namespace ompl_frtree
         constexpr std::size_t kBridgedSpots = 4;
         // A target closer than this to an edge of the field of view counts as outside it (rad).
         constexpr double kFaceInset = 10.0 * M_PI / 180.0;
+        // The own place's edges are checked against the views before at points this far apart (m).
+        constexpr double kPlaceCheckSpacing = 0.01;
+        // Room beyond the footprint where nothing saw its surroundings: numerical, not free space (m).
+        constexpr double kPlaceRoom = 1e-4;
 
         int sectorOf(double bearing)
         {
@@ -52,7 +56,32 @@ namespace ompl_frtree
 
     ConvexPolygon FRTree::Impl::ownPlace() const
     {
-        return robot.footprint.polygonAt(pose).inflated(ownPlaceClearance);
+        return recentScans.empty() ? ownPlaceAt(pose) : recentScans.front().place;
+    }
+
+    ConvexPolygon FRTree::Impl::ownPlaceAt(const Pose2 &at) const
+    {
+        // Where the robot stands is free. At the start its surroundings within ownPlaceClearance count as free
+        // too (the user's promise: nothing has looked there yet); later only where the views before saw them free
+        // (checked along the outer edge and halfway out): an obstacle passed close by, or one in a corner the
+        // sensor never faced, may stand a hair from the footprint.
+        const ConvexPolygon footprint = robot.footprint.polygonAt(at);
+        const ConvexPolygon wide = footprint.inflated(std::max(ownPlaceClearance, kPlaceRoom));
+        if (!seenArea || seenArea->size() == 0)
+            return wide;
+        for (const ConvexPolygon &ring : {wide, footprint.inflated(0.5 * ownPlaceClearance)})
+        {
+            const std::vector<Eigen::Vector2d> &v = ring.vertices();
+            for (std::size_t i = 0; i < v.size(); ++i)
+            {
+                const Eigen::Vector2d &a = v[i], &b = v[(i + 1) % v.size()];
+                const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kPlaceCheckSpacing)));
+                for (int k = 0; k < n; ++k)
+                    if (!seenArea->contains(a + (b - a) * (static_cast<double>(k) / n)))
+                        return footprint.inflated(kPlaceRoom);
+            }
+        }
+        return wide;
     }
 
     ConvexPolygon FRTree::Impl::ownPlaceRegion(const LineSegmentDecomposition &decomposition,
@@ -103,8 +132,8 @@ namespace ompl_frtree
 
     Scan FRTree::Impl::scanAt(Sensor &sensor, const Pose2 &at)
     {
-        recentScans.push_front(
-            {limitRange(sensor.scan(at)), robot.footprint.polygonAt(at).inflated(ownPlaceClearance)});
+        ConvexPolygon place = ownPlaceAt(at);  // before this scan joins the views
+        recentScans.push_front({limitRange(sensor.scan(at)), std::move(place)});
         if (seenArea && !coversFullCircle(recentScans.front().scan))
             seenArea->add(recentScans.front().scan, recentScans.front().place);
         if (recentScans.size() > std::max<std::size_t>(unitedScans, 1))

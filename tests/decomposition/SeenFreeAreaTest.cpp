@@ -89,6 +89,27 @@ TEST(SeenFreeArea, AFootprintCountsOnlyWhole)
     EXPECT_TRUE(area.contains({2.1, 0.0}));
 }
 
+TEST(SeenFreeArea, APlaceWithoutAScanIsFreeAndNothingAroundIt)
+{
+    // addPlace: what a planner assumes free about the start. A box turning on the spot sweeps its corners out of
+    // its own footprint: only the place grown by the corners' reach holds the turn.
+    const Footprint robot = Footprint::box(0.6, 0.4);
+    const Pose2 start(0.0, 0.0, M_PI);  // facing away from the scan's view
+    std::vector<Pose2> turn;
+    for (int k = 0; k <= 10; ++k)
+        turn.emplace_back(0.0, 0.0, M_PI - 0.05 * k);
+    SeenFreeArea exact(kBounds), grown(kBounds);
+    exact.addPlace(robot.polygonAt(start));
+    grown.addPlace(robot.polygonAt(start).inflated(0.03));
+    EXPECT_EQ(exact.size(), 1u);
+    EXPECT_TRUE(exact.containsFootprint(robot, start));
+    EXPECT_FALSE(exact.contains({0.31, 0.0}));  // 1 cm past its front edge: no scan saw it
+    EXPECT_EQ(exact.firstPoseOutside(robot, turn), 1u);
+    EXPECT_EQ(grown.firstPoseOutside(robot, turn), 3u);     // at 0.15 rad a corner is 4.3 cm beyond a side
+    EXPECT_EQ(grown.firstPoseOutside(robot, {start}), 1u);  // the one pose is inside: the size
+    EXPECT_EQ(exact.firstPoseOutside(robot, {}), 0u);
+}
+
 TEST(SeenFreeArea, BadArgumentsAreRefused)
 {
     EXPECT_EQ(messageOf([] { SeenFreeArea{Box2()}; }), "SeenFreeArea: the bounds are empty or not finite");

@@ -66,11 +66,15 @@ namespace
             si->setup();
             pdef = scenarioProblem(si, scenario);
             planner = setUpScenarioPlanner(si, scenario, world, pdef);
+            scans = recordScans(*planner);
         }
 
         ob::PlannerStatus solve(double seconds) { return planner->ob::Planner::solve(seconds); }
 
         PathCheck check() const { return checkPath(*checker, planner->getExecutedPath()); }
+
+        // The first driven pose outside what the scans saw free (the path's size: none; see firstUnseenPose).
+        std::size_t unseen() const { return firstUnseenPose(*planner, *scans, world->bounds()); }
 
         Scenario scenario;
         std::shared_ptr<const World> world;
@@ -78,6 +82,7 @@ namespace
         ob::SpaceInformationPtr si;
         ob::ProblemDefinitionPtr pdef;
         std::shared_ptr<FRTree> planner;
+        std::shared_ptr<RecordingSensor> scans;
     };
 
     Scenario openWorld()
@@ -90,12 +95,15 @@ namespace
         return s;
     }
 
-    // Reached, collision-free against the true world, dense enough to re-check, and a path that ends at the goal.
+    // Reached, collision-free against the true world, only where the scans saw free, dense enough to re-check,
+    // and a path that ends at the goal.
     void expectReachedSafely(Navigation &nav, const ob::PlannerStatus &status, const std::string &what)
     {
         EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << what;
         const PathCheck check = nav.check();
         EXPECT_TRUE(check.collisionFree) << what << ": collision at pose " << check.firstCollision;
+        EXPECT_EQ(nav.unseen(), nav.planner->getExecutedPath().size())
+            << what << ": pose " << nav.unseen() << " leaves what the scans saw free";
         EXPECT_LE(check.maxStep, 0.02 + 1e-9) << what;
         EXPECT_LE(check.maxYawStep, 2.0 * M_PI / 180.0 + 1e-9) << what;
         ASSERT_FALSE(nav.planner->getExecutedPath().empty());
@@ -1053,7 +1061,9 @@ TEST_P(FRTreeFieldOfView, TurnsToTheGoalBehindItsStartingHeading)
     nav.planner->setGoalSelection("global");
     expectReachedSafely(nav, nav.solve(120.0), "goal behind, fov " + std::to_string(s.sensor.fovDeg));
     if (s.sensor.fovDeg <= 180.0)  // the goal and all of the way there lie outside the view: it must turn
+    {
         EXPECT_GT(nav.planner->getStats().looks, 0);
+    }
 }
 
 TEST_P(FRTreeFieldOfView, RecognisesADeadEndOnlyAfterTurningRound)
@@ -1096,33 +1106,42 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         const std::string what = std::string(c.world) + ", fov " + std::to_string(c.fov);
         expectReachedSafely(nav, nav.solve(600.0), what);
         if (c.fov <= 90.0)  // a 90 degree view must look around here (270 and 180 reach the goal without)
+        {
             EXPECT_GT(nav.planner->getStats().looks, 0) << what;
+        }
         const auto &path = nav.planner->getExecutedPath();
         double driven = 0.0;
         for (std::size_t i = 1; i < path.size(); ++i)
             driven += (path[i].position() - path[i - 1].position()).norm();
         if (c.bound > 0.0)
+        {
             EXPECT_LT(driven, c.bound * (s.goal - s.start.position()).norm()) << what;
+        }
     }
 }
 
 TEST(FRTree, ALimitedViewNeverPlansIntoSpaceNoScanSaw)
 {
-    // The forest of density 1.0, seed 69 with a 270 degree lidar: near the end of a long search a bridge region at
-    // a hand-over reached over a circle at (2.90, 4.35) that no scan had looked at, and past the world's bounds;
-    // the robot drove into it. Every plan is now checked against what was seen free (SeenFreeArea): that one is
-    // refused, and the run ends collision-free (measured: 1 refusal, 259 replannings, goal not reached).
+    // Every plan is checked, at every pose the robot will drive through, against what was seen free
+    // (SeenFreeArea). The forest of density 1.0, seed 69 with a 270 degree lidar: a bridge region once reached over
+    // a circle no scan had looked at, and the robot drove into it. The maze of tests/data/limited_view_maze.yaml
+    // (a soak world, 180 degrees): without the check the robot drove where no scan had looked, at pose 145.
+    // Both are checked against every scan the navigation took (measured: both reached; 0 refusals in the forest
+    // now, 2 in the maze, and with the check removed the maze fails here).
     ForestParams params;
     params.density = 1.0;
     params.seed = 69;
-    Scenario s = generateForest(params);
-    s.sensor.fovDeg = 270.0;
-    Navigation nav(s);
-    nav.planner->setGoalSelection("global");
-    nav.solve(600.0);
-    const PathCheck check = nav.check();
-    EXPECT_TRUE(check.collisionFree) << "collision at pose " << check.firstCollision;
-    EXPECT_GE(nav.planner->getStats().unseenRefusals, 1);
+    Scenario forest = generateForest(params);
+    forest.sensor.fovDeg = 270.0;
+    for (const Scenario &s : {forest, loadScenario(FRTREE_SOURCE_DIR "/tests/data/limited_view_maze.yaml")})
+    {
+        Navigation nav(s);
+        nav.planner->setGoalSelection("global");
+        nav.solve(600.0);
+        const PathCheck check = nav.check();
+        EXPECT_TRUE(check.collisionFree) << s.name << ": collision at pose " << check.firstCollision;
+        EXPECT_EQ(nav.unseen(), nav.planner->getExecutedPath().size()) << s.name << ": pose " << nav.unseen();
+    }
 }
 
 TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)

@@ -1,10 +1,12 @@
-// Sensor: the simulated lidar as the planner sees it, mounted on the robot.
+// Sensor: the simulated lidar as the planner sees it, mounted on the robot, and the recorder of what it saw.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "ompl_frtree/world/LidarSensor.h"
+#include "ompl_frtree/world/RecordingSensor.h"
 
 using namespace ompl_frtree;
 
@@ -35,4 +37,27 @@ TEST(Sensor, LidarScansFromItsMountingPose)
     EXPECT_NEAR(std::cos(turned.pose.yaw), 0.0, 1e-12);
     EXPECT_NEAR(std::sin(turned.pose.yaw), -1.0, 1e-12);
     EXPECT_FALSE(turned.hit(45)) << "the wall at y = -10 is beyond the 5 m range";
+}
+
+TEST(Sensor, RecordingSensorKeepsEveryScanWithTheRobotPose)
+{
+    // The lidar 0.3 m ahead: each record holds the robot's pose (what scan() was given) and the scan as returned,
+    // whose pose is the sensor's; reset() forgets them.
+    World world(Box2(Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10)));
+    LidarParams params;
+    params.offset = Pose2(0.3, 0.0, 0.0);
+    auto lidar = std::make_shared<LidarSensor>(std::make_shared<const World>(world), params);
+    RecordingSensor recorder(lidar);
+    EXPECT_DOUBLE_EQ(recorder.mounting().x, 0.3);
+    EXPECT_DOUBLE_EQ(recorder.range(), lidar->range());
+    const Scan first = recorder.scan(Pose2(1.0, 2.0, 0.0));
+    recorder.scan(Pose2(-1.0, 0.0, M_PI / 2));
+    ASSERT_EQ(recorder.records().size(), 2u);
+    EXPECT_DOUBLE_EQ(recorder.records()[0].pose.x, 1.0);
+    EXPECT_NEAR(recorder.records()[0].scan.pose.x, 1.3, 1e-12);
+    EXPECT_EQ(recorder.records()[0].scan.ranges, first.ranges);
+    EXPECT_NEAR(recorder.records()[1].scan.pose.y, 0.3, 1e-12);
+    recorder.reset();
+    EXPECT_TRUE(recorder.records().empty());
+    EXPECT_THROW(RecordingSensor(nullptr), std::invalid_argument);
 }

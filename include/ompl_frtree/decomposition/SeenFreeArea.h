@@ -29,6 +29,9 @@ namespace ompl_frtree
         /** \brief Adds what \e scan saw free and \e place, where the robot stood then. */
         void add(const Scan &scan, const ConvexPolygon &place);
 
+        /** \brief Adds \e place as free without a scan (e.g. what a planner assumes free about the start). */
+        void addPlace(const ConvexPolygon &place);
+
         /** \brief True iff \e point is inside the bounds and inside a place (its boundary included), or seen free
             by a scan. */
         bool contains(const Eigen::Vector2d &point) const;
@@ -36,7 +39,11 @@ namespace ompl_frtree
         /** \brief True iff every check point of \e footprint at \e pose is contained (see the constructor). */
         bool containsFootprint(const Footprint &footprint, const Pose2 &pose) const;
 
-        /** \brief Number of scans added. */
+        /** \brief The index of the first pose of \e path at which \e footprint is not contained
+            (containsFootprint), or path.size() if there is none. */
+        std::size_t firstPoseOutside(const Footprint &footprint, const std::vector<Pose2> &path) const;
+
+        /** \brief Number of scans and places added. */
         std::size_t size() const { return views_.size(); }
 
     private:

@@ -108,6 +108,10 @@ namespace ompl_frtree
     class FRTree : public ompl::base::Planner
     {
     public:
+        /** \brief start_clearance's default (m): what a limited field of view assumes free about the start
+            footprint (setStartClearance). */
+        static constexpr double kDefaultStartClearance = 0.03;
+
         /** \brief A planner for \e si; set a sensor (setSensor) before solving. */
         FRTree(const ompl::base::SpaceInformationPtr &si);
         ~FRTree() override;
@@ -188,6 +192,13 @@ namespace ompl_frtree
         void setPlanningLatency(double latency);
         /** \brief Simulated planning latency (s). */
         double getPlanningLatency() const;
+        /** \brief start_clearance (m): with a limited field of view, the robot's surroundings within this distance
+            of its footprint at the start count as free, though the sensor has not seen them (behind it); later
+            its place reaches this far only where earlier scans saw it free. 0 assumes nothing: the robot may then
+            be unable to turn where it starts. */
+        void setStartClearance(double clearance);
+        /** \brief What is assumed free about the start footprint (m). */
+        double getStartClearance() const;
         /** \brief drive_on: the robot drives on while the next plan is made, which takes over from its state then
             (off by default: each trajectory is driven to rest first, as before). */
         void setDriveOn(bool driveOn);
