@@ -51,8 +51,9 @@ namespace ompl_frtree
             if (row.knot < 0 || row.knot > n || row.vertex < 0 || row.vertex >= vertexCount)
                 throw std::invalid_argument("CorridorNlpSetup::containment: knot or vertex index out of range");
             if (!knotFixed(row.knot))
-                containment_.push_back(
-                    {row.knot, row.halfPlane.normal, row.halfPlane.offset, setup_.footprintVertices[row.vertex]});
+                containment_.push_back({row.knot, row.halfPlane.normal,
+                                        row.halfPlane.offset - std::min(setup_.margin, row.maxMargin),
+                                        setup_.footprintVertices[row.vertex]});
         }
         numConstraints_ = containmentBegin_ + static_cast<int>(containment_.size());
         buildSparsity();
@@ -176,7 +177,7 @@ namespace ompl_frtree
         for (std::size_t c = 0; c < containment_.size(); ++c)
         {
             gLower[containmentBegin_ + c] = -kInfinity;
-            gUpper[containmentBegin_ + c] = containment_[c].offset - setup_.margin;
+            gUpper[containmentBegin_ + c] = containment_[c].bound;
         }
     }
 

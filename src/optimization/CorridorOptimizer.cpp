@@ -300,9 +300,10 @@ namespace ompl_frtree
         std::string checkFit(const CorridorProblem &problem) const;
         std::vector<Pose2> warmKnots(const Trajectory &warm, const CorridorProblem &problem, double dt,
                                      const std::vector<Pose2> &reference) const;
-        bool selectRows(const CorridorProblem &problem, const std::vector<RegionAssignment> &assignment,
-                        const std::vector<Pose2> &knots, std::size_t lastFree, double yawWindow, double violatedBelow,
-                        ConstraintSet &selected) const;
+        struct Schedule;
+        bool selectRows(const CorridorProblem &problem, const Schedule &s, std::size_t lastFree, double yawWindow,
+                        double margin, ConstraintSet &selected) const;
+        std::vector<double> startRowLimits(const CorridorProblem &problem) const;
         std::vector<double> initialPoint(const CorridorNlp &nlp, const std::vector<Pose2> &knots) const;
         bool runIpopt(const CorridorNlp &nlp, std::vector<double> &z, bool warm, Duals &duals, bool useDuals,
                       OptimizationResult &result);
@@ -314,10 +315,15 @@ namespace ompl_frtree
             double dt{0.0};
             std::vector<RegionAssignment> assignment;
             std::vector<Pose2> knots;
+            std::vector<double> startRowLimits;  ///< the first region's rows' maxMargin (OptimizerParams::startRoom)
+
+            /** \brief The most row \e row of region \e region is tightened. */
+            double maxMargin(int region, int row) const { return region == 0 ? startRowLimits[row] : INFINITY; }
         };
-        Schedule schedule(const CorridorProblem &problem, const Trajectory *warmStart) const;
+        Schedule schedule(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible) const;
         CorridorNlpSetup nlpSetup(const CorridorProblem &problem, const Schedule &s) const;
         OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart);
+        OptimizationResult solveScheduled(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible);
     };
 
     void CorridorOptimizer::Impl::initializeIpopt()
@@ -436,14 +442,33 @@ namespace ompl_frtree
         return knots;
     }
 
-    bool CorridorOptimizer::Impl::selectRows(const CorridorProblem &problem,
-                                             const std::vector<RegionAssignment> &assignment,
-                                             const std::vector<Pose2> &knots, std::size_t lastFree, double yawWindow,
-                                             double violatedBelow, ConstraintSet &selected) const
+    std::vector<double> CorridorOptimizer::Impl::startRowLimits(const CorridorProblem &problem) const
+    {
+        // An omnidirectional robot can slide straight off a side: it keeps the whole margin.
+        std::vector<double> limits(problem.corridor.front().halfPlanes().size(), INFINITY);
+        if (model == RobotModel::Omnidirectional)
+            return limits;
+        limits.clear();
+        for (const HalfPlane &h : problem.corridor.front().halfPlanes())
+        {
+            double slack = INFINITY;
+            for (const Eigen::Vector2d &v : footprint.vertices())
+                slack = std::min(slack, h.slack(problem.start.transform(v)));
+            limits.push_back(slack < params.margin + params.startRoom ? std::max(0.0, slack - params.startRoom)
+                                                                      : INFINITY);
+        }
+        return limits;
+    }
+
+    bool CorridorOptimizer::Impl::selectRows(const CorridorProblem &problem, const Schedule &s, std::size_t lastFree,
+                                             double yawWindow, double margin, ConstraintSet &selected) const
     {
         // A (knot, row, vertex) constraint can bind only if the vertex can get near the row: estimate its slack
-        // from the knot's pose, letting the heading vary by yawWindow.
+        // from the knot's pose, letting the heading vary by yawWindow. With a margin, only rows violated below it
+        // (less kViolation) are added; with -infinity, every row the estimate keeps.
         const std::vector<Eigen::Vector2d> &vertices = footprint.vertices();
+        const std::vector<RegionAssignment> &assignment = s.assignment;
+        const std::vector<Pose2> &knots = s.knots;
         bool added = false;
         for (std::size_t k = 1; k <= lastFree; ++k)
             for (int r = assignment[k].first; r <= assignment[k].last; ++r)
@@ -451,6 +476,7 @@ namespace ompl_frtree
                 const std::vector<HalfPlane> &planes = problem.corridor[r].halfPlanes();
                 for (std::size_t j = 0; j < planes.size(); ++j)
                 {
+                    const double violatedBelow = std::min(margin, s.maxMargin(r, static_cast<int>(j))) - kViolation;
                     const double positionSlack = planes[j].slack(knots[k].position());
                     for (std::size_t i = 0; i < vertices.size(); ++i)
                     {
@@ -459,7 +485,7 @@ namespace ompl_frtree
                         const bool violated =
                             positionSlack - planes[j].normal.dot(Eigen::Rotation2Dd(knots[k].yaw) * vertices[i]) <
                             violatedBelow;
-                        if (estimate <= params.rowFilterDistance && (violatedBelow == -INFINITY || violated))
+                        if (estimate <= params.rowFilterDistance && (margin == -INFINITY || violated))
                             added |= selected.insert({static_cast<int>(k), r, static_cast<int>(j), static_cast<int>(i)})
                                          .second;
                     }
@@ -515,10 +541,11 @@ namespace ompl_frtree
     }
 
     CorridorOptimizer::Impl::Schedule CorridorOptimizer::Impl::schedule(const CorridorProblem &problem,
-                                                                        const Trajectory *warmStart) const
+                                                                        const Trajectory *warmStart,
+                                                                        bool reversible) const
     {
         ReferenceOptions options;
-        options.reversible = model == RobotModel::Omnidirectional;
+        options.reversible = reversible;
         options.endClearance = 0.5 * footprint.minimumWidth();
         options.comfortSlack = params.handOverComfortSlack;
         options.yawStep = params.handOverYawStep;
@@ -545,6 +572,7 @@ namespace ompl_frtree
         s.dt = horizon / s.steps;
         const std::vector<int> handOvers = reference.handOverKnots(durations, s.steps, problem.goal.has_value());
         s.assignment = CorridorReference::assignment(handOvers, s.steps);
+        s.startRowLimits = startRowLimits(problem);
         s.knots = reference.knots(handOvers, s.steps);
         if (warmStart != nullptr && warmStart->knots.size() >= 2)
             s.knots = warmKnots(*warmStart, problem, s.dt, s.knots);
@@ -581,12 +609,31 @@ namespace ompl_frtree
 
     OptimizationResult CorridorOptimizer::Impl::solve(const CorridorProblem &problem, const Trajectory *warmStart)
     {
+        // A unicycle's reference drives forward; where that fails and it may reverse, a reference that backs up
+        // where the way lies behind it (in a tight spot it has no room to turn round first).
+        const bool omnidirectional = model == RobotModel::Omnidirectional;
+        OptimizationResult result = solveScheduled(problem, warmStart, omnidirectional);
+        if (result.success || omnidirectional || !params.allowReverse || result.message == "stopped")
+            return result;
+        OptimizationResult backing = solveScheduled(problem, warmStart, true);
+        backing.iterations += result.iterations;
+        backing.solves += result.solves;
+        if (backing.success)
+            return backing;
+        result.iterations = backing.iterations;
+        result.solves = backing.solves;
+        return result;
+    }
+
+    OptimizationResult CorridorOptimizer::Impl::solveScheduled(const CorridorProblem &problem,
+                                                               const Trajectory *warmStart, bool reversible)
+    {
         OptimizationResult result;
-        Schedule s = schedule(problem, warmStart);
+        Schedule s = schedule(problem, warmStart, reversible);
         CorridorNlpSetup setup = nlpSetup(problem, s);
         ConstraintSet selected;
         const std::size_t lastFree = problem.goal ? s.steps - 1 : s.steps;
-        selectRows(problem, s.assignment, s.knots, lastFree, params.filterYawWindow, -INFINITY, selected);
+        selectRows(problem, s, lastFree, params.filterYawWindow, -INFINITY, selected);
         std::vector<double> z;
         Duals duals;
         ContainmentDuals kept;
@@ -599,7 +646,7 @@ namespace ompl_frtree
             }
             setup.containment.clear();
             for (const auto &[k, r, j, i] : selected)
-                setup.containment.push_back({k, problem.corridor[r].halfPlanes()[j], i});
+                setup.containment.push_back({k, problem.corridor[r].halfPlanes()[j], i, s.maxMargin(r, j)});
             const CorridorNlp nlp(setup);
             const int shared = nlp.numConstraints() - nlp.numContainmentConstraints();
             if (attempt == 0)
@@ -613,7 +660,7 @@ namespace ompl_frtree
             nlp.unpack(z.data(), s.knots, controls);
             result.constraints = nlp.numConstraints();
             // Constraints hold to Ipopt's tolerance; one the filter left out may be violated by a wide margin.
-            if (selectRows(problem, s.assignment, s.knots, lastFree, 0.0, setup.margin - kViolation, selected))
+            if (selectRows(problem, s, lastFree, 0.0, setup.margin, selected))
             {
                 result.message = "a region row omitted by the filter is violated";
                 continue;
@@ -663,6 +710,7 @@ namespace ompl_frtree
         require(params.minHorizon > 0.0, "OptimizerParams::minHorizon must be positive");
         require(params.margin >= 0.0, "OptimizerParams::margin must be non-negative");
         require(params.marginGrowth > 0.0, "OptimizerParams::marginGrowth must be positive");
+        require(params.startRoom >= 0.0, "OptimizerParams::startRoom must be non-negative");
         require(params.maxRetries >= 0, "OptimizerParams::maxRetries must be non-negative");
         require(params.rowFilterDistance >= 0.0, "OptimizerParams::rowFilterDistance must be non-negative");
         require(params.filterYawWindow >= 0.0, "OptimizerParams::filterYawWindow must be non-negative");

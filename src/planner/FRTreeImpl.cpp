@@ -97,6 +97,7 @@ namespace ompl_frtree
         field = std::make_unique<CostToGoField>(bounds, params);
         passageEnd.clear();
         lastRobotArea = RegionGraph::NO_REGION;
+        searchedFrom = Pose2(NAN, NAN, NAN);
     }
 
     void FRTree::Impl::updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal)
@@ -104,9 +105,7 @@ namespace ompl_frtree
         // This cycle's obstacles and free region around the robot, and the passages of nodes new to the choice.
         field->addObstaclePoints(scan.hitPoints());
         field->update(goal);
-        // The robot area is the last cycle's region again when this scan gave none that holds the footprint.
-        if (lastRobotArea == RegionGraph::NO_REGION || graph->region(lastRobotArea).vertices() != robotArea.vertices())
-            lastRobotArea = graph->add(robotArea, current);
+        addRobotArea(robotArea, current);
         passageEnd.resize(tree->size(), RegionGraph::NO_REGION);
         passages.resize(tree->size());
         for (const TreeNode &n : tree->nodes())
@@ -117,6 +116,24 @@ namespace ompl_frtree
                 passageEnd[n.id] = graph->add(q, n.id);
         }
         graph->search(pose, -optimizerParams.margin);
+        searchedFrom = pose;
+    }
+
+    void FRTree::Impl::addRobotArea(const ConvexPolygon &robotArea, NodeId current)
+    {
+        // The robot area is the last cycle's region again when this scan gave none that holds the footprint.
+        if (lastRobotArea == RegionGraph::NO_REGION || graph->region(lastRobotArea).vertices() != robotArea.vertices())
+            lastRobotArea = graph->add(robotArea, current);
+    }
+
+    void FRTree::Impl::searchFromRobot(const ConvexPolygon &robotArea, NodeId current)
+    {
+        // Turning to look moves the robot: the drives of the global choice start from where it stands now.
+        if (goalSelection == GoalSelectionMode::Paper || pose == searchedFrom)
+            return;
+        addRobotArea(robotArea, current);
+        graph->search(pose, -optimizerParams.margin);
+        searchedFrom = pose;
     }
 
     GoalSelectionResult FRTree::Impl::selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal)
@@ -213,7 +230,8 @@ namespace ompl_frtree
             const bool final = last + 1 == corridor.size();
             if (!result.success)
             {
-                OMPL_DEBUG("FRTree: trajectory optimization failed (%zu regions): %s", problem.corridor.size(),
+                OMPL_DEBUG("FRTree: trajectory optimization failed (%zu regions, start slack %.4f m): %s",
+                           problem.corridor.size(), problem.corridor.front().footprintSlack(robot.footprint, pose),
                            result.message.c_str());
                 const bool underWay = motion.has_value();
                 const DriveOutcome outcome = failed();
@@ -451,6 +469,7 @@ namespace ompl_frtree
             while (!moved && !ptc)
             {
                 t0 = Clock::now();
+                searchFromRobot(robotArea, current);
                 const GoalSelectionResult choice = selectGoal(m, current, goal);
                 stats.goalSelectionMs.back() += msSince(t0);
                 if (!choice.selected())

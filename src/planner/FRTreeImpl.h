@@ -113,7 +113,8 @@ namespace ompl_frtree
         std::unique_ptr<CostToGoField> field;
         std::vector<RegionId> passageEnd;
         RegionId lastRobotArea{RegionGraph::NO_REGION};
-        std::vector<int> driveFailures;  // per node: drives to it that got under way and were cut short
+        Pose2 searchedFrom{NAN, NAN, NAN};  // where the robot stood at the graph's last search (never equal at first)
+        std::vector<int> driveFailures;     // per node: drives to it that got under way and were cut short
 
         // Per node, looking around with a limited field of view: the bearings (one-degree sectors) seen from the
         // node's place, and where the robot turns there (a spot whose region holds its whole turning disc).
@@ -182,6 +183,8 @@ namespace ompl_frtree
         std::vector<CorridorRegion> graphCorridor(NodeId target) const;
         void startGlobalChoice(const Box2 &bounds);
         void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal);
+        void addRobotArea(const ConvexPolygon &robotArea, NodeId current);
+        void searchFromRobot(const ConvexPolygon &robotArea, NodeId current);
         GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);
         DriveOutcome drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
                            const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,

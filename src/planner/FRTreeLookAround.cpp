@@ -357,9 +357,15 @@ namespace ompl_frtree
             const bool completed = execute(sensor, result.trajectory, scanMs, false);
             stats.scanMs.push_back(scanMs);
             velocity.setZero();  // it stops to look
+            // The region that holds the robot best: a turn's fixed last pose needs no margin, and a robot area
+            // that does not hold the robot would fail every drive from here (start footprint outside region 0).
+            double best = -INFINITY;
             for (const ConvexPolygon &region : step.corridor)
-                if (region.containsFootprint(robot.footprint, pose, -optimizerParams.margin))
-                    robotArea = region;
+            {
+                const double slack = region.footprintSlack(robot.footprint, pose);
+                if (slack >= 0.0 && slack > best)
+                    best = slack, robotArea = region;
+            }
             if (!completed)
             {
                 look.noSpot = true;  // something newly seen is in the way
@@ -461,6 +467,7 @@ namespace ompl_frtree
         // Through the graph of known regions (the global choice), else along the tree; the walk ends in the
         // node's anchor, which holds its place.
         std::vector<std::vector<CorridorRegion>> corridors;
+        searchFromRobot(robotArea, current);
         if (goalSelection != GoalSelectionMode::Paper)
             corridors.push_back(graphCorridor(node));
         corridors.push_back(

@@ -176,7 +176,8 @@ namespace
 
     // Every dense pose has the whole footprint inside some region of the corridor (checked independently of the
     // optimizer's own dense check).
-    void expectInsideCorridor(const Trajectory &trajectory, const std::vector<ConvexPolygon> &corridor)
+    void expectInsideCorridor(const Trajectory &trajectory, const std::vector<ConvexPolygon> &corridor,
+                              const Footprint &footprint = kRobot)
     {
         const std::vector<Pose2> dense = trajectory.densify(0.01, M_PI / 180.0);
         ASSERT_GT(dense.size(), trajectory.knots.size());
@@ -184,7 +185,7 @@ namespace
         {
             bool inside = false;
             for (const ConvexPolygon &region : corridor)
-                inside = inside || region.containsFootprint(kRobot, dense[i], 0.0);
+                inside = inside || region.containsFootprint(footprint, dense[i], 0.0);
             ASSERT_TRUE(inside) << "dense pose " << i << " (" << dense[i].x << ", " << dense[i].y << ", "
                                 << dense[i].yaw << ") leaves the corridor";
         }
@@ -379,7 +380,9 @@ TEST(Optimization, TrajectoryIsAnOmplControlPath)
         EXPECT_DOUBLE_EQ(u4->values[0], 0.5);
         EXPECT_DOUBLE_EQ(u4->values[omni ? 2 : 1], -0.3);
         if (omni)
+        {
             EXPECT_DOUBLE_EQ(u4->values[1], -0.2);
+        }
         ompl::base::State *next = si->allocState();
         for (std::size_t k = 0; k + 1 < t.knots.size(); ++k)
         {
@@ -620,4 +623,49 @@ TEST(Optimization, DenseCheckCatchesTheSweepBetweenKnots)
     EXPECT_EQ(dense.size(), 91u);
     EXPECT_EQ(dense.front().yaw, 0.0);
     EXPECT_NEAR(dense.back().yaw, M_PI / 2, 1e-12);
+}
+
+TEST(Optimization, UnicycleAtRestAlongARegionSideDrivesOffIt)
+{
+    // A Jackal-sized unicycle at rest with its right side 3-4 mm from region 0's bottom edge, nearer than the 5 mm
+    // margin (where a tracking error or a tight region can leave it): it can only turn off the edge while it drives,
+    // swinging its rear corner towards the edge, so the row keeps its start slack less OptimizerParams::startRoom.
+    // Without that every one of these fails in Ipopt (restoration failed); at 2 mm it still fails (the dense check).
+    const Footprint jackal = Footprint::box(0.508, 0.43);
+    const std::vector<ConvexPolygon> corridor{box(0, 0, 1.5, 1), box(0.8, 0, 3, 1)};
+    for (double slack : {0.003, 0.0035, 0.004})
+        for (const Vector2d &target : {Vector2d(2.5, 0.6), Vector2d(2.5, 0.215 + slack)})
+        {
+            CorridorOptimizer optimizer(jackal, RobotModel::Unicycle, 1.0, 2.0);
+            const CorridorProblem p = problem(Pose2(0.4, 0.215 + slack, 0.0), corridor, target);
+            ASSERT_NEAR(corridor[0].footprintSlack(jackal, p.start), slack, 1e-12);
+            const OptimizationResult result = optimizer.solve(p);
+            ASSERT_TRUE(result.success) << "slack " << slack << ": " << result.message;
+            EXPECT_GE(result.minSlack, 0.0);
+            expectInsideCorridor(result.trajectory, corridor, jackal);
+            EXPECT_GT(result.trajectory.knots.back().x, 1.5) << "slack " << slack;
+        }
+}
+
+TEST(Optimization, UnicycleBacksOutOfASpotTooTightToTurnRoundIn)
+{
+    // A Jackal-sized unicycle in a 0.45 m wide slot (1 cm either side), the way on lying behind it: it cannot turn
+    // round there, so the forward reference (turn round, then drive) fails and the reversing one backs out.
+    const Footprint jackal = Footprint::box(0.508, 0.43);
+    const std::vector<ConvexPolygon> corridor{box(0.4, 0.0, 1.6, 0.45), box(-1.0, 0.0, 1.1, 0.45)};
+    const CorridorProblem p = problem(Pose2(1.2, 0.225, 0.0), corridor, {-0.6, 0.225});
+    CorridorOptimizer optimizer(jackal, RobotModel::Unicycle, 1.0, 2.0);
+    const OptimizationResult result = optimizer.solve(p);
+    ASSERT_TRUE(result.success) << result.message;
+    expectInsideCorridor(result.trajectory, corridor, jackal);
+    EXPECT_LT(result.trajectory.knots.back().x, 0.4);
+    for (const Pose2 &knot : result.trajectory.knots)
+        EXPECT_LT(std::abs(angleDifference(knot.yaw, 0.0)), 0.2);
+    for (const Eigen::Vector3d &u : result.trajectory.controls)
+        EXPECT_LE(u.x(), 1e-9);  // backwards all the way
+
+    OptimizerParams forwardOnly;
+    forwardOnly.allowReverse = false;
+    CorridorOptimizer forward(jackal, RobotModel::Unicycle, 1.0, 2.0, forwardOnly);
+    EXPECT_FALSE(forward.solve(p).success);
 }

@@ -111,6 +111,29 @@ namespace
                   nav.scenario.goalTolerance + 1e-9)
             << what;
     }
+
+    // The robot and sensor of scenarios/jackal_forest.yaml in a generated 15 x 5 m forest.
+    Scenario jackalInForest(double density, std::uint64_t seed)
+    {
+        const Scenario jackal = loadScenario(FRTREE_SOURCE_DIR "/scenarios/jackal_forest.yaml");
+        ForestParams params;
+        params.density = density;
+        params.seed = seed;
+        Scenario s = generateForest(params);
+        s.robot = jackal.robot;
+        s.sensor = jackal.sensor;
+        return s;
+    }
+
+    // The length of the path the robot drove (m).
+    double drivenLength(const Navigation &nav)
+    {
+        const auto &path = nav.planner->getExecutedPath();
+        double driven = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            driven += (path[i].position() - path[i - 1].position()).norm();
+        return driven;
+    }
 }  // namespace
 
 TEST(FRTree, ReachesTheGoalInAnOpenWorld)
@@ -1109,13 +1132,9 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         {
             EXPECT_GT(nav.planner->getStats().looks, 0) << what;
         }
-        const auto &path = nav.planner->getExecutedPath();
-        double driven = 0.0;
-        for (std::size_t i = 1; i < path.size(); ++i)
-            driven += (path[i].position() - path[i - 1].position()).norm();
         if (c.bound > 0.0)
         {
-            EXPECT_LT(driven, c.bound * (s.goal - s.start.position()).norm()) << what;
+            EXPECT_LT(drivenLength(nav), c.bound * (s.goal - s.start.position()).norm()) << what;
         }
     }
 }
@@ -1141,6 +1160,45 @@ TEST(FRTree, ALimitedViewNeverPlansIntoSpaceNoScanSaw)
         const PathCheck check = nav.check();
         EXPECT_TRUE(check.collisionFree) << s.name << ": collision at pose " << check.firstCollision;
         EXPECT_EQ(nav.unseen(), nav.planner->getExecutedPath().size()) << s.name << ": pose " << nav.unseen();
+    }
+}
+
+TEST(FRTree, StartClearanceIsWhatALimitedViewAssumesFreeAboutTheStart)
+{
+    // A 270 degree view sees nothing behind the robot at the start: start_clearance is how far about the footprint
+    // it takes as free there. In tests/data/start_near_unseen_obstacle.yaml an obstacle behind the sensor is 1.3 cm
+    // from the start footprint: with 1 cm assumed the robot reaches the goal only where it saw or stood (measured:
+    // 6.14 m); with nothing assumed it cannot turn to leave and ends where it started. (With the default 3 cm it hit
+    // that obstacle turning at the start: outside what the planner promises, so the soak draws no such start.)
+    const Scenario s = loadScenario(FRTREE_SOURCE_DIR "/tests/data/start_near_unseen_obstacle.yaml");
+    const double gap = CollisionChecker(s.world, s.robot.footprint).signedDistance(s.start);
+    ASSERT_GT(gap, 0.01);
+    ASSERT_LT(gap, FRTree::kDefaultStartClearance);
+    {
+        Navigation nav(s);
+        ASSERT_TRUE(nav.planner->params().setParam("start_clearance", "0.01"));
+        expectReachedSafely(nav, nav.solve(60.0), "start_clearance 0.01");
+    }
+    Navigation nav(s);
+    nav.planner->setStartClearance(0.0);
+    EXPECT_EQ(nav.solve(60.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(nav.check().collisionFree);
+    EXPECT_EQ(nav.unseen(), nav.planner->getExecutedPath().size());
+    EXPECT_LT(drivenLength(nav), 0.01);
+}
+
+TEST(FRTree, JackalLikeRobotDrivesOutOfTightSpotsInSeededForests)
+{
+    // The Jackal-like unicycle in the forests of density 0.7, seeds 15, 18, 30 and 33: main before the start-room
+    // and reversing reference of CorridorOptimizer stopped at poses where every drive failed in Ipopt (the robot
+    // with a side along its region's edge, or the way behind it with no room to turn round) until the tree was
+    // exhausted, in all four. Measured now: all reached, 1.42-1.88 x the straight line; bound 2.0.
+    for (std::uint64_t seed : {15, 18, 30, 33})
+    {
+        Navigation nav(jackalInForest(0.7, seed));
+        const std::string what = "jackal in forest 0.7 seed " + std::to_string(seed);
+        expectReachedSafely(nav, nav.solve(600.0), what);
+        EXPECT_LT(drivenLength(nav), 2.0 * (nav.scenario.goal - nav.scenario.start.position()).norm()) << what;
     }
 }
 

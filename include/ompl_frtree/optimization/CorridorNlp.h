@@ -25,12 +25,13 @@ namespace ompl_frtree
     };
 
     /** \brief One containment constraint: footprint vertex \e vertex of knot \e knot must satisfy \e halfPlane
-        (tightened by the margin). */
+        tightened by min(CorridorNlpSetup::margin, maxMargin). */
     struct ContainmentRow
     {
-        int knot{0};          ///< the knot k (0..N)
-        HalfPlane halfPlane;  ///< the region row a . x <= b the vertex must satisfy
-        int vertex{0};        ///< index into CorridorNlpSetup::footprintVertices
+        int knot{0};                 ///< the knot k (0..N)
+        HalfPlane halfPlane;         ///< the region row a . x <= b the vertex must satisfy
+        int vertex{0};               ///< index into CorridorNlpSetup::footprintVertices
+        double maxMargin{INFINITY};  ///< the most this row is tightened (m): none beyond the setup's margin by default
     };
 
     /** \brief Everything that defines one corridor NLP (built by CorridorOptimizer from a CorridorProblem). */
@@ -55,7 +56,7 @@ namespace ompl_frtree
         std::optional<Pose2> goal;                     ///< when set, knot N is fixed to it
         /** \brief The cost (see CostWeights). */
         CostWeights weights;
-        double margin{0.0};  ///< every containment row is tightened by this much (m)
+        double margin{0.0};  ///< every containment row is tightened by this much (m), at most by its maxMargin
         /** \brief The containment constraints. Rows of fixed knots (0, and N when the goal is set) are ignored:
             they are constants. */
         std::vector<ContainmentRow> containment;
@@ -149,7 +150,7 @@ namespace ompl_frtree
         {
             int knot;
             Eigen::Vector2d normal;
-            double offset;
+            double bound;  ///< the row's offset less its tightening
             Eigen::Vector2d vertex;
         };
 

@@ -46,6 +46,13 @@ namespace ompl_frtree
         double marginGrowth{0.01};  ///< added to the margin after a failed dense check (m)
         int maxRetries{3};          ///< re-solves per solve() call after the first
 
+        /** \brief Unicycle only: a row of the first region that the start footprint is nearer than margin +
+            startRoom is tightened only to the start's slack less startRoom (never below 0, the region itself). A
+            unicycle at rest with a side along a region's edge can leave it only by turning while it drives, which
+            swings a corner towards the edge: it needs room there, which a margin the start does not have would take
+            away. (An omnidirectional robot slides straight off.) */
+        double startRoom{0.0025};  ///< m
+
         /** \brief A (knot, region row, footprint vertex) containment constraint is used only if the vertex's
             slack, estimated at the knot's initial position with the heading free within +-filterYawWindow of the
             initial heading, is at most rowFilterDistance: constraints farther away cannot bind. After each solve
@@ -169,7 +176,10 @@ namespace ompl_frtree
         given previous trajectory, shifted to the new start. Only containment constraints that can bind are passed
         to Ipopt; after each solve every row is checked at every knot and violated ones are added, and the motion
         is checked densely (checkInCorridor). A failed check grows the margin. Each such re-solve starts from the
-        last solution and its multipliers. Success is never reported for a trajectory that leaves the corridor.
+        last solution and its multipliers. A unicycle's reference drives forward; where that fails and it may
+        reverse (allowReverse), the problem is solved once more from a reference that backs up where the way lies
+        behind it (a spot too tight to turn round in). Success is never reported for a trajectory that leaves the
+        corridor.
 
         Bad input (empty corridor, an empty region, disjoint consecutive regions, the start footprint outside the
         first region, a goal outside the last, NaN anywhere) never throws: solve() returns success = false with a
