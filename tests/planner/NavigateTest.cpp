@@ -91,6 +91,28 @@ TEST(Navigate, NarrowGapRunWritesARecheckableJson)
     fs::remove_all(dir);
 }
 
+TEST(Navigate, ALimitedViewRunIsCheckedAgainstWhatItsScansSawFree)
+{
+    // A 180 degree view in a maze: the run is also checked against every scan it took (first_unseen_pose -1: no
+    // driven pose outside what they saw free, the footprints it scanned from and the start's clearance).
+    const fs::path dir = tempDir();
+    const std::string json = (dir / "run.json").string();
+    std::string output;
+    ASSERT_EQ(run("--scenario " FRTREE_SOURCE_DIR "/tests/data/limited_view_maze.yaml --param goal_selection=global "
+                  "--time-limit 120 --json " +
+                      json,
+                  output),
+              0)
+        << output;
+    EXPECT_EQ(output.find("LEFT WHAT ITS SCANS SAW FREE"), std::string::npos) << output;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_TRUE(j.contains("first_unseen_pose"));
+    EXPECT_EQ(j["first_unseen_pose"].get<long>(), -1);
+    EXPECT_GE(j["unseen_refusals"].get<int>(), 1);  // the check was needed on the way (measured: 2)
+    fs::remove_all(dir);
+}
+
 TEST(Navigate, ImportedGazeboWorldIsReachedCollisionFree)
 {
     // frtree_import_world on the shipped Gazebo world (cylinders, boxes, an included model), then a navigation in
