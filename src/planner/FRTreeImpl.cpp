@@ -316,16 +316,16 @@ namespace ompl_frtree
         if (!result.success || fullView || !seenArea)
             return;
         // At every pose the robot will drive through (execute densifies the same way).
-        for (const Pose2 &q : result.trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep))
-            if (!seenArea->containsFootprint(robot.footprint, q))
-            {
-                OMPL_DEBUG("FRTree: the trajectory leaves what was seen free at (%.2f, %.2f, %.2f): refused", q.x, q.y,
-                           q.yaw);
-                result.success = false;
-                result.message = "the footprint leaves what the sensor saw free";
-                ++stats.unseenRefusals;
-                return;
-            }
+        const std::vector<Pose2> poses =
+            result.trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep);
+        const std::size_t outside = seenArea->firstPoseOutside(robot.footprint, poses);
+        if (outside == poses.size())
+            return;
+        const Pose2 &q = poses[outside];
+        OMPL_DEBUG("FRTree: the trajectory leaves what was seen free at (%.2f, %.2f, %.2f): refused", q.x, q.y, q.yaw);
+        result.success = false;
+        result.message = "the footprint leaves what the sensor saw free";
+        ++stats.unseenRefusals;
     }
 
     CorridorView FRTree::Impl::corridorView() const
