@@ -179,6 +179,7 @@ namespace
         j["stopped_time_s"] = stats.stoppedTime;
         j["emergency_stops"] = stats.emergencyStops;
         j["unseen_refusals"] = stats.unseenRefusals;
+        j["retreats"] = stats.retreats;
         j["max_speed_reached"] = motion.maxSpeed;
         j["max_acceleration_reached"] = motion.maxAcceleration;
         j["max_yaw_rate_reached"] = motion.maxYawRate;

@@ -246,6 +246,7 @@ namespace ompl_frtree
             stats.scanMs.push_back(scanMs);
             robotRegionOut = corridor[last].region;
             lastNode = corridor[last].node;
+            drivenCorridor.assign(corridor.begin(), corridor.begin() + static_cast<std::ptrdiff_t>(last) + 1);
             if (!completed)
                 return DriveOutcome::Failed;
             if (final)
@@ -254,6 +255,56 @@ namespace ompl_frtree
             previousFirst = first;
             first = windowEnd = last;
         }
+    }
+
+    void FRTree::Impl::driveFailed(NodeId node, bool moved)
+    {
+        // The global choice gives a node another try: one whose drive got under way from where the robot stopped,
+        // nearer and with a fresher scan; one that failed at once from elsewhere, once the robot has moved (the
+        // spot may be to blame, not the node). A node that failed twice is dead; with Algorithm 2 at once.
+        driveFailures.resize(tree->size(), 0);
+        if (goalSelection != GoalSelectionMode::Global || ++driveFailures[node] >= kDriveTries)
+            tree->markDead(node, ConvexPolygon());
+        else if (moved)
+            tree->markOpenAgain(node);
+        else
+            failedHere.push_back(node);
+    }
+
+    void FRTree::Impl::reopenFailedHere()
+    {
+        for (const NodeId n : failedHere)
+            if (tree->node(n).status == NodeStatus::Visited && !tree->node(n).expanded)
+                tree->markOpenAgain(n);
+        failedHere.clear();
+    }
+
+    bool FRTree::Impl::retreat(Modules &m, Sensor &sensor, ReplanRecord &rec, ConvexPolygon &robotArea, NodeId &current)
+    {
+        // Drives to several nodes failed at once from here (a spot the robot fits only as it came in): back the
+        // way it came, from the last of that way's regions that holds it to where the way started.
+        if (!drivenWay || drivenWay->back)
+            return false;
+        const std::vector<CorridorRegion> &way = drivenWay->corridor;
+        auto holding =
+            std::find_if(way.rbegin(), way.rend(),
+                         [&](const CorridorRegion &c)
+                         { return c.region.containsFootprint(robot.footprint, pose, -optimizerParams.margin); });
+        if (holding == way.rend())
+            return false;
+        std::vector<CorridorRegion> back(holding, way.rend());
+        OMPL_DEBUG("FRTree: every drive from (%.2f, %.2f) failed at once: back the way it came (%zu regions)", pose.x,
+                   pose.y, back.size());
+        const std::size_t plansBefore = plans.size();
+        NodeId lastNode = FreeRegionTree::NO_NODE;
+        drive(m, sensor, std::move(back), drivenWay->from.position(), rec, robotArea, lastNode);
+        if (plans.size() == plansBefore)
+            return false;
+        ++stats.retreats;
+        drivenWay->back = true;
+        current = drivenWay->node;
+        reopenFailedHere();
+        return true;
     }
 
     std::size_t FRTree::Impl::holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from,
@@ -472,6 +523,8 @@ namespace ompl_frtree
                 searchFromRobot(robotArea, current);
                 const GoalSelectionResult choice = selectGoal(m, current, goal);
                 stats.goalSelectionMs.back() += msSince(t0);
+                if (!choice.selected() && !failedHere.empty() && retreat(m, sensor, rec, robotArea, current))
+                    break;
                 if (!choice.selected())
                 {
                     const std::size_t reopened = m.update.reconsiderPruned(*tree).size();
@@ -483,6 +536,9 @@ namespace ompl_frtree
                 }
                 if (!choice.selected())
                 {
+                    for (const NodeId n : failedHere)
+                        tree->markDead(n, ConvexPolygon());
+                    failedHere.clear();
                     brakeToRest(sensor);
                     record(rec);
                     history.push_back(std::move(rec));
@@ -510,6 +566,7 @@ namespace ompl_frtree
                 rec.chosenNode = static_cast<int>(choice.node);
                 rec.intermediateGoal = target;
                 const std::size_t plansBefore = plans.size();
+                const Pose2 from = pose;
                 NodeId lastNode = FreeRegionTree::NO_NODE;
                 DriveOutcome outcome = DriveOutcome::Failed;
                 for (std::size_t k = 0;
@@ -524,6 +581,11 @@ namespace ompl_frtree
                     outcome = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
                 }
                 moved = plans.size() > plansBefore;
+                if (moved)
+                {
+                    drivenWay = DrivenWay{drivenCorridor, from, current, false};
+                    reopenFailedHere();
+                }
                 const bool arrived = outcome == DriveOutcome::Arrived;
                 rec.optimizationSucceeded = arrived;
                 if (arrived)
@@ -533,12 +595,9 @@ namespace ompl_frtree
                 else
                 {
                     ++stats.optimizationFailures;
-                    // The global choice gives a node whose drive got under way another try from where the robot
-                    // stopped, nearer and with a fresher scan; a node that failed again, or at once, is dead.
-                    if (goalSelection == GoalSelectionMode::Global && moved && ++driveFailures[choice.node] < 2)
-                        tree->markOpenAgain(choice.node);
-                    else
-                        tree->markDead(choice.node, ConvexPolygon());
+                    driveFailed(choice.node, moved);
+                    if (!moved && failedHere.size() >= kStuckAfter && retreat(m, sensor, rec, robotArea, current))
+                        break;
                     // Stopped on the way: continue from the node whose region holds the robot (one already
                     // expanded, so the next cycle selects again from there).
                     if (moved && lastNode != FreeRegionTree::NO_NODE)

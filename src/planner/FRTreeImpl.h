@@ -114,7 +114,23 @@ namespace ompl_frtree
         std::vector<RegionId> passageEnd;
         RegionId lastRobotArea{RegionGraph::NO_REGION};
         Pose2 searchedFrom{NAN, NAN, NAN};  // where the robot stood at the graph's last search (never equal at first)
-        std::vector<int> driveFailures;     // per node: drives to it that got under way and were cut short
+        std::vector<int> driveFailures;     // per node: drives to it that failed
+        // The global choice's way out of a spot every drive fails from: the corridor of the last drive that moved
+        // the robot (its regions up to where the robot stopped), where that drive started, and the node it started
+        // from. The robot came that way, so its footprint fits all along it. Chosen nodes whose drive failed at
+        // once from where the robot stands wait (visited, unreached) until it has moved.
+        struct DrivenWay
+        {
+            std::vector<CorridorRegion> corridor;
+            Pose2 from;
+            NodeId node{FreeRegionTree::NO_NODE};
+            bool back{false};  // this way was driven back already: the robot stands where it started
+        };
+        std::optional<DrivenWay> drivenWay;
+        std::vector<CorridorRegion> drivenCorridor;  // the last drive's corridor up to its last executed window
+        std::vector<NodeId> failedHere;
+        static constexpr int kDriveTries = 2;          // failed drives to one node before it is dead
+        static constexpr std::size_t kStuckAfter = 3;  // nodes failed at once from one spot before retreating
 
         // Per node, looking around with a limited field of view: the bearings (one-degree sectors) seen from the
         // node's place, and where the robot turns there (a spot whose region holds its whole turning disc).
@@ -189,6 +205,9 @@ namespace ompl_frtree
         DriveOutcome drive(Modules &m, Sensor &sensor, std::vector<CorridorRegion> corridor,
                            const Eigen::Vector2d &target, ReplanRecord &record, ConvexPolygon &robotRegionOut,
                            NodeId &lastNode);
+        bool retreat(Modules &m, Sensor &sensor, ReplanRecord &record, ConvexPolygon &robotArea, NodeId &current);
+        void driveFailed(NodeId node, bool moved);
+        void reopenFailedHere();
         std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
         Scan scan;                              // this cycle's scan
         bool fullView{true};                    // the scan covers the full circle

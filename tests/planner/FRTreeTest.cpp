@@ -245,6 +245,43 @@ INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                                     "Density" + std::to_string(static_cast<int>(std::lround(info.param.density * 10)));
                          });
 
+namespace
+{
+    Scenario forest(double density, std::uint64_t seed)
+    {
+        ForestParams params;
+        params.density = density;
+        params.seed = seed;
+        return generateForest(params);
+    }
+}  // namespace
+
+TEST(FRTree, ANodeWhoseDriveFailsAtOnceIsTriedAgainAfterTheRobotHasMoved)
+{
+    // Forest 1.2 seed 6 (passable keeping 1 cm; known-map optimum 16.1 m): drives that fail in Ipopt before the
+    // robot moves are often the spot's fault, not the node's. When such a node was dead at once, the tree died
+    // out and the navigation ended 'unreachable' after 124 m; given another try once the robot has driven
+    // elsewhere, the goal is reached after 44.3 m (measured).
+    Navigation nav(forest(1.2, 6));
+    const auto status = nav.solve(200.0);
+    expectReachedSafely(nav, status, "forest 1.2 seed 6");
+    EXPECT_LT(drivenLength(nav), 3.5 * 16.1);
+    EXPECT_GT(nav.planner->getStats().optimizationFailures, 0);
+}
+
+TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
+{
+    // Forest 1.2 seed 19 (known-map optimum 15.6 m): after 8 m the robot stands in a spot it fits only as it came
+    // in, and every drive from there fails at once. It drives back along the regions of the way it came (they held
+    // its footprint all along) and chooses again from there: reached after 25.7 m (measured). Without the way back
+    // every node died in turn and the navigation ended 'unreachable' after 8.9 m.
+    Navigation nav(forest(1.2, 19));
+    const auto status = nav.solve(200.0);
+    expectReachedSafely(nav, status, "forest 1.2 seed 19");
+    EXPECT_GE(nav.planner->getStats().retreats, 1);
+    EXPECT_LT(drivenLength(nav), 2.0 * 15.6);
+}
+
 // A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,
 // the seeds, and how many of them must be reached (set from measurement, see each instantiation).
 struct UntunedCase

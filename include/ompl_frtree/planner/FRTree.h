@@ -70,6 +70,9 @@ namespace ompl_frtree
         /** \brief Plans refused because the footprint would have left what the scans saw free (a limited field
             of view only: see SeenFreeArea); each counts as a failed optimization of its corridor. */
         int unseenRefusals{0};
+        /** \brief Drives back the way the robot came, after every drive from where it stood failed at once (the
+            global choice; see FRTree::Impl::retreat). */
+        int retreats{0};
     };
 
     /** \brief A plan the robot drove: when it took over (simulated s), the robot's command then (the
