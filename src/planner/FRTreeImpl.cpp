@@ -461,6 +461,9 @@ namespace ompl_frtree
         motion.reset();
         planReady = false;
         goalPosition = goal;
+        driveFailures.clear();
+        drivenWay.reset();
+        failedHere.clear();
         NodeId current = tree->root();
         ConvexPolygon robotArea;  // the region holding the robot (empty before the first scan)
 
