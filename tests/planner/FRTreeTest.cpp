@@ -1243,8 +1243,9 @@ TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)
 {
     // A Clearpath Jackal-like setup (scenarios/jackal_forest.yaml): a 0.508 x 0.430 m unicycle with a 270 degree,
     // 720 beam, 5 m lidar mounted 0.1 m ahead of its centre. Measured: all four reached; the forests at 1.24, 1.19
-    // and 1.81 x the straight line, the maze only after 292 m (25 x): the robot explores nearly all of it (before
-    // the limited-view checks and the unicycle fixes: at most 2.68 x; with the checks alone the maze took 3.45 x).
+    // and 1.81 x the straight line, the maze only after 226 m (19.4 x): the robot explores nearly all of it (before
+    // the limited-view checks and the unicycle fixes: at most 2.68 x; with the checks alone the maze took 3.45 x;
+    // before the second tries and the way back, 292 m).
     const Scenario jackal = loadScenario(FRTREE_SOURCE_DIR "/scenarios/jackal_forest.yaml");
     ASSERT_EQ(jackal.robot.model, RobotModel::Unicycle);
     ASSERT_DOUBLE_EQ(jackal.sensor.fovDeg, 270.0);
