@@ -547,7 +547,6 @@ namespace ompl_frtree
                     history.push_back(std::move(rec));
                     return Outcome::Exhausted;
                 }
-                driveFailures.resize(tree->size(), 0);
                 const TreeNode &chosen = tree->node(choice.node);
                 OMPL_DEBUG("FRTree: chose node %zu at (%.2f, %.2f) of %zu candidates: drive %.2f + to go %.2f = %.2f",
                            choice.node, chosen.replanPoint.x(), chosen.replanPoint.y(), choice.candidates.size(),
