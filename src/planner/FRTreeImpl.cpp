@@ -50,8 +50,7 @@ namespace ompl_frtree
             [&] { return fullView ? ConvexPolygon() : ownPlaceRegion(decomposition, points); },
             [&] { return decomposition.decompose(pose.position() - axis, pose.position() + axis, points); },
             [&] { return decomposition.seed(pose.position(), points, 2.0 * fp.circumscribedRadius()); }};
-        const auto holds = [&](const ConvexPolygon &r)
-        { return r.containsFootprint(fp, pose, -optimizerParams.margin); };
+        const auto holds = [this](const ConvexPolygon &r) { return holdsRobot(r); };
         if (!fullView && robot.model == RobotModel::Omnidirectional)
         {
             // A narrow view can leave a sliver about the robot (facing an obstacle up close): take the largest region
@@ -286,10 +285,8 @@ namespace ompl_frtree
         if (!drivenWay || drivenWay->back)
             return false;
         const std::vector<CorridorRegion> &way = drivenWay->corridor;
-        auto holding =
-            std::find_if(way.rbegin(), way.rend(),
-                         [&](const CorridorRegion &c)
-                         { return c.region.containsFootprint(robot.footprint, pose, -optimizerParams.margin); });
+        const auto holding =
+            std::find_if(way.rbegin(), way.rend(), [this](const CorridorRegion &c) { return holdsRobot(c.region); });
         if (holding == way.rend())
             return false;
         std::vector<CorridorRegion> back(holding, way.rend());
@@ -311,8 +308,7 @@ namespace ompl_frtree
                                             std::size_t to) const
     {
         // The robot drove on past the end of the previous window: the last of its regions that holds it now.
-        auto holds = [&](std::size_t i)
-        { return corridor[i].region.containsFootprint(robot.footprint, pose, -optimizerParams.margin); };
+        auto holds = [&](std::size_t i) { return holdsRobot(corridor[i].region); };
         std::size_t holding = to;
         while (holding > from && !holds(holding))
             --holding;
@@ -585,7 +581,7 @@ namespace ompl_frtree
                 moved = plans.size() > plansBefore;
                 if (moved)
                 {
-                    drivenWay = DrivenWay{drivenCorridor, from, current, false};
+                    drivenWay = DrivenWay{std::move(drivenCorridor), from, current, false};
                     reopenFailedHere();
                 }
                 const bool arrived = outcome == DriveOutcome::Arrived;

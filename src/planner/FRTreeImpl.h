@@ -208,6 +208,11 @@ namespace ompl_frtree
         bool retreat(Modules &m, Sensor &sensor, ReplanRecord &record, ConvexPolygon &robotArea, NodeId &current);
         void driveFailed(NodeId node, bool moved);
         void reopenFailedHere();
+        /** \brief True iff \e region holds the robot's footprint where it stands, with the optimizer's margin. */
+        bool holdsRobot(const ConvexPolygon &region) const
+        {
+            return region.containsFootprint(robot.footprint, pose, -optimizerParams.margin);
+        }
         std::vector<Eigen::Vector2d> boundary;  // this cycle's visible boundary points
         Scan scan;                              // this cycle's scan
         bool fullView{true};                    // the scan covers the full circle

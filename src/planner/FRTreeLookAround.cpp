@@ -209,7 +209,7 @@ namespace ompl_frtree
         const NodeLook &look = looks[node];
         if (look.spot && (pose.position() - *look.spot).norm() <= kAtSpot)
             return true;
-        return node < anchors.size() && anchors[node].containsFootprint(robot.footprint, pose, -optimizerParams.margin);
+        return node < anchors.size() && holdsRobot(anchors[node]);
     }
 
     std::optional<double> FRTree::Impl::nextLookHeading(NodeId node, std::optional<double> bearing) const
