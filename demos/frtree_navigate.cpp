@@ -180,6 +180,7 @@ namespace
         j["emergency_stops"] = stats.emergencyStops;
         j["unseen_refusals"] = stats.unseenRefusals;
         j["retreats"] = stats.retreats;
+        j["expansions_again"] = stats.expansionsAgain;
         j["max_speed_reached"] = motion.maxSpeed;
         j["max_acceleration_reached"] = motion.maxAcceleration;
         j["max_yaw_rate_reached"] = motion.maxYawRate;

@@ -561,6 +561,7 @@ namespace ompl_frtree
         data.properties["emergency stops INTEGER"] = std::to_string(stats.emergencyStops);
         data.properties["unseen refusals INTEGER"] = std::to_string(stats.unseenRefusals);
         data.properties["retreats INTEGER"] = std::to_string(stats.retreats);
+        data.properties["expansions again INTEGER"] = std::to_string(stats.expansionsAgain);
         if (!impl_->tree)
             return;
         // Vertices: the replan points of the nodes that were kept (tag = NodeStatus); edges: tree edges.

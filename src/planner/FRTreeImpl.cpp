@@ -304,6 +304,85 @@ namespace ompl_frtree
         return true;
     }
 
+    namespace
+    {
+        // Pruned because its regions seemed too tight for the footprint (not for where it leads).
+        bool prunedAsTight(const TreeNode &n)
+        {
+            const PruneReason r = n.pruneReason;
+            return n.status == NodeStatus::Pruned && (r == PruneReason::Area || r == PruneReason::NarrowPassage ||
+                                                      r == PruneReason::RegionWidth || r == PruneReason::HandOver);
+        }
+
+        // A child the seen obstacles seem to enclose comes after every other one (as in the global choice).
+        constexpr double kEnclosedPenalty = 1e4;
+
+        // The verdicts of an expansion for the debug log, " reason" per child.
+        std::string verdictList(const PruneReport &report)
+        {
+            std::string list;
+            for (const ChildVerdict &v : report.verdicts)
+                list += std::string(" ") + toString(v.reason);
+            return list;
+        }
+    }  // namespace
+
+    bool FRTree::Impl::returnToExpand(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &rec,
+                                      ConvexPolygon &robotArea)
+    {
+        // The tree is exhausted with the goal unreached, but the way on may pass where a node's children were
+        // pruned as too tight for the footprint: back to the most promising such node (the way there plus the
+        // weighted cost-to-go of its best pruned child; each node once), to judge its openings again there with a
+        // fresh scan and only the tests the drive needs (expandAgain).
+        if (goalSelection == GoalSelectionMode::Paper)
+            return false;
+        expandedAgain.resize(tree->size(), false);
+        std::vector<std::pair<double, NodeId>> candidates;
+        for (const TreeNode &n : tree->nodes())
+        {
+            if (!n.expanded || expandedAgain[n.id] || n.id >= anchors.size() || anchors[n.id].isEmpty())
+                continue;
+            double promise = std::numeric_limits<double>::infinity();
+            for (const NodeId c : n.children)
+            {
+                if (!prunedAsTight(tree->node(c)))
+                    continue;
+                const Eigen::Vector2d p = tree->node(c).furthestPoint();
+                const double toGo = field->costToGo(p);
+                promise = std::min(promise, std::isfinite(toGo) ? toGo : (goalPosition - p).norm() + kEnclosedPenalty);
+            }
+            if (std::isfinite(promise))
+                candidates.emplace_back((n.replanPoint - pose.position()).norm() + costToGoWeight * promise, n.id);
+        }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto &[cost, node] : candidates)
+        {
+            expandedAgain[node] = true;
+            OMPL_DEBUG("FRTree: the tree is exhausted; back to node %zu (cost %.2f) to expand it again", node, cost);
+            if (holdsRobot(anchors[node]) || driveBackTo(m, sensor, current, node, rec, robotArea))
+            {
+                current = node;
+                expandAgainAt = node;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void FRTree::Impl::expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal)
+    {
+        // Only what the drive to C(Q_B) needs is tested (TreeParams::onlyTheDrive), and no direction is dropped as
+        // backward. A settled node comes back to life for its new children; its dead-end region stays in D.
+        expandAgainAt = FreeRegionTree::NO_NODE;
+        if (tree->node(node).status == NodeStatus::Dead)
+            tree->markVisited(node, ConvexPolygon());
+        const ExpansionReport report =
+            m.lastResortUpdate.addView(*tree, node, scan, goal, ExpansionView{&boundary, true});
+        ++stats.expansionsAgain;
+        OMPL_DEBUG("FRTree: node %zu expanded again: %zu directions, kept %zu:%s", node, report.directions.size(),
+                   report.prune.kept().size(), verdictList(report.prune).c_str());
+    }
+
     std::size_t FRTree::Impl::holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from,
                                             std::size_t to) const
     {
@@ -436,10 +515,16 @@ namespace ompl_frtree
             sequenceRules.handOverArea = treeParams.areaSafetyFactor * robot.footprint.area();
             sequenceRules.handOverWidth = robot.footprint.minimumWidth() + treeParams.passageClearance;
         }
+        TreeParams lastResortRules = treeRules;
+        lastResortRules.onlyTheDrive = true;
+        lastResortRules.backwardAngle = M_PI;
         Modules m{DynamicTreeUpdate(robot.footprint, treeRules, featureParams, directionParams, sequenceRules),
                   IntermediateGoalSelection(treeRules), CorridorOptimizer(robot, optimizerParams),
-                  CorridorOptimizer(robot, patientParams())};
-        m.update.setTraversabilityCheck([this](const FreeRegionTree &, NodeId child) { return buildPassage(child); });
+                  CorridorOptimizer(robot, patientParams()),
+                  DynamicTreeUpdate(robot.footprint, lastResortRules, featureParams, directionParams, sequenceRules)};
+        const auto passage = [this](const FreeRegionTree &, NodeId child) { return buildPassage(child); };
+        m.update.setTraversabilityCheck(passage);
+        m.lastResortUpdate.setTraversabilityCheck(passage);
         // The termination condition also ends an optimization under way (between Ipopt iterations), so solve()
         // returns soon after it fires, whatever the length of the corridor being driven.
         m.optimizer.setStopRequest([&ptc] { return ptc(); });
@@ -460,6 +545,8 @@ namespace ompl_frtree
         driveFailures.clear();
         drivenWay.reset();
         failedHere.clear();
+        expandedAgain.clear();
+        expandAgainAt = FreeRegionTree::NO_NODE;
         NodeId current = tree->root();
         ConvexPolygon robotArea;  // the region holding the robot (empty before the first scan)
 
@@ -497,13 +584,12 @@ namespace ompl_frtree
                     m.update.expand(*tree, current, scan, goal, ExpansionView{&boundary, fullView});
                 markSeen(current);
                 looks[current].pending = !fullView;
-                std::string verdicts;
-                for (const auto &v : report.prune.verdicts)
-                    verdicts += std::string(" ") + toString(v.reason);
                 OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
                            pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
-                           report.prune.kept().size(), verdicts.c_str());
+                           report.prune.kept().size(), verdictList(report.prune).c_str());
             }
+            if (expandAgainAt == current)
+                expandAgain(m, current, goal);
             stats.treeConstructionMs.push_back(msSince(t0));
 
             // Algorithm 2 (or the global choice), then Eq. (1) in the corridor to the chosen node; a node whose
@@ -532,6 +618,8 @@ namespace ompl_frtree
                         continue;
                     if (returnToLook(m, sensor, current, rec, robotArea))
                         break;  // back at a node with bearings not yet seen: the next cycle looks around there
+                    if (returnToExpand(m, sensor, current, rec, robotArea))
+                        break;  // back at a node with tight openings: the next cycle expands it again
                 }
                 if (!choice.selected())
                 {

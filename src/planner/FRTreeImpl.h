@@ -129,6 +129,10 @@ namespace ompl_frtree
         std::optional<DrivenWay> drivenWay;
         std::vector<CorridorRegion> drivenCorridor;  // the last drive's corridor up to its last executed window
         std::vector<NodeId> failedHere;
+        // The tree exhausted, a node whose children were pruned as too tight for the footprint is expanded once more
+        // where it was (expandAgain): these are done, and this one is next when the robot is there.
+        std::vector<bool> expandedAgain;
+        NodeId expandAgainAt{FreeRegionTree::NO_NODE};
         static constexpr int kDriveTries = 2;          // failed drives to one node before it is dead
         static constexpr std::size_t kStuckAfter = 3;  // nodes failed at once from one spot before retreating
 
@@ -190,6 +194,7 @@ namespace ompl_frtree
             IntermediateGoalSelection selection;
             CorridorOptimizer optimizer;
             CorridorOptimizer patientOptimizer;  // more knots and time: the second try after a failed solve
+            DynamicTreeUpdate lastResortUpdate;  // only the drive's tests, no backward angle (expandAgain)
         };
 
         Scan limitRange(Scan scan) const;
@@ -207,6 +212,9 @@ namespace ompl_frtree
                            NodeId &lastNode);
         bool retreat(Modules &m, Sensor &sensor, ReplanRecord &record, ConvexPolygon &robotArea, NodeId &current);
         void driveFailed(NodeId node, bool moved);
+        bool returnToExpand(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record,
+                            ConvexPolygon &robotArea);
+        void expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal);
         void reopenFailedHere();
         /** \brief True iff \e region holds the robot's footprint where it stands, with the optimizer's margin. */
         bool holdsRobot(const ConvexPolygon &region) const

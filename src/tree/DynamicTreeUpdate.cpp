@@ -176,17 +176,22 @@ namespace ompl_frtree
 
     PruneReason DynamicTreeUpdate::checkGeometry(const TreeNode &child) const
     {
-        // The sets the footprint must fit in (see TreeParams::pruneByFurthestIntersection).
+        // The sets the footprint must fit in (see TreeParams::pruneByFurthestIntersection and onlyTheDrive).
         const auto sets = regionsAndIntersections(child);
+        const bool onlyTheDrive = params_.onlyTheDrive && traversable_;
         const auto mustHoldRobot = [&](const ConvexPolygon *set)
-        { return set != &child.intersections[1] || params_.pruneByFurthestIntersection; };
+        {
+            if (onlyTheDrive)
+                return set == &child.sequence.regions[0] || set == &child.sequence.regions[1];
+            return set != &child.intersections[1] || params_.pruneByFurthestIntersection;
+        };
         const double minArea = params_.areaSafetyFactor * footprint_.area();
         for (const ConvexPolygon *set : sets)
             if (mustHoldRobot(set) && set->area() < minArea)
                 return PruneReason::Area;
         const double requiredWidth = footprint_.minimumWidth() + params_.passageClearance;
         const auto &q = child.sequence.regions;
-        for (std::size_t i = 0; i < 2; ++i)
+        for (std::size_t i = 0; i < 2 && !onlyTheDrive; ++i)
             if (narrowPassageWidth(q[i], q[i + 1], child.intersections[i], params_.boundaryTolerance) < requiredWidth)
                 return PruneReason::NarrowPassage;
         if (params_.pruneByRegionWidth)

@@ -282,6 +282,25 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     EXPECT_LT(drivenLength(nav), 2.0 * 15.6);
 }
 
+TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
+{
+    // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6): the children that led on were pruned as too tight for the
+    // footprint, and the navigation ended 'unreachable' after 52.6 m, 6.2 m from the goal (measured). With the tree
+    // exhausted, the robot now drives back to the node whose tight children lead nearest the goal, expands it again
+    // with a fresh scan and only the tests the drive needs (TreeParams::onlyTheDrive), and the openings judged
+    // anew from there lead on: reached after 59.8 m (measured).
+    ForestParams params;
+    params.length = 7.0;
+    params.width = 4.0;
+    params.density = 1.2;
+    params.seed = 6;
+    Navigation nav(generateForest(params));
+    const auto status = nav.solve(200.0);
+    expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6");
+    EXPECT_GE(nav.planner->getStats().expansionsAgain, 1);
+    EXPECT_LT(drivenLength(nav), 80.0);
+}
+
 // A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,
 // the seeds, and how many of them must be reached (set from measurement, see each instantiation).
 struct UntunedCase

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "TreeTestUtils.h"
@@ -170,6 +171,40 @@ TEST(DynamicTreeUpdate, QBAndQCNeedNotHoldTheRobotUnlessAsked)
         update.addChildren(tree, tree.root(), {{direction(0.0, 5.0), shortOverlap}});
         EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)),
                   std::vector<PruneReason>{literal ? PruneReason::Area : PruneReason::None});
+    }
+}
+
+TEST(DynamicTreeUpdate, OnlyTheDriveLeavesTheHandOverToTheTraversabilityCheck)
+{
+    // Q_A ∩ Q_B is 0.1 x 2 m (0.2 m^2, less than the 0.24 m^2 footprint) and Q_C 0.3 x 0.3 m: the paper's tests
+    // prune the child for area. Testing only the drive, Q_A and Q_B have room and the hand-over is the
+    // traversability check's: kept where it bridges, pruned as a hand-over where it does not; without a check,
+    // every test applies. Q_A narrower than the robot fails either way.
+    const RegionSequence tight = boxes(box(0, -1, 1.5, 1), box(1.4, -1, 3, 1), box(2.8, -0.15, 3.1, 0.15));
+    const RegionSequence thinQA = boxes(box(0, -0.15, 2.5, 0.15), box(1.0, -1, 3, 1), box(2.5, -1, 4, 1));
+    ASSERT_NEAR(tight.regions[0].intersection(tight.regions[1]).area(), 0.2, 1e-9);
+    struct Case
+    {
+        bool onlyTheDrive;
+        std::optional<bool> bridges;  // the traversability check's answer (none: no check)
+        std::vector<PruneReason> expected;
+    };
+    const std::vector<Case> cases{{false, true, {PruneReason::Area, PruneReason::RegionWidth}},
+                                  {true, true, {PruneReason::None, PruneReason::RegionWidth}},
+                                  {true, false, {PruneReason::HandOver, PruneReason::RegionWidth}},
+                                  {true, std::nullopt, {PruneReason::Area, PruneReason::RegionWidth}}};
+    for (const Case &c : cases)
+    {
+        TreeParams params;
+        params.onlyTheDrive = c.onlyTheDrive;
+        DynamicTreeUpdate update(paperBox(), params);
+        if (c.bridges)
+            update.setTraversabilityCheck([&c](const FreeRegionTree &, NodeId) { return *c.bridges; });
+        FreeRegionTree tree(Eigen::Vector2d(0.2, 0.0));
+        update.addChildren(tree, tree.root(), {{direction(0.0, 3.0), tight}, {direction(1.5, 3.0), thinQA}});
+        EXPECT_EQ(reasons(update.prune(tree, tree.root(), std::nullopt)), c.expected)
+            << "onlyTheDrive " << c.onlyTheDrive << ", check "
+            << (c.bridges ? (*c.bridges ? "bridges" : "fails") : "none");
     }
 }
 

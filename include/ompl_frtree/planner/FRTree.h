@@ -73,6 +73,9 @@ namespace ompl_frtree
         /** \brief Drives back the way the robot came, after every drive from where it stood failed at once (the
             global choice; see FRTree::Impl::retreat). */
         int retreats{0};
+        /** \brief Nodes expanded once more with the tree exhausted, where children had been pruned as too tight
+            for the footprint (the global choice; see FRTree::Impl::returnToExpand). */
+        int expansionsAgain{0};
     };
 
     /** \brief A plan the robot drove: when it took over (simulated s), the robot's command then (the

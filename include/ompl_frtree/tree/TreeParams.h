@@ -40,6 +40,13 @@ namespace ompl_frtree
             a 0.6 m gap 2 m ahead gives it 0.22 m^2, less than the 0.24 m^2 of a 0.6 x 0.4 m robot. */
         bool pruneByFurthestIntersection{false};
 
+        /** \brief Test only what the drive to C(Q_B) needs: Q_A and Q_B must have room for the footprint (the area
+            and region width tests), the hand-over Q_A ∩ Q_B is left to the traversability check
+            (DynamicTreeUpdate::setTraversabilityCheck), which bridges it where it can, and Q_B ∩ Q_C and Q_C to the
+            cycles after (they are only the view ahead). Without a traversability check every test applies. Off by
+            default (the paper's rules); the planner turns it on when it expands a node again with the tree
+            exhausted. */
+        bool onlyTheDrive{false};
         /** \brief Test a node against V and D at C(Q_C), where its direction leads, instead of at its replan point
             (the paper's rule). The global choice moves the robot across the whole tree, so V covers places that
             open nodes only pass through on their way somewhere new. */
