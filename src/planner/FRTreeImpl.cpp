@@ -314,9 +314,6 @@ namespace ompl_frtree
                                                       r == PruneReason::RegionWidth || r == PruneReason::HandOver);
         }
 
-        // A child the seen obstacles seem to enclose comes after every other one (as in the global choice).
-        constexpr double kEnclosedPenalty = 1e4;
-
         // The verdicts of an expansion for the debug log, " reason" per child.
         std::string verdictList(const PruneReport &report)
         {
@@ -337,25 +334,7 @@ namespace ompl_frtree
         if (goalSelection == GoalSelectionMode::Paper)
             return false;
         expandedAgain.resize(tree->size(), false);
-        std::vector<std::pair<double, NodeId>> candidates;
-        for (const TreeNode &n : tree->nodes())
-        {
-            if (!n.expanded || expandedAgain[n.id] || n.id >= anchors.size() || anchors[n.id].isEmpty())
-                continue;
-            double promise = std::numeric_limits<double>::infinity();
-            for (const NodeId c : n.children)
-            {
-                if (!prunedAsTight(tree->node(c)))
-                    continue;
-                const Eigen::Vector2d p = tree->node(c).furthestPoint();
-                const double toGo = field->costToGo(p);
-                promise = std::min(promise, std::isfinite(toGo) ? toGo : (goalPosition - p).norm() + kEnclosedPenalty);
-            }
-            if (std::isfinite(promise))
-                candidates.emplace_back((n.replanPoint - pose.position()).norm() + costToGoWeight * promise, n.id);
-        }
-        std::sort(candidates.begin(), candidates.end());
-        for (const auto &[cost, node] : candidates)
+        for (const auto &[cost, node] : tightPlaces())
         {
             expandedAgain[node] = true;
             OMPL_DEBUG("FRTree: the tree is exhausted; back to node %zu (cost %.2f) to expand it again", node, cost);
@@ -367,6 +346,33 @@ namespace ompl_frtree
             }
         }
         return false;
+    }
+
+    std::vector<std::pair<double, NodeId>> FRTree::Impl::tightPlaces() const
+    {
+        // Expanded nodes not yet expanded again with children pruned as too tight, cheapest first: the straight way
+        // there plus the weighted cost-to-go of the best such child (one the seen obstacles enclose comes last).
+        std::vector<std::pair<double, NodeId>> places;
+        for (const TreeNode &n : tree->nodes())
+        {
+            if (!n.expanded || expandedAgain[n.id] || n.id >= anchors.size() || anchors[n.id].isEmpty())
+                continue;
+            double promise = std::numeric_limits<double>::infinity();
+            for (const NodeId c : n.children)
+            {
+                if (!prunedAsTight(tree->node(c)))
+                    continue;
+                const Eigen::Vector2d p = tree->node(c).furthestPoint();
+                const double toGo = field->costToGo(p);
+                promise = std::min(promise, std::isfinite(toGo) ? toGo
+                                                                : (goalPosition - p).norm() +
+                                                                      IntermediateGoalSelection::kEnclosedPenalty);
+            }
+            if (std::isfinite(promise))
+                places.emplace_back((n.replanPoint - pose.position()).norm() + costToGoWeight * promise, n.id);
+        }
+        std::sort(places.begin(), places.end());
+        return places;
     }
 
     void FRTree::Impl::expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal)

@@ -10,6 +10,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "ompl_frtree/decomposition/LineSegmentDecomposition.h"
@@ -214,6 +215,7 @@ namespace ompl_frtree
         void driveFailed(NodeId node, bool moved);
         bool returnToExpand(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record,
                             ConvexPolygon &robotArea);
+        std::vector<std::pair<double, NodeId>> tightPlaces() const;
         void expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal);
         void reopenFailedHere();
         /** \brief True iff \e region holds the robot's footprint where it stands, with the optimizer's margin. */

@@ -9,9 +9,6 @@ namespace ompl_frtree
 {
     namespace
     {
-        // A candidate the seen obstacles seem to enclose stays selectable, after every other one.
-        constexpr double kEnclosedPenalty = 1e4;
-
         // Algorithm 2's cost (through the tree from \e from + straight line), or the given estimates where they
         // know an answer.
         GoalCandidate costed(const FreeRegionTree &tree, NodeId from, NodeId id, const Eigen::Vector2d &goal,
@@ -25,7 +22,7 @@ namespace ompl_frtree
                 c.pathLength = tree.pathLength(from, id);
             c.costToGo = costs ? costs->costToGo(n.furthestPoint()) : IntermediateGoalSelection::costToGo(n, goal);
             if (!std::isfinite(c.costToGo))
-                c.costToGo = IntermediateGoalSelection::costToGo(n, goal) + kEnclosedPenalty;
+                c.costToGo = IntermediateGoalSelection::costToGo(n, goal) + IntermediateGoalSelection::kEnclosedPenalty;
             c.cost = c.pathLength + (costs ? costs->costToGoWeight : 1.0) * c.costToGo;
             return c;
         }

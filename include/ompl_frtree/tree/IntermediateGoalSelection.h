@@ -86,6 +86,10 @@ namespace ompl_frtree
     class IntermediateGoalSelection
     {
     public:
+        /** \brief Added to the straight-line cost-to-go of a candidate the seen obstacles seem to enclose (the
+            estimate is infinite there): it stays selectable, after every other one (m). */
+        static constexpr double kEnclosedPenalty = 1e4;
+
         /** \brief Throws std::invalid_argument naming the field when \e params is invalid. */
         explicit IntermediateGoalSelection(const TreeParams &params = TreeParams());
 
