@@ -1,6 +1,7 @@
 // Decomposition timings on the dense-forest scan (720 beams, 5 m, 75 trees in 15 x 5 m): one line-segment
 // decomposition against the scan's 720 end points (target: median <= 20 us), the seed variant, the visible
-// boundary, and one region sequence (three regions) against the visible boundary.
+// boundary, and one region sequence (three regions) against the visible boundary, along the ray and, at worst, with
+// every turn of the direction-aware regions tried.
 #include <benchmark/benchmark.h>
 
 #include "../../tests/support/AnalyticScan.h"
@@ -82,3 +83,14 @@ static void BM_RegionSequence(benchmark::State &state)
         benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.boundary));
 }
 BENCHMARK(BM_RegionSequence)->Unit(benchmark::kMicrosecond);
+
+static void BM_RegionSequenceEveryTurnTried(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    RegionSequenceParams params;
+    params.tiltWidth = 100.0;  // no region is ever wide enough: each of the three tries all 6 turns
+    const RegionSequenceBuilder builder(params);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.boundary));
+}
+BENCHMARK(BM_RegionSequenceEveryTurnTried)->Unit(benchmark::kMicrosecond);

@@ -1,8 +1,12 @@
 #include "ompl_frtree/decomposition/RegionSequenceBuilder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "ompl_frtree/geometry/Validation.h"
 
@@ -78,6 +82,9 @@ namespace ompl_frtree
         require(params.maxRepairs >= 0, "RegionSequenceParams::maxRepairs", "must be >= 0", params.maxRepairs);
         requireNonNegative(params.handOverArea, "RegionSequenceParams::handOverArea");
         requireNonNegative(params.handOverWidth, "RegionSequenceParams::handOverWidth");
+        requireNonNegative(params.tiltWidth, "RegionSequenceParams::tiltWidth");
+        requirePositive(params.tiltStep, "RegionSequenceParams::tiltStep");
+        require(params.tiltSteps >= 0, "RegionSequenceParams::tiltSteps", "must be >= 0", params.tiltSteps);
     }
 
     RegionSequence RegionSequenceBuilder::build(const Eigen::Vector2d &origin, double angle, double length,
@@ -91,6 +98,7 @@ namespace ompl_frtree
         const double d = std::min(length, params_.maxLength);
         const Eigen::Vector2d u = unitVector(angle);
         RegionSequence sequence;
+        std::array<std::array<Eigen::Vector2d, 2>, 3> segments;
         double previousStart = 0.0, previousEnd = 0.0;
         for (std::size_t k = 0; k < sequence.regions.size(); ++k)
         {
@@ -111,14 +119,56 @@ namespace ompl_frtree
                 start = 0.5 * (start + previousStart);
                 region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
             }
+            segments[k] = {origin + start * u, origin + end * u};
             previousStart = start;
             previousEnd = end;
         }
+        if (params_.tiltWidth > 0.0)
+            tilt(sequence, segments, obstacles);
         const ConvexPolygon &middle = sequence.regions[1];
         sequence.replanPoint =
             middle.isEmpty()
                 ? Eigen::Vector2d(origin + 0.5 * (params_.fractions[1][0] + params_.fractions[1][1]) * d * u)
                 : middle.centroid();
         return sequence;
+    }
+
+    double RegionSequenceBuilder::fit(const RegionSequence &sequence) const
+    {
+        double worst = std::numeric_limits<double>::infinity();
+        for (const ConvexPolygon &region : sequence.regions)
+            worst = std::min(worst, region.isEmpty() ? 0.0 : region.minimumWidth() / params_.tiltWidth);
+        return worst;
+    }
+
+    void RegionSequenceBuilder::tilt(RegionSequence &sequence,
+                                     const std::array<std::array<Eigen::Vector2d, 2>, 3> &segments,
+                                     const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        auto &q = sequence.regions;
+        double best = fit(sequence);
+        for (std::size_t k = 0; k < q.size() && best < 1.0; ++k)
+        {
+            const Eigen::Vector2d &a = segments[k][0], &b = segments[k][1];
+            // Q_A turns about its start, near the robot it must keep; the others about their middle.
+            const Eigen::Vector2d pivot = k == 0 ? a : Eigen::Vector2d(0.5 * (a + b));
+            RegionSequence trial = sequence;
+            for (int i = 1; i <= params_.tiltSteps; ++i)
+                for (const int side : {1, -1})
+                {
+                    const Eigen::Rotation2Dd turn(side * i * params_.tiltStep);
+                    trial.regions[k] =
+                        decomposition_.decompose(pivot + turn * (a - pivot), pivot + turn * (b - pivot), obstacles);
+                    const bool handsOver =
+                        trial.isValid() &&
+                        holdsHandOver(trial.regions[0], trial.regions[1], params_.handOverArea, params_.handOverWidth);
+                    const double score = handsOver ? fit(trial) : 0.0;
+                    if (score > best)
+                    {
+                        best = score;
+                        q[k] = trial.regions[k];
+                    }
+                }
+        }
     }
 }  // namespace ompl_frtree

@@ -128,6 +128,8 @@ namespace ompl_frtree
         declareParam<double>("region_margin", this, &FRTree::setRegionMargin, &FRTree::getRegionMargin,
                              declaredRange("region_margin"));
         declareParam<bool>("hand_over_repair", this, &FRTree::setHandOverRepair, &FRTree::getHandOverRepair, "0,1");
+        declareParam<bool>("direction_aware_regions", this, &FRTree::setDirectionAwareRegions,
+                           &FRTree::getDirectionAwareRegions, "0,1");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, declaredRange("sampled_directions"));
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
@@ -327,6 +329,14 @@ namespace ompl_frtree
     bool FRTree::getHandOverRepair() const
     {
         return impl_->handOverRepair;
+    }
+    void FRTree::setDirectionAwareRegions(bool aware)
+    {
+        impl_->directionAwareRegions = aware;
+    }
+    bool FRTree::getDirectionAwareRegions() const
+    {
+        return impl_->directionAwareRegions;
     }
     void FRTree::setSampledDirections(unsigned int count)
     {

@@ -521,6 +521,8 @@ namespace ompl_frtree
             sequenceRules.handOverArea = treeParams.areaSafetyFactor * robot.footprint.area();
             sequenceRules.handOverWidth = robot.footprint.minimumWidth() + treeParams.passageClearance;
         }
+        if (directionAwareRegions)
+            sequenceRules.tiltWidth = robot.footprint.minimumWidth() + treeParams.passageClearance;
         TreeParams lastResortRules = treeRules;
         lastResortRules.onlyTheDrive = true;
         lastResortRules.backwardAngle = M_PI;

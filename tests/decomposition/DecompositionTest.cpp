@@ -402,6 +402,42 @@ TEST(RegionSequence, HandOverGrowsUntilItHoldsTheRobot)
             EXPECT_FALSE(r.containsStrictly(p));
 }
 
+TEST(RegionSequence, NarrowRegionsTurnToRunThroughAGapCrossedObliquely)
+{
+    // Two trees (radius 0.15 m) 0.5 m apart, the gap between them on the ray at Q_B's middle, its passage 40
+    // degrees off the ray.
+    const double passage = 40.0 * M_PI / 180.0, radius = 0.15, gap = 0.5;
+    const Vector2d centre(1.65, 0.0), across(-std::sin(passage), std::cos(passage));
+    std::vector<Vector2d> trees;
+    for (const int side : {1, -1})
+        for (int i = 0; i < 32; ++i)
+        {
+            const double a = 2.0 * M_PI * i / 32;
+            trees.emplace_back(centre + side * (0.5 * gap + radius) * across +
+                               radius * Vector2d(std::cos(a), std::sin(a)));
+        }
+    const RegionSequence plain = RegionSequenceBuilder().build({0.0, 0.0}, 0.0, 3.0, trees);
+    RegionSequenceParams params;
+    params.tiltWidth = 0.45;
+    const RegionSequence turned = RegionSequenceBuilder(params).build({0.0, 0.0}, 0.0, 3.0, trees);
+    // Along the ray, Q_B is a strip about 0.5 cos 40 = 0.38 m wide: too narrow for a 0.4 m robot with 5 cm to
+    // spare. Turned toward the passage it runs through the gap, and the hand-over grows with it.
+    ASSERT_TRUE(plain.isValid());
+    EXPECT_LT(plain.regions[1].minimumWidth(), 0.40);
+    EXPECT_GE(turned.regions[1].minimumWidth(), params.tiltWidth);
+    const ConvexPolygon plainLens = plain.regions[0].intersection(plain.regions[1]);
+    const ConvexPolygon lens = turned.regions[0].intersection(turned.regions[1]);
+    EXPECT_GE(lens.minimumWidth(), params.tiltWidth);
+    EXPECT_GT(lens.area(), plainLens.area());
+    // Q_A and Q_C were wide enough: untouched.
+    EXPECT_NEAR(turned.regions[0].area(), plain.regions[0].area(), 1e-12);
+    EXPECT_NEAR(turned.regions[2].area(), plain.regions[2].area(), 1e-12);
+    ASSERT_TRUE(turned.isValid());
+    for (const auto &r : turned.regions)
+        for (const auto &p : trees)
+            EXPECT_FALSE(r.containsStrictly(p));
+}
+
 TEST(RegionSequence, InvalidParametersAreRejected)
 {
     RegionSequenceParams p;
@@ -421,6 +457,13 @@ TEST(RegionSequence, InvalidParametersAreRejected)
     p.handOverArea = -0.1;
     EXPECT_EQ(messageOf([&] { RegionSequenceBuilder b(p); }),
               "RegionSequenceParams::handOverArea must be finite and >= 0 (got -0.1)");
+    p = RegionSequenceParams();
+    p.tiltStep = 0.0;
+    EXPECT_EQ(messageOf([&] { RegionSequenceBuilder b(p); }),
+              "RegionSequenceParams::tiltStep must be positive and finite (got 0)");
+    p = RegionSequenceParams();
+    p.tiltSteps = -1;
+    EXPECT_EQ(messageOf([&] { RegionSequenceBuilder b(p); }), "RegionSequenceParams::tiltSteps must be >= 0 (got -1)");
     p = RegionSequenceParams();
     p.maxLength = 0.0;
     EXPECT_THROW(RegionSequenceBuilder{p}, std::invalid_argument);

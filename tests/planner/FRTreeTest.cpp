@@ -228,17 +228,17 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
         << " x the straight line; reached longer:" << lengths.str();
 }
 
-// Measured with frtree_navigate (docs/benchmarks.md, "Clearance and the final approach"; outcomes do not depend on
-// machine load), length over the straight line: the global choice reached 10 / 10 of 10 at 0.4 / 0.7 with a worst
-// of 1.12 / 1.58; at 1.0 all 10, 9 of them within 3.48 (seed 5 at 17.8, after exploring most of the forest); at
-// 1.2 4 of 5 (worst 2.81). Algorithm 2 (paper) 9 of 10 at 1.0, worst 1.99. The counts are the measured ones, the
-// bounds about 20% above the measured worst of the runs counted.
+// Measured with frtree_navigate (docs/benchmarks.md, "Direction-aware regions"; outcomes do not depend on machine
+// load), length over the straight line: the global choice reached 10 / 10 of 10 at 0.4 / 0.7 with a worst of 1.12 /
+// 1.58; at 1.0 all 10, 9 of them within 2.73 (seed 5 at 18.5, after exploring most of the forest); at 1.2 5 of 5
+// (worst 3.16). Algorithm 2 (paper) 9 of 10 at 1.0, worst 2.72. The counts are the measured ones, the bounds about
+// 20% above the measured worst of the runs counted.
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                          ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
                                            ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.9},
-                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 4.2},
-                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 2.4},
-                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 4, 3.4}),
+                                           ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 3.3},
+                                           ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 3.3},
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 5, 3.8}),
                          [](const ::testing::TestParamInfo<ForestCase> &info)
                          {
                              return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
@@ -282,23 +282,46 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     EXPECT_LT(drivenLength(nav), 2.0 * 15.6);
 }
 
+namespace
+{
+    // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6) whose way on runs through gaps the rays cross obliquely.
+    Scenario obliqueGapForest()
+    {
+        ForestParams params;
+        params.length = 7.0;
+        params.width = 4.0;
+        params.density = 1.2;
+        params.seed = 6;
+        return generateForest(params);
+    }
+}  // namespace
+
 TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
 {
-    // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6): the children that led on were pruned as too tight for the
-    // footprint, and the navigation ended 'unreachable' after 52.6 m, 6.2 m from the goal (measured). With the tree
-    // exhausted, the robot now drives back to the node whose tight children lead nearest the goal, expands it again
-    // with a fresh scan and only the tests the drive needs (TreeParams::onlyTheDrive), and the openings judged
-    // anew from there lead on: reached after 59.8 m (measured).
-    ForestParams params;
-    params.length = 7.0;
-    params.width = 4.0;
-    params.density = 1.2;
-    params.seed = 6;
-    Navigation nav(generateForest(params));
+    // With the paper's regions along the ray (direction_aware_regions off), the children that led on in this forest
+    // were pruned as too tight for the footprint, and the navigation ended 'unreachable' after 52.6 m, 6.2 m from
+    // the goal (measured). With the tree exhausted, the robot now drives back to the node whose tight children lead
+    // nearest the goal, expands it again with a fresh scan and only the tests the drive needs
+    // (TreeParams::onlyTheDrive), and the openings judged anew from there lead on: reached after 59.8 m (measured).
+    Navigation nav(obliqueGapForest());
+    nav.planner->setDirectionAwareRegions(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6");
     EXPECT_GE(nav.planner->getStats().expansionsAgain, 1);
     EXPECT_LT(drivenLength(nav), 80.0);
+}
+
+TEST(FRTree, DirectionAwareRegionsOpenTheGapsTheRaysCrossObliquely)
+{
+    // The same forest with the regions turned where the ray's are narrower than the footprint (the default): the
+    // gaps the rays cross obliquely keep their children, and the robot goes straight through. Measured: reached
+    // after 12.0 m and 9 replans, with no expansion again (59.8 m and 54 replans along the rays, above).
+    Navigation nav(obliqueGapForest());
+    ASSERT_TRUE(nav.planner->getDirectionAwareRegions());
+    const auto status = nav.solve(200.0);
+    expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6, direction-aware regions");
+    EXPECT_EQ(nav.planner->getStats().expansionsAgain, 0);
+    EXPECT_LT(drivenLength(nav), 15.0);
 }
 
 // A navigation outside the cases the defaults were tuned on: a forest density, a robot model, a lidar's noise,

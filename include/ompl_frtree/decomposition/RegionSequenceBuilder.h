@@ -44,6 +44,16 @@ namespace ompl_frtree
         double handOverArea{0.0};
         /** \brief The least width (between parallel supporting lines) of Q_A ∩ Q_B before Q_B reaches back (m). */
         double handOverWidth{0.0};
+        /** \brief Direction-aware regions: when Q_A, Q_B or Q_C is narrower than this (m), each region in turn is
+            grown again around its sub-segment turned by +-tiltStep, +-2 tiltStep, ... +-tiltSteps tiltStep (about
+            its start for Q_A, which must keep the robot, about its middle for Q_B and Q_C), and the turn that
+            widens the narrowest region most is kept, as long as consecutive regions still overlap (and the
+            hand-over keeps handOverArea and handOverWidth). A ray that crosses a gap between two obstacles
+            obliquely gets regions narrower than the gap, about its width times the cosine of the angle; turned
+            ones run through it. 0: off, the regions of the paper. */
+        double tiltWidth{0.0};
+        double tiltStep{0.2618};            ///< the turn between two tried sub-segments (rad, 15 degrees)
+        int tiltSteps{3};                   ///< turns tried on each side
         DecompositionParams decomposition;  ///< for each region
     };
 
@@ -70,6 +80,15 @@ namespace ompl_frtree
         const RegionSequenceParams &params() const { return params_; }
 
     private:
+        /** \brief How well the sequence holds the robot: the least width of Q_A, Q_B and Q_C over tiltWidth (0
+            when one is empty); 1 or more holds it. */
+        double fit(const RegionSequence &sequence) const;
+
+        /** \brief The tilt of the regions when the sequence holds the robot badly (see
+         * RegionSequenceParams::tiltWidth). */
+        void tilt(RegionSequence &sequence, const std::array<std::array<Eigen::Vector2d, 2>, 3> &segments,
+                  const std::vector<Eigen::Vector2d> &obstacles) const;
+
         RegionSequenceParams params_;
         LineSegmentDecomposition decomposition_;
     };

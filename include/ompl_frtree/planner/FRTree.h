@@ -235,6 +235,12 @@ namespace ompl_frtree
         void setHandOverRepair(bool repair);
         /** \brief Whether the hand-over is grown to hold the robot. */
         bool getHandOverRepair() const;
+        /** \brief Direction-aware regions: a free region narrower than the footprint (with passage clearance) is
+            grown again around its sub-segment turned by up to 45 degrees either way, and the widest that still
+            hands over to its neighbours is kept (RegionSequenceParams::tiltWidth). */
+        void setDirectionAwareRegions(bool aware);
+        /** \brief Whether narrow regions are grown again along turned sub-segments. */
+        bool getDirectionAwareRegions() const;
         /** \brief Directions evenly spread over the circle, tried at an expansion where none of the children of
             the paper's rules survives pruning (0: the paper's rules alone; default 36). Throws ompl::Exception
             above 3600. */
