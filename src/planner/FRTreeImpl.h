@@ -56,6 +56,7 @@ namespace ompl_frtree
         bool driveOn{false};
         /** \brief Q_B reaches back until Q_A ∩ Q_B holds the footprint (FRTree::setHandOverRepair). */
         bool handOverRepair{false};
+        /** \brief Regions narrower than the footprint are turned (FRTree::setDirectionAwareRegions). */
         bool directionAwareRegions{true};
         /** \brief A drive's trajectory is followed until the robot is this close to its end (m, the paper's
             replanning trigger), and the next plan starts there while the robot drives on. */

@@ -84,8 +84,7 @@ namespace ompl_frtree
             when one is empty); 1 or more holds it. */
         double fit(const RegionSequence &sequence) const;
 
-        /** \brief The tilt of the regions when the sequence holds the robot badly (see
-         * RegionSequenceParams::tiltWidth). */
+        /** \brief Turns the regions of a sequence too narrow for the robot (RegionSequenceParams::tiltWidth). */
         void tilt(RegionSequence &sequence, const std::array<std::array<Eigen::Vector2d, 2>, 3> &segments,
                   const std::vector<Eigen::Vector2d> &obstacles) const;
 

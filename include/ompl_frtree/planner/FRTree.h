@@ -235,9 +235,10 @@ namespace ompl_frtree
         void setHandOverRepair(bool repair);
         /** \brief Whether the hand-over is grown to hold the robot. */
         bool getHandOverRepair() const;
-        /** \brief Direction-aware regions: a free region narrower than the footprint (with passage clearance) is
-            grown again around its sub-segment turned by up to 45 degrees either way, and the widest that still
-            hands over to its neighbours is kept (RegionSequenceParams::tiltWidth). */
+        /** \brief Direction-aware regions (default on): where Q_A, Q_B or Q_C is narrower than the footprint (with
+            passage clearance), each region is grown again around its sub-segment turned by up to 45 degrees either
+            way, and the turn that widens the narrowest region most while consecutive regions still overlap is kept
+            (RegionSequenceParams::tiltWidth). Off: the paper's regions along the ray. */
         void setDirectionAwareRegions(bool aware);
         /** \brief Whether narrow regions are grown again along turned sub-segments. */
         bool getDirectionAwareRegions() const;
