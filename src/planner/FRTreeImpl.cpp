@@ -353,6 +353,7 @@ namespace ompl_frtree
         // Expanded nodes not yet expanded again with children pruned as too tight, cheapest first: the straight way
         // there plus the weighted cost-to-go of the best such child (one the seen obstacles enclose comes last).
         std::vector<std::pair<double, NodeId>> places;
+        const auto estimate = [this](const Eigen::Vector2d &p) { return field->costToGo(p); };
         for (const TreeNode &n : tree->nodes())
         {
             if (!n.expanded || expandedAgain[n.id] || n.id >= anchors.size() || anchors[n.id].isEmpty())
@@ -362,11 +363,7 @@ namespace ompl_frtree
             {
                 if (!prunedAsTight(tree->node(c)))
                     continue;
-                const Eigen::Vector2d p = tree->node(c).furthestPoint();
-                const double toGo = field->costToGo(p);
-                promise = std::min(promise, std::isfinite(toGo) ? toGo
-                                                                : (goalPosition - p).norm() +
-                                                                      IntermediateGoalSelection::kEnclosedPenalty);
+                promise = std::min(promise, IntermediateGoalSelection::costToGo(tree->node(c), goalPosition, estimate));
             }
             if (std::isfinite(promise))
                 places.emplace_back((n.replanPoint - pose.position()).norm() + costToGoWeight * promise, n.id);

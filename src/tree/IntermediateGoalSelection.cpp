@@ -9,6 +9,9 @@ namespace ompl_frtree
 {
     namespace
     {
+        // Added to the straight-line cost-to-go of a candidate the seen obstacles seem to enclose (m).
+        constexpr double kEnclosedPenalty = 1e4;
+
         // Algorithm 2's cost (through the tree from \e from + straight line), or the given estimates where they
         // know an answer.
         GoalCandidate costed(const FreeRegionTree &tree, NodeId from, NodeId id, const Eigen::Vector2d &goal,
@@ -20,9 +23,8 @@ namespace ompl_frtree
             c.pathLength = costs ? costs->driveLength(id) : tree.pathLength(from, id);
             if (!std::isfinite(c.pathLength))
                 c.pathLength = tree.pathLength(from, id);
-            c.costToGo = costs ? costs->costToGo(n.furthestPoint()) : IntermediateGoalSelection::costToGo(n, goal);
-            if (!std::isfinite(c.costToGo))
-                c.costToGo = IntermediateGoalSelection::costToGo(n, goal) + IntermediateGoalSelection::kEnclosedPenalty;
+            c.costToGo = costs ? IntermediateGoalSelection::costToGo(n, goal, costs->costToGo)
+                               : IntermediateGoalSelection::costToGo(n, goal);
             c.cost = c.pathLength + (costs ? costs->costToGoWeight : 1.0) * c.costToGo;
             return c;
         }
@@ -41,6 +43,13 @@ namespace ompl_frtree
     double IntermediateGoalSelection::costToGo(const TreeNode &node, const Eigen::Vector2d &goal)
     {
         return (goal - node.furthestPoint()).norm();
+    }
+
+    double IntermediateGoalSelection::costToGo(const TreeNode &node, const Eigen::Vector2d &goal,
+                                               const std::function<double(const Eigen::Vector2d &)> &estimate)
+    {
+        const double estimated = estimate(node.furthestPoint());
+        return std::isfinite(estimated) ? estimated : costToGo(node, goal) + kEnclosedPenalty;
     }
 
     ConvexPolygon IntermediateGoalSelection::visitedRegion(const TreeNode &node) const

@@ -86,10 +86,6 @@ namespace ompl_frtree
     class IntermediateGoalSelection
     {
     public:
-        /** \brief Added to the straight-line cost-to-go of a candidate the seen obstacles seem to enclose (the
-            estimate is infinite there): it stays selectable, after every other one (m). */
-        static constexpr double kEnclosedPenalty = 1e4;
-
         /** \brief Throws std::invalid_argument naming the field when \e params is invalid. */
         explicit IntermediateGoalSelection(const TreeParams &params = TreeParams());
 
@@ -112,6 +108,12 @@ namespace ompl_frtree
         /** \brief The estimated cost-to-go of \e node: the straight line from C(Q_C) to \e goal (unknown space
             assumed free); from the replan point when Q_C is empty. */
         static double costToGo(const TreeNode &node, const Eigen::Vector2d &goal);
+
+        /** \brief The cost-to-go of \e node by \e estimate at C(Q_C). Where the estimate is infinite (the seen
+            obstacles seem to enclose C(Q_C)), the straight line plus a penalty that ranks the node after every
+            other one while keeping it selectable. */
+        static double costToGo(const TreeNode &node, const Eigen::Vector2d &goal,
+                               const std::function<double(const Eigen::Vector2d &)> &estimate);
 
         /** \brief The region that joins V when \e node is chosen: the square of half-size
             TreeParams::visitedSeedHalfSize at its replan point, clipped to its Q_B (known to be free). */
