@@ -5,7 +5,10 @@ For every density and seed: frtree_generate writes the forest, frtree_scenario_i
 path exists for the footprint grown by --clearance (default 1 cm per side) and gives the optimum length (cached in
 OUT/references.json), and frtree_navigate drives it once per mode (every driven path checked against the true world).
 The summary gives per density and mode: completion over the passable worlds, collisions, length over optimal
-(mean, median, 90th percentile, max) and the median whole replanning cycle.
+(mean, median, 90th percentile, max) and the median whole replanning cycle. With --optimistic, the mode
+'optimistic' is the idealised navigator of frtree_scenario_info --optimistic on the same worlds (a disc, unknown
+space free, replanning after every scan; cached in OUT/optimistic.json): its length over its own known-map optimum
+is what not knowing the map costs (docs/benchmarks.md, "The price of an unknown world").
 
   benchmarks/forest_sweep.py --build build --densities 0.4 0.7 1.0 --seeds 1-50 --out /tmp/sweep \\
       --mode global: --mode paper:goal_selection=paper --jobs 2
@@ -33,6 +36,17 @@ def reference(build, scenario, clearance):
     text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     m = re.search(r"reference: ([0-9.]+) m", text)
     return float(m.group(1)) if m else None
+
+
+def optimistic(build, scenario, clearance):
+    """The optimistic grid navigator's run: a row like a navigation's, its length over its own grid optimum."""
+    cmd = [f"{build}/bin/frtree_scenario_info", "--scenario", scenario, "--optimistic", "--clearance", str(clearance)]
+    text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    m = re.search(r"driven ([0-9.]+) m over a known-map optimum of ([0-9.]+) m", text)
+    if not m:
+        return {"reached": False, "collision_free": True, "status": "no way" if "no way" in text else "not reached"}
+    return {"reached": True, "collision_free": "nearer an obstacle" not in text, "status": "reached",
+            "path_length": float(m.group(1)), "grid_optimum": float(m.group(2))}
 
 
 def with_fov(scenario, params):
@@ -85,6 +99,8 @@ def main():
     ap.add_argument("--summary-only", action="store_true",
                     help="print the tables again from OUT/runs.json (the forests' robot: max speed 1 m/s)")
     ap.add_argument("--width", type=float, default=5.0)
+    ap.add_argument("--optimistic", action="store_true",
+                    help="also run the optimistic grid navigator on every passable world (mode 'optimistic')")
     args = ap.parse_args()
     modes = []
     for m in args.mode or ["default:"]:
@@ -92,7 +108,7 @@ def main():
         modes.append((name, [p for p in params.split(",") if p]))
     if args.summary_only:
         rows = json.load(open(os.path.join(args.out, "runs.json")))
-        summarize(rows, args.densities, [name for name, _ in modes])
+        summarize(rows, args.densities, list(dict.fromkeys([name for name, _ in modes] + [r["mode"] for r in rows])))
         return 0
     os.makedirs(args.out, exist_ok=True)
     ref_file = os.path.join(args.out, "references.json")
@@ -121,19 +137,32 @@ def main():
             for name, params in modes:
                 out_json = os.path.join(args.out, f"run_{name}_{d}_{s}.json")
                 jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit, refs[sc])] = (d, s, name)
+        opt_file = os.path.join(args.out, "optimistic.json")
+        opt = json.load(open(opt_file)) if os.path.exists(opt_file) else {}
+        if args.optimistic:
+            for d, s, sc in worlds:
+                if refs[sc] is not None and sc not in opt:
+                    jobs[pool.submit(optimistic, args.build, sc, args.clearance)] = (d, s, "optimistic")
+                elif refs[sc] is not None:
+                    jobs[pool.submit(dict, opt[sc])] = (d, s, "optimistic")
         results = {}
         for f in cf.as_completed(jobs):
             results[jobs[f]] = f.result()
+        if args.optimistic:
+            for (d, s, name), r in results.items():
+                if name == "optimistic":
+                    opt[os.path.join(args.out, f"forest_{d}_{s}.yaml")] = dict(r)
+            json.dump(opt, open(opt_file, "w"), indent=1)
 
     rows = []
     for (d, s, name), r in sorted(results.items()):
         sc = os.path.join(args.out, f"forest_{d}_{s}.yaml")
         r.update(density=d, seed=s, mode=name, optimum=refs[sc])
         if "path_length" in r:
-            r["over_optimal"] = r["path_length"] / refs[sc]
+            r["over_optimal"] = r["path_length"] / r.get("grid_optimum", refs[sc])
         rows.append(r)
     json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
-    summarize(rows, args.densities, [name for name, _ in modes])
+    summarize(rows, args.densities, [name for name, _ in modes] + (["optimistic"] if args.optimistic else []))
     return 0
 
 

@@ -555,3 +555,29 @@ TEST(Generator, ScenarioInfoReferenceForAnEnclosedGoal)
     EXPECT_EQ(reachable.find(kNoReference), std::string::npos) << reachable;
     EXPECT_NE(reachable.find(kReferenceSuffix), std::string::npos) << reachable;
 }
+
+TEST(Generator, ScenarioInfoOptimisticNavigatorDrivesTheOpenBoxAndFindsTheClosedOneShut)
+{
+    const fs::path dir = tempDir();
+    const fs::path bin = fs::path(FRTREE_BINARY_DIR) / "bin" / "frtree_scenario_info";
+    if (!fs::exists(bin))
+        GTEST_SKIP() << "build frtree_scenario_info first";
+    const std::string closed = (dir / "closed.yaml").string(), open = (dir / "open.yaml").string();
+    std::ofstream(closed) << boxedGoalScenario(true);
+    std::ofstream(open) << boxedGoalScenario(false);
+    const std::string prefix = "  optimistic navigator (disc of radius 0.21 m, unknown space free): ";
+    std::string out;
+    auto [status, err] = run(bin.string() + " --scenario " + closed + " --optimistic --clearance 0.01", dir, &out);
+    EXPECT_EQ(status, 0) << err;
+    EXPECT_NE(out.find(prefix + "no way on the known map\n"), std::string::npos) << out;
+    std::tie(status, err) = run(bin.string() + " --scenario " + open + " --optimistic --clearance 0.01", dir, &out);
+    EXPECT_EQ(status, 0) << err;
+    const std::size_t at = out.find(prefix + "driven ");
+    ASSERT_NE(at, std::string::npos) << out;
+    // Around the box and in through its open side: longer than the straight 2.4 m less the tolerance.
+    std::istringstream in(out.substr(at + prefix.size() + std::string("driven ").size()));
+    double driven = 0.0;
+    in >> driven;
+    EXPECT_GT(driven, 2.4) << out;
+    EXPECT_NE(out.find("m over a known-map optimum of "), std::string::npos) << out;
+}
