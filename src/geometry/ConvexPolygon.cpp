@@ -330,6 +330,18 @@ namespace ompl_frtree
         return best;
     }
 
+    std::vector<double> ConvexPolygon::edgeHeadings() const
+    {
+        std::vector<double> headings;
+        for (std::size_t i = 0; i < vertices_.size(); ++i)
+        {
+            const Eigen::Vector2d e = vertices_[(i + 1) % vertices_.size()] - vertices_[i];
+            headings.push_back(std::atan2(e.y(), e.x()));
+            headings.push_back(headings.back() + M_PI);
+        }
+        return headings;
+    }
+
     Eigen::Vector2d ConvexPolygon::nearestPoint(const Eigen::Vector2d &p) const
     {
         if (isEmpty())

@@ -80,18 +80,14 @@ namespace ompl_frtree
 
     FootprintPlacement CorridorBuilder::bestPlacement(const ConvexPolygon &meet, const CorridorView &view) const
     {
-        if (view.fullView)
+        if (view.fullView && !params_.placementAlongEdges)
             return meet.bestFootprintPlacement(footprint_);
-        // A limited field of view leaves the robot strips as wide as itself (its own place, where unseen): try its
-        // heading, and along the edges.
+        // Also the robot's heading (turning least is best; a limited field of view leaves it strips as wide as
+        // itself, its own place where unseen) and both ways along every edge: in a strip a long footprint fits only
+        // within a few degrees of its axis (the 0.6 x 0.4 m box in 0.43 m: 3 degrees), finer than the samples.
         std::vector<double> yaws{view.pose.yaw};
-        const std::vector<Eigen::Vector2d> &v = meet.vertices();
-        for (std::size_t i = 0; i < v.size(); ++i)
-        {
-            const Eigen::Vector2d e = v[(i + 1) % v.size()] - v[i];
-            yaws.push_back(std::atan2(e.y(), e.x()));
-            yaws.push_back(yaws.back() + M_PI);
-        }
+        const std::vector<double> edges = meet.edgeHeadings();
+        yaws.insert(yaws.end(), edges.begin(), edges.end());
         return meet.bestFootprintPlacement(footprint_, params_.placementYaws, yaws);
     }
 

@@ -130,6 +130,8 @@ namespace ompl_frtree
         declareParam<bool>("hand_over_repair", this, &FRTree::setHandOverRepair, &FRTree::getHandOverRepair, "0,1");
         declareParam<bool>("direction_aware_regions", this, &FRTree::setDirectionAwareRegions,
                            &FRTree::getDirectionAwareRegions, "0,1");
+        declareParam<bool>("hand_overs_along_edges", this, &FRTree::setHandOversAlongEdges,
+                           &FRTree::getHandOversAlongEdges, "0,1");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, declaredRange("sampled_directions"));
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
@@ -337,6 +339,14 @@ namespace ompl_frtree
     bool FRTree::getDirectionAwareRegions() const
     {
         return impl_->directionAwareRegions;
+    }
+    void FRTree::setHandOversAlongEdges(bool alongEdges)
+    {
+        impl_->corridorParams.placementAlongEdges = alongEdges;
+    }
+    bool FRTree::getHandOversAlongEdges() const
+    {
+        return impl_->corridorParams.placementAlongEdges;
     }
     void FRTree::setSampledDirections(unsigned int count)
     {

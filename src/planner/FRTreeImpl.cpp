@@ -102,6 +102,9 @@ namespace ompl_frtree
     void FRTree::Impl::updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal)
     {
         // This cycle's obstacles and free region around the robot, and the passages of nodes new to the choice.
+        // With a limited view the graph's joins stay at the evenly spread headings: along the edges too, the
+        // shipped forests lost the Jackal-like robot and the 90 degree view (docs/benchmarks.md).
+        graph->setAlongEdges(corridorParams.placementAlongEdges && fullView);
         field->addObstaclePoints(scan.hitPoints());
         field->update(goal);
         addRobotArea(robotArea, current);

@@ -13,7 +13,8 @@ namespace ompl_frtree
         constexpr int kHandOverYaws = 36;
     }  // namespace
 
-    RegionGraph::RegionGraph(const Footprint &footprint, double margin) : footprint_(footprint), margin_(margin)
+    RegionGraph::RegionGraph(const Footprint &footprint, double margin, bool alongEdges)
+        : footprint_(footprint), margin_(margin), alongEdges_(alongEdges)
     {
     }
 
@@ -32,7 +33,8 @@ namespace ompl_frtree
             const ConvexPolygon meet = o.polygon.intersection(polygon);
             if (meet.isEmpty() || meet.area() < minArea)
                 continue;
-            const FootprintPlacement placement = meet.bestFootprintPlacement(footprint_, kHandOverYaws);
+            const FootprintPlacement placement = meet.bestFootprintPlacement(
+                footprint_, kHandOverYaws, alongEdges_ ? meet.edgeHeadings() : std::vector<double>());
             if (!(placement.slack >= margin_))
                 continue;
             region.handOvers.push_back({other, placement.pose.position()});

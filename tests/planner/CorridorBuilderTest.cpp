@@ -2,6 +2,7 @@
 // footprint, and the windows one optimization is given.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -128,6 +129,26 @@ TEST(CorridorBuilder, BridgesAHandOverTooThinForTheFootprint)
     ASSERT_EQ(corridor.size(), 3u);
     EXPECT_EQ(corridor[1].node, 0u);  // the bridge belongs to the region it leaves
     expectPassable(b, corridor, hall.view);
+}
+
+TEST(CorridorBuilder, AHandOverInATightGapIsTriedAlongItsEdges)
+{
+    // Two regions running through a gap meet in a 0.43 m wide strip turned 5 degrees, halfway between two of the 36
+    // evenly spread headings: the 0.6 x 0.4 m robot fits it only within about 3 degrees of its axis (0.6 sin a +
+    // 0.4 cos a across it), so only the headings along the strip's edges hold it, with 1.5 cm each side.
+    const double turn = 5.0 * M_PI / 180.0;
+    const Eigen::Vector2d along(std::cos(turn), std::sin(turn));
+    const ConvexPolygon a = ConvexPolygon::fromOrientedBox(Eigen::Vector2d(2.0, 1.0) - 0.6 * along, {2.4, 0.43}, turn);
+    const ConvexPolygon b = ConvexPolygon::fromOrientedBox(Eigen::Vector2d(2.0, 1.0) + 0.6 * along, {2.4, 0.43}, turn);
+    CorridorView view;
+    view.pose = Pose2(0.5, 0.9, 0.0);  // the robot's heading is no help
+    EXPECT_NEAR(builder().handOverSlack(a, b, view), 0.015, 1e-9);
+    CorridorParams evenOnly;
+    evenOnly.placementAlongEdges = false;
+    EXPECT_LT(builder(evenOnly).handOverSlack(a, b, view), 0.0);
+    // A limited field of view always tries the edges.
+    view.fullView = false;
+    EXPECT_NEAR(builder(evenOnly).handOverSlack(a, b, view), 0.015, 1e-9);
 }
 
 TEST(CorridorBuilder, DoesNotBridgeWhereNothingWasSeenFree)

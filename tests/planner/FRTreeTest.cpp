@@ -274,12 +274,28 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     // Forest 1.2 seed 19 (known-map optimum 15.6 m): after 8 m the robot stands in a spot it fits only as it came
     // in, and every drive from there fails at once. It drives back along the regions of the way it came (they held
     // its footprint all along) and chooses again from there: reached after 25.7 m (measured). Without the way back
-    // every node died in turn and the navigation ended 'unreachable' after 8.9 m.
+    // every node died in turn and the navigation ended 'unreachable' after 8.9 m. With hand-overs tried along their
+    // edges (the default) the robot never stands in that spot (reached after 26.3 m with no way back, measured), so
+    // this test keeps the evenly spread headings alone.
     Navigation nav(forest(1.2, 19));
+    nav.planner->setHandOversAlongEdges(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.2 seed 19");
     EXPECT_GE(nav.planner->getStats().retreats, 1);
     EXPECT_LT(drivenLength(nav), 2.0 * 15.6);
+}
+
+TEST(FRTree, HandOversAlongTheirEdgesLetTheRobotThroughTightGaps)
+{
+    // Forest 1.0 seed 5 (known-map optimum 15.2 m): its way runs through gaps where the hand-overs are strips the
+    // box fits only within a few degrees of their axis. Tried at the 36 evenly spread headings alone, those children
+    // failed the hand-over test and the robot searched the forest: reached after 261 m and 219 replans (measured).
+    // Tried along the hand-overs' edges as well (the default): reached after 17.4 m and 12 replans (measured).
+    Navigation nav(forest(1.0, 5));
+    ASSERT_TRUE(nav.planner->getHandOversAlongEdges());
+    const auto status = nav.solve(200.0);
+    expectReachedSafely(nav, status, "forest 1.0 seed 5");
+    EXPECT_LT(drivenLength(nav), 1.5 * 15.2);
 }
 
 namespace
@@ -303,8 +319,11 @@ TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
     // the goal (measured). With the tree exhausted, the robot now drives back to the node whose tight children lead
     // nearest the goal, expands it again with a fresh scan and only the tests the drive needs
     // (TreeParams::onlyTheDrive), and the openings judged anew from there lead on: reached after 59.8 m (measured).
+    // Hand-overs are tried at the evenly spread headings alone, as when this was measured (along their edges too,
+    // the tree is not exhausted here).
     Navigation nav(obliqueGapForest());
     nav.planner->setDirectionAwareRegions(false);
+    nav.planner->setHandOversAlongEdges(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6");
     EXPECT_GE(nav.planner->getStats().expansionsAgain, 1);
@@ -315,9 +334,12 @@ TEST(FRTree, DirectionAwareRegionsOpenTheGapsTheRaysCrossObliquely)
 {
     // The same forest with the regions turned where the ray's are narrower than the footprint (the default): the
     // gaps the rays cross obliquely keep their children, and the robot goes straight through. Measured: reached
-    // after 12.0 m and 9 replans, with no expansion again (59.8 m and 54 replans along the rays, above).
+    // after 12.0 m and 9 replans, with no expansion again (59.8 m and 54 replans along the rays, above). Hand-overs
+    // at the evenly spread headings alone, as then: along their edges too the robot takes another way here (24.4 m,
+    // measured; docs/benchmarks.md, "Hand-overs tried along their edges").
     Navigation nav(obliqueGapForest());
     ASSERT_TRUE(nav.planner->getDirectionAwareRegions());
+    nav.planner->setHandOversAlongEdges(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6, direction-aware regions");
     EXPECT_EQ(nav.planner->getStats().expansionsAgain, 0);

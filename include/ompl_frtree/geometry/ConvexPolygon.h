@@ -137,6 +137,10 @@ namespace ompl_frtree
         FootprintPlacement bestFootprintPlacement(const Footprint &footprint, int yawSamples,
                                                   const std::vector<double> &moreYaws) const;
 
+        /** \brief The headings both ways along each edge (rad, two per edge, in vertex order): where a long
+            footprint fits a strip, it fits along these, within a few degrees. */
+        std::vector<double> edgeHeadings() const;
+
         /** \brief This polygon grown by \e distance (m, >= 0) on every side: every row moved outward, so the
             corners stay sharp (a superset of every point within \e distance). Empty stays empty. */
         ConvexPolygon inflated(double distance) const;

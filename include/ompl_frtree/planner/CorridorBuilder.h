@@ -37,6 +37,12 @@ namespace ompl_frtree
         /** \brief Evenly spread headings at which a footprint placement is searched in a hand-over. */
         int placementYaws{36};
 
+        /** \brief A hand-over is also searched at the robot's heading and both ways along each of its edges (in a
+            strip a long footprint fits only within a few degrees of its axis, finer than the evenly spread
+            headings). False: with a full view the evenly spread headings alone, as before (a limited view always
+            tries the edges). */
+        bool placementAlongEdges{true};
+
         /** \brief Throws std::invalid_argument naming the first invalid field. */
         void validate() const;
     };
@@ -98,8 +104,8 @@ namespace ompl_frtree
             regions behind the robot). */
         void startFromRobot(std::vector<CorridorRegion> &corridor, const Pose2 &pose) const;
 
-        /** \brief The best footprint placement in \e meet (with a limited field of view, also at the robot's
-            heading and along the edges). */
+        /** \brief The best footprint placement in \e meet: at CorridorParams::placementYaws headings, the robot's
+            and those along the edges (ConvexPolygon::bestFootprintPlacement). */
         FootprintPlacement bestPlacement(const ConvexPolygon &meet, const CorridorView &view) const;
 
         /** \brief The slack of the best footprint placement in the intersection of \e a and \e b. */

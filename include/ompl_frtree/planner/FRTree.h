@@ -242,6 +242,14 @@ namespace ompl_frtree
         void setDirectionAwareRegions(bool aware);
         /** \brief Whether narrow regions are grown again along turned sub-segments. */
         bool getDirectionAwareRegions() const;
+        /** \brief Hand-overs along their edges (default on): every footprint placement in a hand-over (the
+            hand-over test at expansion, the bridges, the corridor's targets) is also tried at the robot's heading
+            and both ways along each edge of the hand-over, where a tight gap's strip holds the robot only within a
+            few degrees of its axis (CorridorParams::placementAlongEdges). Off: with a full view 36 evenly spread
+            headings alone. */
+        void setHandOversAlongEdges(bool alongEdges);
+        /** \brief Whether hand-overs are also tried along their edges. */
+        bool getHandOversAlongEdges() const;
         /** \brief Directions evenly spread over the circle, tried at an expansion where none of the children of
             the paper's rules survives pruning (0: the paper's rules alone; default 36). Throws ompl::Exception
             above 3600. */

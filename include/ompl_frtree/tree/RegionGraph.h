@@ -37,8 +37,12 @@ namespace ompl_frtree
     class RegionGraph
     {
     public:
-        /** \brief A graph for \e footprint: a hand-over needs a placement with at least \e margin of slack. */
-        RegionGraph(const Footprint &footprint, double margin);
+        /** \brief A graph for \e footprint: a hand-over needs a placement with at least \e margin of slack, searched
+            at 36 evenly spread headings and, with \e alongEdges, both ways along each edge of the intersection. */
+        RegionGraph(const Footprint &footprint, double margin, bool alongEdges = false);
+
+        /** \brief Whether regions added from now on are also joined where the footprint fits along an edge. */
+        void setAlongEdges(bool alongEdges) { alongEdges_ = alongEdges; }
 
         /** \brief Add \e region (ignored when empty: returns NO_REGION) belonging to tree node \e owner, joined to
             every region it meets in a hand-over. */
@@ -87,6 +91,7 @@ namespace ompl_frtree
 
         Footprint footprint_;
         double margin_;
+        bool alongEdges_;
         std::vector<Region> regions_;
         // Last search: per region the length to its entry point, the entry point and the region it came from.
         Eigen::Vector2d searchStart_{0.0, 0.0};
