@@ -105,7 +105,8 @@ namespace ompl_frtree
         void startFromRobot(std::vector<CorridorRegion> &corridor, const Pose2 &pose) const;
 
         /** \brief The best footprint placement in \e meet: at CorridorParams::placementYaws headings, the robot's
-            and those along the edges (ConvexPolygon::bestFootprintPlacement). */
+            and those along the edges (ConvexPolygon::edgeHeadings); with a full view and placementAlongEdges false,
+            at 36 evenly spread headings alone. */
         FootprintPlacement bestPlacement(const ConvexPolygon &meet, const CorridorView &view) const;
 
         /** \brief The slack of the best footprint placement in the intersection of \e a and \e b. */
