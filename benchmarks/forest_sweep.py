@@ -108,7 +108,7 @@ def main():
         modes.append((name, [p for p in params.split(",") if p]))
     if args.summary_only:
         rows = json.load(open(os.path.join(args.out, "runs.json")))
-        summarize(rows, args.densities, list(dict.fromkeys([name for name, _ in modes] + [r["mode"] for r in rows])))
+        summarize(rows, args.densities, mode_names(modes, rows))
         return 0
     os.makedirs(args.out, exist_ok=True)
     ref_file = os.path.join(args.out, "references.json")
@@ -162,8 +162,13 @@ def main():
             r["over_optimal"] = r["path_length"] / r.get("grid_optimum", refs[sc])
         rows.append(r)
     json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
-    summarize(rows, args.densities, [name for name, _ in modes] + (["optimistic"] if args.optimistic else []))
+    summarize(rows, args.densities, mode_names(modes, rows))
     return 0
+
+
+def mode_names(modes, rows):
+    """The modes asked for, then any other the rows hold (the optimistic navigator's), each once."""
+    return list(dict.fromkeys([name for name, _ in modes] + [r["mode"] for r in rows]))
 
 
 def barn_score(r, max_speed):

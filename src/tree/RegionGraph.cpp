@@ -13,10 +13,7 @@ namespace ompl_frtree
         constexpr int kHandOverYaws = 36;
     }  // namespace
 
-    RegionGraph::RegionGraph(const Footprint &footprint, double margin, bool alongEdges)
-        : footprint_(footprint), margin_(margin), alongEdges_(alongEdges)
-    {
-    }
+    RegionGraph::RegionGraph(const Footprint &footprint, double margin) : footprint_(footprint), margin_(margin) {}
 
     RegionId RegionGraph::add(const ConvexPolygon &polygon, NodeId owner)
     {

@@ -38,8 +38,8 @@ namespace ompl_frtree
     {
     public:
         /** \brief A graph for \e footprint: a hand-over needs a placement with at least \e margin of slack, searched
-            at 36 evenly spread headings and, with \e alongEdges, both ways along each edge of the intersection. */
-        RegionGraph(const Footprint &footprint, double margin, bool alongEdges = false);
+            at 36 evenly spread headings (and along the intersection's edges after setAlongEdges(true)). */
+        RegionGraph(const Footprint &footprint, double margin);
 
         /** \brief Whether regions added from now on are also joined where the footprint fits along an edge. */
         void setAlongEdges(bool alongEdges) { alongEdges_ = alongEdges; }
@@ -91,7 +91,7 @@ namespace ompl_frtree
 
         Footprint footprint_;
         double margin_;
-        bool alongEdges_;
+        bool alongEdges_{false};
         std::vector<Region> regions_;
         // Last search: per region the length to its entry point, the entry point and the region it came from.
         Eigen::Vector2d searchStart_{0.0, 0.0};
