@@ -235,19 +235,25 @@ static void BM_GoalSelection500Backtracking(benchmark::State &state)
 }
 BENCHMARK(BM_GoalSelection500Backtracking)->Unit(benchmark::kMicrosecond)->Iterations(2000);
 
-// The global choice's per-cycle work on a 15 x 5 m world (0.1 m cells; the paper has no such step, FRTree's
-// whole cycle must stay <= 20 ms): blocking the cells near one scan's hits
-// and the Dijkstra from the goal; adding a region to a graph of 400 seen regions and searching it from the robot.
+// The global choice's per-cycle work on a 15 x 5 m world, with the planner's settings for the 0.6 x 0.4 m box
+// (0.05 m cells, inflation 0.1625 m, room 0.36 m, tight cost 2; the paper has no such step, FRTree's whole cycle
+// must stay <= 20 ms): stamping one scan's hits, the Dijkstra from the goal and the guide's way from the robot;
+// adding a region to a graph of 400 seen regions and searching it from the robot.
 static void BM_CostToGoFieldScanAndUpdate(benchmark::State &state)
 {
     const UpdateFixture &f = updateFixture();
     const std::vector<Eigen::Vector2d> hits = f.scan.hitPoints();
-    CostToGoField field(Box2(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5)));
+    CostToGoParams params;
+    params.resolution = 0.05;
+    params.inflation = 0.1625;
+    params.room = 0.36;
+    params.tightCost = 2.0;
+    CostToGoField field(Box2(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5)), params);
     for (auto _ : state)
     {
         field.addObstaclePoints(hits);
         field.update(f.goal);
-        benchmark::DoNotOptimize(field.costToGo(f.scan.pose.position()));
+        benchmark::DoNotOptimize(field.wayFrom(f.scan.pose.position(), 5.0));
     }
     state.counters["hits"] = static_cast<double>(hits.size());
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -27,20 +28,16 @@ namespace ompl_frtree
             return "RegionSequenceParams::fractions[" + std::to_string(k) + "]";
         }
 
-        // True iff consecutive regions share an interior. Cheap first: both strictly contain the middle of the
-        // shared part of their sub-segments [s0, e0] and [s1, e1] along the ray p(t) = origin + t u.
-        bool overlapping(const ConvexPolygon &first, const ConvexPolygon &second, const Eigen::Vector2d &origin,
-                         const Eigen::Vector2d &u, double e0, double s1)
+        // True iff consecutive regions share an interior. Cheap first: both strictly contain \e shared, the middle
+        // of the shared part of their sub-segments (none when they do not share one).
+        bool overlapping(const ConvexPolygon &first, const ConvexPolygon &second,
+                         const std::optional<Eigen::Vector2d> &shared)
         {
             if (first.isEmpty() || second.isEmpty())
                 return false;
-            if (s1 < e0)
-            {
-                const Eigen::Vector2d shared = origin + 0.5 * (s1 + e0) * u;
-                if (first.containsStrictly(shared, kInteriorTolerance) &&
-                    second.containsStrictly(shared, kInteriorTolerance))
-                    return true;
-            }
+            if (shared && first.containsStrictly(*shared, kInteriorTolerance) &&
+                second.containsStrictly(*shared, kInteriorTolerance))
+                return true;
             return first.overlaps(second);
         }
 
@@ -53,6 +50,49 @@ namespace ompl_frtree
             return lens.area() >= area && lens.minimumWidth() >= width;
         }
     }  // namespace
+
+    // A polyline by arc length: at(s) is the point s along it (clamped to its ends). A ray keeps origin + s u
+    // exactly, as before polylines.
+    class RegionSequenceBuilder::ArcLength
+    {
+    public:
+        ArcLength(const Eigen::Vector2d &origin, const Eigen::Vector2d &u, double length)
+            : legs_{{origin, u, length}}, length_(length)
+        {
+        }
+        explicit ArcLength(const std::vector<Eigen::Vector2d> &way)
+        {
+            for (std::size_t k = 1; k < way.size(); ++k)
+            {
+                const double leg = (way[k] - way[k - 1]).norm();
+                if (leg > 0.0)
+                    legs_.push_back({way[k - 1], (way[k] - way[k - 1]) / leg, leg});
+                length_ += leg;
+            }
+            if (legs_.empty())
+                legs_.push_back({way.front(), Eigen::Vector2d::UnitX(), 0.0});
+        }
+        double length() const { return length_; }
+        Eigen::Vector2d at(double s) const
+        {
+            for (const Leg &leg : legs_)
+            {
+                if (s <= leg.length || &leg == &legs_.back())
+                    return leg.start + std::clamp(s, 0.0, leg.length) * leg.u;
+                s -= leg.length;
+            }
+            return legs_.back().start;
+        }
+
+    private:
+        struct Leg
+        {
+            Eigen::Vector2d start, u;
+            double length;
+        };
+        std::vector<Leg> legs_;
+        double length_{0.0};
+    };
 
     bool RegionSequence::isValid() const
     {
@@ -95,8 +135,24 @@ namespace ompl_frtree
         if (!std::isfinite(angle))
             fail("RegionSequenceBuilder::build: angle must be finite");
         require(length >= 0.0, "RegionSequenceBuilder::build: length", "must be >= 0", length);
-        const double d = std::min(length, params_.maxLength);
-        const Eigen::Vector2d u = unitVector(angle);
+        return along(ArcLength(origin, unitVector(angle), std::min(length, params_.maxLength)), obstacles);
+    }
+
+    RegionSequence RegionSequenceBuilder::buildAlong(const std::vector<Eigen::Vector2d> &way,
+                                                     const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        if (way.size() < 2)
+            fail("RegionSequenceBuilder::buildAlong: the way needs at least two points");
+        for (const Eigen::Vector2d &p : way)
+            if (!p.allFinite())
+                fail("RegionSequenceBuilder::buildAlong: every point of the way must be finite");
+        return along(ArcLength(way), obstacles);
+    }
+
+    RegionSequence RegionSequenceBuilder::along(const ArcLength &path,
+                                                const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        const double d = std::min(path.length(), params_.maxLength);
         RegionSequence sequence;
         std::array<std::array<Eigen::Vector2d, 2>, 3> segments;
         double previousStart = 0.0, previousEnd = 0.0;
@@ -105,31 +161,32 @@ namespace ompl_frtree
             double start = params_.fractions[k][0] * d;
             const double end = params_.fractions[k][1] * d;
             ConvexPolygon &region = sequence.regions[k];
-            region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
+            region = decomposition_.decompose(path.at(start), path.at(end), obstacles);
             // Repair: reach back toward the previous sub-segment until the two regions overlap (the hand-over,
             // k = 1: by enough to hold the robot).
             const auto repaired = [&]
             {
                 const ConvexPolygon &previous = sequence.regions[k - 1];
-                return overlapping(previous, region, origin, u, previousEnd, start) &&
+                const std::optional<Eigen::Vector2d> shared =
+                    start < previousEnd ? std::optional<Eigen::Vector2d>(path.at(0.5 * (start + previousEnd)))
+                                        : std::nullopt;
+                return overlapping(previous, region, shared) &&
                        (k != 1 || holdsHandOver(previous, region, params_.handOverArea, params_.handOverWidth));
             };
             for (int attempt = 0; k > 0 && attempt < params_.maxRepairs && !repaired(); ++attempt)
             {
                 start = 0.5 * (start + previousStart);
-                region = decomposition_.decompose(origin + start * u, origin + end * u, obstacles);
+                region = decomposition_.decompose(path.at(start), path.at(end), obstacles);
             }
-            segments[k] = {origin + start * u, origin + end * u};
+            segments[k] = {path.at(start), path.at(end)};
             previousStart = start;
             previousEnd = end;
         }
         if (params_.tiltWidth > 0.0)
             tilt(sequence, segments, obstacles);
         const ConvexPolygon &middle = sequence.regions[1];
-        sequence.replanPoint =
-            middle.isEmpty()
-                ? Eigen::Vector2d(origin + 0.5 * (params_.fractions[1][0] + params_.fractions[1][1]) * d * u)
-                : middle.centroid();
+        sequence.replanPoint = middle.isEmpty() ? path.at(0.5 * (params_.fractions[1][0] + params_.fractions[1][1]) * d)
+                                                : middle.centroid();
         return sequence;
     }
 

@@ -50,16 +50,17 @@ namespace ompl_frtree
         constexpr double kDefaultRegionMargin = 0.01;
 
         constexpr ParamRange kParamRanges[] = {
-            {"sensor_range", 0.5, 0.5, 100.0},     {"theta0", 0.1, 0.1, 3.14},
-            {"direction_bias", 0.0, 0.01, 0.5},    {"min_direction_angle", 0.0, 0.05, 1.5},
-            {"backward_angle", 0.1, 0.1, 3.14},    {"max_speed", 0.1, 0.1, 5.0},
-            {"max_yaw_rate", 0.1, 0.1, 6.0},       {"knots", 5, 1, 60},
-            {"goal_tolerance", 0.01, 0.01, 10.0},  {"safety_margin", 0.0, 0.005, 0.2},
-            {"sampled_directions", 0, 1, 360},     {"branch_switch_cost", 0.0, 0.1, 10.0},
-            {"cost_to_go_weight", 1.0, 0.1, 10.0}, {"max_replans", 1, 1, 5000},
-            {"max_acceleration", 0.0, 0.05, 20.0}, {"max_yaw_acceleration", 0.0, 0.05, 30.0},
-            {"planning_latency", 0.0, 0.01, 2.0},  {"region_margin", 0.005, 0.001, 0.1},
-            {"start_clearance", 0.0, 0.005, 0.1}};
+            {"sensor_range", 0.5, 0.5, 100.0},         {"theta0", 0.1, 0.1, 3.14},
+            {"direction_bias", 0.0, 0.01, 0.5},        {"min_direction_angle", 0.0, 0.05, 1.5},
+            {"backward_angle", 0.1, 0.1, 3.14},        {"max_speed", 0.1, 0.1, 5.0},
+            {"max_yaw_rate", 0.1, 0.1, 6.0},           {"knots", 5, 1, 60},
+            {"goal_tolerance", 0.01, 0.01, 10.0},      {"safety_margin", 0.0, 0.005, 0.2},
+            {"sampled_directions", 0, 1, 360},         {"branch_switch_cost", 0.0, 0.1, 10.0},
+            {"cost_to_go_weight", 1.0, 0.1, 10.0},     {"max_replans", 1, 1, 5000},
+            {"max_acceleration", 0.0, 0.05, 20.0},     {"max_yaw_acceleration", 0.0, 0.05, 30.0},
+            {"planning_latency", 0.0, 0.01, 2.0},      {"region_margin", 0.005, 0.001, 0.1},
+            {"start_clearance", 0.0, 0.005, 0.1},      {"tight_way_cost", 0.0, 0.5, 10.0},
+            {"cost_to_go_resolution", 0.02, 0.01, 1.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -132,6 +133,7 @@ namespace ompl_frtree
                            &FRTree::getDirectionAwareRegions, "0,1");
         declareParam<bool>("hand_overs_along_edges", this, &FRTree::setHandOversAlongEdges,
                            &FRTree::getHandOversAlongEdges, "0,1");
+        declareParam<bool>("guide_direction", this, &FRTree::setGuideDirection, &FRTree::getGuideDirection, "0,1");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, declaredRange("sampled_directions"));
         declareParam<std::string>("goal_selection", this, &FRTree::setGoalSelection, &FRTree::getGoalSelection,
@@ -140,6 +142,10 @@ namespace ompl_frtree
                              declaredRange("branch_switch_cost"));
         declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
                              declaredRange("cost_to_go_weight"));
+        declareParam<double>("tight_way_cost", this, &FRTree::setTightWayCost, &FRTree::getTightWayCost,
+                             declaredRange("tight_way_cost"));
+        declareParam<double>("cost_to_go_resolution", this, &FRTree::setCostToGoResolution,
+                             &FRTree::getCostToGoResolution, declaredRange("cost_to_go_resolution"));
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
                                    declaredRange("max_replans"));
 
@@ -348,6 +354,14 @@ namespace ompl_frtree
     {
         return impl_->corridorParams.placementAlongEdges;
     }
+    void FRTree::setGuideDirection(bool guide)
+    {
+        impl_->guideDirection = guide;
+    }
+    bool FRTree::getGuideDirection() const
+    {
+        return impl_->guideDirection;
+    }
     void FRTree::setSampledDirections(unsigned int count)
     {
         requireInRange(count, "sampled_directions");
@@ -396,6 +410,24 @@ namespace ompl_frtree
     double FRTree::getCostToGoWeight() const
     {
         return impl_->costToGoWeight;
+    }
+    void FRTree::setTightWayCost(double cost)
+    {
+        requireInRange(cost, "tight_way_cost");
+        impl_->costToGoTightCost = cost;
+    }
+    double FRTree::getTightWayCost() const
+    {
+        return impl_->costToGoTightCost;
+    }
+    void FRTree::setCostToGoResolution(double resolution)
+    {
+        requireInRange(resolution, "cost_to_go_resolution");
+        impl_->costToGoResolution = resolution;
+    }
+    double FRTree::getCostToGoResolution() const
+    {
+        return impl_->costToGoResolution;
     }
     void FRTree::setMaxReplans(unsigned int replans)
     {

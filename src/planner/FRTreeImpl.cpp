@@ -93,20 +93,20 @@ namespace ompl_frtree
         CostToGoParams params;
         params.resolution = costToGoResolution;
         params.inflation = std::max(0.0, 0.5 * robot.footprint.minimumWidth() - 0.75 * costToGoResolution);
+        params.room = robot.footprint.circumscribedRadius();
+        params.tightCost = costToGoTightCost;
         field = std::make_unique<CostToGoField>(bounds, params);
         passageEnd.clear();
         lastRobotArea = RegionGraph::NO_REGION;
         searchedFrom = Pose2(NAN, NAN, NAN);
     }
 
-    void FRTree::Impl::updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal)
+    void FRTree::Impl::updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current)
     {
         // This cycle's obstacles and free region around the robot, and the passages of nodes new to the choice.
         // With a limited view the graph's joins stay at the evenly spread headings: along the edges too, the
         // shipped forests lost the Jackal-like robot and the 90 degree view (docs/benchmarks.md).
         graph->setAlongEdges(corridorParams.placementAlongEdges && fullView);
-        field->addObstaclePoints(scan.hitPoints());
-        field->update(goal);
         addRobotArea(robotArea, current);
         passageEnd.resize(tree->size(), RegionGraph::NO_REGION);
         passages.resize(tree->size());
@@ -119,6 +119,13 @@ namespace ompl_frtree
         }
         graph->search(pose, -optimizerParams.margin);
         searchedFrom = pose;
+    }
+
+    std::vector<Eigen::Vector2d> FRTree::Impl::guideWay() const
+    {
+        if (!guideDirection || goalSelection != GoalSelectionMode::Global)
+            return {};
+        return field->wayFrom(scan.pose.position(), scan.maxRange);
     }
 
     void FRTree::Impl::addRobotArea(const ConvexPolygon &robotArea, NodeId current)
@@ -383,7 +390,7 @@ namespace ompl_frtree
         if (tree->node(node).status == NodeStatus::Dead)
             tree->markVisited(node, ConvexPolygon());
         const ExpansionReport report =
-            m.lastResortUpdate.addView(*tree, node, scan, goal, ExpansionView{&boundary, true});
+            m.lastResortUpdate.addView(*tree, node, scan, goal, ExpansionView{&boundary, true, {}});
         ++stats.expansionsAgain;
         OMPL_DEBUG("FRTree: node %zu expanded again: %zu directions, kept %zu:%s", node, report.directions.size(),
                    report.prune.kept().size(), verdictList(report.prune).c_str());
@@ -583,13 +590,18 @@ namespace ompl_frtree
             t0 = Clock::now();
             boundary = visibleBoundary();
             robotArea = robotRegion(boundary, robotArea);
+            if (goalSelection != GoalSelectionMode::Paper)
+            {
+                field->addObstaclePoints(scan.hitPoints());
+                field->update(goal);
+            }
             if (!tree->node(current).expanded)
             {
                 anchors.resize(tree->size());  // the tree only grows; nodes not expanded have no anchor yet
                 anchors[current] = robotArea;
                 // With a limited field of view the node is settled only after looking around (lookAround).
                 const ExpansionReport report =
-                    m.update.expand(*tree, current, scan, goal, ExpansionView{&boundary, fullView});
+                    m.update.expand(*tree, current, scan, goal, ExpansionView{&boundary, fullView, guideWay()});
                 markSeen(current);
                 looks[current].pending = !fullView;
                 OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
@@ -604,7 +616,7 @@ namespace ompl_frtree
             // corridor the robot cannot traverse is dead, and the choice is made again.
             t0 = Clock::now();
             if (goalSelection != GoalSelectionMode::Paper)
-                updateGlobalChoice(robotArea, current, goal);
+                updateGlobalChoice(robotArea, current);
             stats.goalSelectionMs.push_back(msSince(t0));
             stats.trajectoryOptimizationMs.push_back(0.0);
             lookAround(m, sensor, current, goal, rec, robotArea);

@@ -83,7 +83,13 @@ namespace ompl_frtree
         /** \brief Global choice: weight of the cost-to-go against the drive. */
         double costToGoWeight{2.0};
         /** \brief Global choice: cell size of the cost-to-go grid over the seen obstacles (m). */
-        double costToGoResolution{0.1};
+        double costToGoResolution{0.05};
+        /** \brief Global choice: ways nearer a seen point than the footprint's circumscribed radius (the room to
+            turn in) cost up to this many times more per metre (CostToGoParams::room, tightCost). */
+        double costToGoTightCost{2.0};
+        /** \brief Global choice: the way of least cost-to-go from each expanded node's place is one more
+            interesting direction (DirectionRule::Guide, ExpansionView::guideWay). */
+        bool guideDirection{true};
 
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
@@ -206,7 +212,10 @@ namespace ompl_frtree
         bool buildPassage(NodeId child);
         std::vector<CorridorRegion> graphCorridor(NodeId target) const;
         void startGlobalChoice(const Box2 &bounds);
-        void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current, const Eigen::Vector2d &goal);
+        void updateGlobalChoice(const ConvexPolygon &robotArea, NodeId current);
+        /** \brief This scan's ExpansionView::guideWay: the cost-to-go field's way from the robot, one scan range
+            long (none unless guideDirection and the global choice). */
+        std::vector<Eigen::Vector2d> guideWay() const;
         void addRobotArea(const ConvexPolygon &robotArea, NodeId current);
         void searchFromRobot(const ConvexPolygon &robotArea, NodeId current);
         GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);

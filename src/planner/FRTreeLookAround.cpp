@@ -387,7 +387,8 @@ namespace ompl_frtree
         if (tree->node(node).status == NodeStatus::Visited)  // a dead end already settled gets no more children
         {
             viewApproach = look.spotPath;
-            const ExpansionReport report = m.update.addView(*tree, node, scan, goal, ExpansionView{&boundary, false});
+            const ExpansionReport report =
+                m.update.addView(*tree, node, scan, goal, ExpansionView{&boundary, false, {}});
             viewApproach.clear();
             OMPL_DEBUG("FRTree: looked around at node %zu from (%.2f, %.2f, %.2f): %zu directions, kept %zu", node,
                        pose.x, pose.y, pose.yaw, report.directions.size(), report.prune.kept().size());

@@ -1,5 +1,6 @@
 #include "ompl_frtree/tree/CostToGoField.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -18,6 +19,8 @@ namespace ompl_frtree
     {
         requirePositive(resolution, "CostToGoParams: resolution");
         requireNonNegative(inflation, "CostToGoParams: inflation");
+        requireNonNegative(room, "CostToGoParams: room");
+        requireNonNegative(tightCost, "CostToGoParams: tightCost");
         if (maxCells < 1)
             throw std::invalid_argument("CostToGoParams: maxCells must be at least 1");
     }
@@ -37,6 +40,8 @@ namespace ompl_frtree
         ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / resolution_)));
         blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
         cost_.assign(blocked_.size(), kInf);
+        room_.assign(blocked_.size(), std::numeric_limits<float>::infinity());
+        factor_.assign(blocked_.size(), 1.0);
     }
 
     bool CostToGoField::cellOf(const Eigen::Vector2d &p, int &i, int &j) const
@@ -56,7 +61,7 @@ namespace ompl_frtree
 
     void CostToGoField::addObstaclePoints(const std::vector<Eigen::Vector2d> &points)
     {
-        const double r = params_.inflation;
+        const double r = std::max(params_.inflation, params_.room);
         const int reach = static_cast<int>(std::ceil(r / resolution_)) + 1;
         for (const Eigen::Vector2d &p : points)
         {
@@ -65,8 +70,19 @@ namespace ompl_frtree
                 continue;
             for (int j = std::max(0, cj - reach); j <= std::min(ny_ - 1, cj + reach); ++j)
                 for (int i = std::max(0, ci - reach); i <= std::min(nx_ - 1, ci + reach); ++i)
-                    if ((centre(i, j) - p).squaredNorm() <= r * r)
+                {
+                    const double d2 = (centre(i, j) - p).squaredNorm();
+                    if (d2 > r * r)
+                        continue;
+                    const float d = static_cast<float>(std::sqrt(d2));
+                    if (d < room_[index(i, j)])
+                    {
+                        room_[index(i, j)] = d;
+                        factor_[index(i, j)] = stepFactor(d);
+                    }
+                    if (d <= params_.inflation)
                         blocked_[index(i, j)] = 1;
+                }
         }
     }
 
@@ -76,10 +92,10 @@ namespace ompl_frtree
         int gi, gj;
         if (!cellOf(goal, gi, gj))
             return;
-        using Entry = std::pair<double, std::size_t>;
+        using Entry = std::pair<double, std::uint32_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
         cost_[index(gi, gj)] = (centre(gi, gj) - goal).norm();
-        open.emplace(cost_[index(gi, gj)], index(gi, gj));
+        open.emplace(cost_[index(gi, gj)], static_cast<std::uint32_t>(index(gi, gj)));
         const double diagonal = resolution_ * std::sqrt(2.0);
         while (!open.empty())
         {
@@ -97,27 +113,114 @@ namespace ompl_frtree
                     const std::size_t nk = index(ni, nj);
                     if (blocked_[nk])
                         continue;
-                    const double nc = c + (di != 0 && dj != 0 ? diagonal : resolution_);
+                    const double nc = c + (di != 0 && dj != 0 ? diagonal : resolution_) * factor_[nk];
                     if (nc < cost_[nk])
                     {
                         cost_[nk] = nc;
-                        open.emplace(nc, nk);
+                        open.emplace(nc, static_cast<std::uint32_t>(nk));
                     }
                 }
         }
     }
 
-    double CostToGoField::costToGo(const Eigen::Vector2d &p) const
+    double CostToGoField::stepFactor(float room) const
     {
-        int ci, cj;
-        if (!cellOf(p, ci, cj))
-            return kInf;
-        // The point's own cell, or a free neighbour: a point in free space may lie in a cell the inflation blocked.
+        const double shortBy = params_.room - room;
+        if (params_.tightCost <= 0.0 || shortBy <= 0.0 || params_.room <= params_.inflation)
+            return 1.0;
+        return 1.0 + params_.tightCost * shortBy / (params_.room - params_.inflation);
+    }
+
+    double CostToGoField::cheapestNear(const Eigen::Vector2d &p, int ci, int cj, int &bi, int &bj) const
+    {
         double best = kInf;
         for (int j = std::max(0, cj - 1); j <= std::min(ny_ - 1, cj + 1); ++j)
             for (int i = std::max(0, ci - 1); i <= std::min(nx_ - 1, ci + 1); ++i)
-                best = std::min(best, cost_[index(i, j)] + (centre(i, j) - p).norm());
+            {
+                const double c = cost_[index(i, j)] + (centre(i, j) - p).norm();
+                if (c < best)
+                {
+                    best = c;
+                    bi = i;
+                    bj = j;
+                }
+            }
         return best;
+    }
+
+    double CostToGoField::costToGo(const Eigen::Vector2d &p) const
+    {
+        int ci, cj, bi, bj;
+        if (!cellOf(p, ci, cj))
+            return kInf;
+        // The point's own cell, or a free neighbour: a point in free space may lie in a cell the inflation blocked.
+        return cheapestNear(p, ci, cj, bi, bj);
+    }
+
+    std::vector<Eigen::Vector2d> CostToGoField::wayFrom(const Eigen::Vector2d &from, double maxLength) const
+    {
+        int i, j;
+        if (!cellOf(from, i, j) || !std::isfinite(cheapestNear(from, i, j, i, j)))
+            return {};
+        // Down the field: to the neighbour of least cost until the goal's cell (cost below one cell) or maxLength.
+        std::vector<Eigen::Vector2d> cells{from, centre(i, j)};
+        std::vector<float> room{room_[index(i, j)], room_[index(i, j)]};
+        double walked = (cells[1] - from).norm();
+        while (walked < maxLength && cost_[index(i, j)] > resolution_)
+        {
+            int ni = i, nj = j;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int ci = i + di, cj = j + dj;
+                    if (ci >= 0 && cj >= 0 && ci < nx_ && cj < ny_ && cost_[index(ci, cj)] < cost_[index(ni, nj)])
+                    {
+                        ni = ci;
+                        nj = cj;
+                    }
+                }
+            if (ni == i && nj == j)
+                break;
+            i = ni;
+            j = nj;
+            walked += (centre(i, j) - cells.back()).norm();
+            cells.push_back(centre(i, j));
+            room.push_back(room_[index(i, j)]);
+        }
+        if (cells.size() < 3)
+            return {};
+        // Straightened: from each vertex on to the furthest later cell in line of sight over cells with as much
+        // room as the way there had (a shortcut must not cut through the tight gap the costs steered around).
+        std::vector<Eigen::Vector2d> way{from};
+        for (std::size_t at = 0; at + 1 < cells.size();)
+        {
+            std::size_t next = cells.size() - 1;
+            while (next > at + 1 &&
+                   !lineFree(cells[at], cells[next], *std::min_element(room.begin() + at + 1, room.begin() + next + 1)))
+                --next;
+            way.push_back(cells[next]);
+            at = next;
+        }
+        return way;
+    }
+
+    bool CostToGoField::lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+    {
+        return lineFree(a, b, 0.0f);
+    }
+
+    bool CostToGoField::lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom) const
+    {
+        const int samples = static_cast<int>(std::ceil((b - a).norm() / (0.25 * resolution_)));
+        for (int k = 1; k <= samples; ++k)
+        {
+            const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / samples);
+            int i, j;
+            if ((p - a).norm() > resolution_ && cellOf(p, i, j) &&
+                (blocked_[index(i, j)] || room_[index(i, j)] < leastRoom))
+                return false;
+        }
+        return true;
     }
 
     bool CostToGoField::blocked(const Eigen::Vector2d &p) const

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_frtree/perception/ScanTopology.h"
 #include "ompl_frtree/tree/NarrowPassage.h"
 
 namespace ompl_frtree
@@ -28,13 +29,13 @@ namespace ompl_frtree
             return std::isfinite(child.direction.angle) && child.replanPoint.allFinite();
         }
 
-        // Siblings are merged in this order of preference: the goal direction, then the longer free length.
+        // Siblings are merged in this order of preference: the goal direction, the guide, then the longer free
+        // length.
         bool preferred(const TreeNode &a, const TreeNode &b)
         {
-            const bool aGoal = a.direction.rule == DirectionRule::Goal;
-            const bool bGoal = b.direction.rule == DirectionRule::Goal;
-            if (aGoal != bGoal)
-                return aGoal;
+            for (const DirectionRule rule : {DirectionRule::Goal, DirectionRule::Guide})
+                if ((a.direction.rule == rule) != (b.direction.rule == rule))
+                    return a.direction.rule == rule;
             if (a.direction.freeLength != b.direction.freeLength)
                 return a.direction.freeLength > b.direction.freeLength;
             return a.id < b.id;
@@ -123,10 +124,12 @@ namespace ompl_frtree
         const std::optional<double> travel = travelDirection(tree, nodeId);
         for (std::size_t stage = 0; stage < stages.size(); ++stage)
         {
-            if (stage > 0 && (stages[stage].empty() || isAlive(tree, nodeId)))
+            if (stage > 0 && (stages[stage].empty() || isAlive(tree, nodeId, false)))
                 break;
             std::vector<DirectedSequence> material;
-            material.reserve(stages[stage].size());
+            material.reserve(stages[stage].size() + 1);
+            if (stage == 0)
+                addGuide(material, scan, view.guideWay, obstacles);
             for (const InterestingDirection &d : stages[stage])
                 material.emplace_back(d,
                                       sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
@@ -140,15 +143,55 @@ namespace ompl_frtree
         return report;
     }
 
-    bool DynamicTreeUpdate::isAlive(const FreeRegionTree &tree, NodeId nodeId)
+    bool DynamicTreeUpdate::isAlive(const FreeRegionTree &tree, NodeId nodeId, bool countGuide)
     {
         const TreeNode &n = tree.node(nodeId);
         return std::any_of(n.children.begin(), n.children.end(),
-                           [&tree](NodeId c)
+                           [&tree, countGuide](NodeId c)
                            {
-                               const NodeStatus s = tree.node(c).status;
-                               return s == NodeStatus::Open || s == NodeStatus::Visited;
+                               const TreeNode &child = tree.node(c);
+                               return (child.status == NodeStatus::Open || child.status == NodeStatus::Visited) &&
+                                      (countGuide || child.direction.rule != DirectionRule::Guide);
                            });
+    }
+
+    void DynamicTreeUpdate::addGuide(std::vector<DirectedSequence> &material, const Scan &scan,
+                                     const std::vector<Eigen::Vector2d> &way,
+                                     const std::vector<Eigen::Vector2d> &obstacles) const
+    {
+        // The way from its start as far as the scan sees it free, sampled every few centimetres.
+        constexpr double kStep = 0.05, kShortest = 0.3;
+        if (way.size() < 2)
+            return;
+        const ScanTopology topology(scan, directionExtractor_.params().discontinuity);
+        const Eigen::Vector2d origin = scan.pose.position();
+        const auto seen = [&](const Eigen::Vector2d &p)
+        {
+            const Eigen::Vector2d r = p - origin;
+            return r.norm() <= topology.freeRange(std::atan2(r.y(), r.x()), 0.0);
+        };
+        std::vector<Eigen::Vector2d> part{origin};
+        double length = 0.0;
+        for (std::size_t k = 1; k < way.size(); ++k)
+        {
+            const Eigen::Vector2d a = part.back(), b = way[k];
+            const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kStep)));
+            int s = 0;
+            while (s < steps && seen(a + (b - a) * (static_cast<double>(s + 1) / steps)))
+                ++s;
+            if (s > 0)
+            {
+                part.push_back(a + (b - a) * (static_cast<double>(s) / steps));
+                length += (part.back() - a).norm();
+            }
+            if (s < steps)
+                break;
+        }
+        if (length < kShortest)
+            return;
+        const Eigen::Vector2d u = part[1] - part[0];
+        material.emplace_back(InterestingDirection{std::atan2(u.y(), u.x()), length, DirectionRule::Guide},
+                              sequenceBuilder_.buildAlong(part, obstacles));
     }
 
     bool DynamicTreeUpdate::settle(FreeRegionTree &tree, NodeId nodeId,
@@ -178,7 +221,8 @@ namespace ompl_frtree
     {
         // The sets the footprint must fit in (see TreeParams::pruneByFurthestIntersection and onlyTheDrive).
         const auto sets = regionsAndIntersections(child);
-        const bool onlyTheDrive = params_.onlyTheDrive && traversable_;
+        const bool onlyTheDrive =
+            (params_.onlyTheDrive || child.direction.rule == DirectionRule::Guide) && traversable_;
         const auto mustHoldRobot = [&](const ConvexPolygon *set)
         {
             if (onlyTheDrive)

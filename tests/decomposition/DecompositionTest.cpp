@@ -438,6 +438,66 @@ TEST(RegionSequence, NarrowRegionsTurnToRunThroughAGapCrossedObliquely)
             EXPECT_FALSE(r.containsStrictly(p));
 }
 
+TEST(RegionSequence, AlongAStraightWayItIsTheRaysSequence)
+{
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), length(0.5, 5.0);
+    const RegionSequenceBuilder builder;
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const auto points = randomCloud(rng, 60, 4.0);
+        const Vector2d origin(0.1, -0.2);
+        const double a = angle(rng), l = length(rng);
+        const RegionSequence ray = builder.build(origin, a, l, points);
+        const RegionSequence way = builder.buildAlong({origin, origin + l * unitVector(a)}, points);
+        // The same polygons (the way's direction may differ from the ray's in the last bit, which can change
+        // where a polygon's vertex list starts).
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+            ASSERT_EQ(ray.regions[k].vertices().size(), way.regions[k].vertices().size()) << "trial " << trial;
+            for (const Vector2d &v : ray.regions[k].vertices())
+                EXPECT_TRUE(std::any_of(way.regions[k].vertices().begin(), way.regions[k].vertices().end(),
+                                        [&v](const Vector2d &w) { return (v - w).norm() < 1e-9; }))
+                    << "trial " << trial << " region " << k;
+        }
+        EXPECT_LT((ray.replanPoint - way.replanPoint).norm(), 1e-9);
+    }
+}
+
+TEST(RegionSequence, AlongABentWayTheRegionsFollowItsLegs)
+{
+    // A wall ahead from x = 1.5, with the way turning up before it: the straight ray's regions would stop at the
+    // wall, the way's run up past it.
+    std::vector<Vector2d> wall;
+    for (double y = -1.0; y <= 1.0; y += 0.02)
+        wall.emplace_back(1.5, y);
+    const std::vector<Vector2d> way{{0.0, 0.0}, {1.0, 0.0}, {1.0, 2.0}};
+    const RegionSequenceBuilder builder;
+    const RegionSequence seq = builder.buildAlong(way, wall);
+    ASSERT_TRUE(seq.isValid());
+    const auto &f = builder.params().fractions;
+    const double d = builder.params().maxLength;  // 3 m: the whole way
+    const auto at = [](double s) { return s <= 1.0 ? Vector2d(s, 0.0) : Vector2d(1.0, s - 1.0); };
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        EXPECT_TRUE(seq.regions[k].contains(at(f[k][0] * d), kTol)) << "region " << k;
+        EXPECT_TRUE(seq.regions[k].contains(at(f[k][1] * d), kTol)) << "region " << k;
+        for (const Vector2d &p : wall)
+            EXPECT_FALSE(seq.regions[k].containsStrictly(p)) << "region " << k;
+    }
+    EXPECT_GT(seq.replanPoint.y(), 0.5);  // C(Q_B) is up the second leg
+    EXPECT_EQ(messageOf(
+                  [&] {
+                      builder.buildAlong({{0.0, 0.0}}, wall);
+                  }),
+              "RegionSequenceBuilder::buildAlong: the way needs at least two points");
+    EXPECT_EQ(messageOf(
+                  [&] {
+                      builder.buildAlong({{0.0, 0.0}, {NAN, 1.0}}, wall);
+                  }),
+              "RegionSequenceBuilder::buildAlong: every point of the way must be finite");
+}
+
 TEST(RegionSequence, InvalidParametersAreRejected)
 {
     RegionSequenceParams p;

@@ -103,7 +103,7 @@ TEST(FRTreeParameters, DeclaredRangesAreExactlyWhatTheSettersAccept)
         auto planner = makePlanner();
         EXPECT_FALSE(accepts(*planner, name, "nan")) << name;
     }
-    EXPECT_EQ(numeric, 19);
+    EXPECT_EQ(numeric, 21);
 }
 
 TEST(FRTreeParameters, SettersRefuseOutsideTheRangeWithTheRangeInTheMessage)

@@ -279,6 +279,7 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     // this test keeps the evenly spread headings alone.
     Navigation nav(forest(1.2, 19));
     nav.planner->setHandOversAlongEdges(false);
+    nav.planner->setGuideDirection(false);  // measured without the guide direction, which came later
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.2 seed 19");
     EXPECT_GE(nav.planner->getStats().retreats, 1);
@@ -291,11 +292,41 @@ TEST(FRTree, HandOversAlongTheirEdgesLetTheRobotThroughTightGaps)
     // box fits only within a few degrees of their axis. Tried at the 36 evenly spread headings alone, those children
     // failed the hand-over test and the robot searched the forest: reached after 261 m and 219 replans (measured).
     // Tried along the hand-overs' edges as well (the default): reached after 17.4 m and 12 replans (measured).
+    // The guide direction (on by default, added later) takes this forest another way: reached after 35.9 m
+    // (measured), so this test, of the hand-overs, leaves it off.
     Navigation nav(forest(1.0, 5));
     ASSERT_TRUE(nav.planner->getHandOversAlongEdges());
+    nav.planner->setGuideDirection(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.0 seed 5");
     EXPECT_LT(drivenLength(nav), 1.5 * 15.2);
+}
+
+TEST(FRTree, TheGuideDirectionSteersAlongTheWayOfLeastCostToGo)
+{
+    // With the guide direction (the default) the robot drives the part of the way of least cost-to-go its scan
+    // sees as one more child, where the rules' directions point past the way (measured, known-map optimum in
+    // brackets): forest 1.0 seed 12 (14.58 m) 16.2 m with it, 23.2 m without; forest 1.2 seed 36 (14.93 m)
+    // 17.3 m with it, 32.1 m without.
+    struct Case
+    {
+        double density;
+        std::uint64_t seed;
+        double optimum;
+    };
+    for (const Case &c : {Case{1.0, 12, 14.58}, Case{1.2, 36, 14.93}})
+    {
+        const std::string label = "forest " + std::to_string(c.density) + " seed " + std::to_string(c.seed);
+        Navigation guided(forest(c.density, c.seed));
+        ASSERT_TRUE(guided.planner->getGuideDirection());
+        expectReachedSafely(guided, guided.solve(200.0), label);
+        EXPECT_LT(drivenLength(guided), 1.25 * c.optimum) << label;
+        Navigation unguided(forest(c.density, c.seed));
+        unguided.planner->setGuideDirection(false);
+        unguided.solve(200.0);
+        EXPECT_TRUE(unguided.check().collisionFree) << label;
+        EXPECT_GT(drivenLength(unguided), 1.5 * c.optimum) << label;
+    }
 }
 
 namespace
@@ -319,11 +350,15 @@ TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
     // the goal (measured). With the tree exhausted, the robot now drives back to the node whose tight children lead
     // nearest the goal, expands it again with a fresh scan and only the tests the drive needs
     // (TreeParams::onlyTheDrive), and the openings judged anew from there lead on: reached after 59.8 m (measured).
-    // Hand-overs are tried at the evenly spread headings alone, as when this was measured (along their edges too,
-    // the tree is not exhausted here).
+    // Hand-overs are tried at the evenly spread headings alone, with no guide direction and the cost-to-go of
+    // 0.1 m cells counting every way its length, as when this was measured (with any of the later defaults the
+    // tree is not exhausted here).
     Navigation nav(obliqueGapForest());
     nav.planner->setDirectionAwareRegions(false);
     nav.planner->setHandOversAlongEdges(false);
+    nav.planner->setGuideDirection(false);
+    nav.planner->setTightWayCost(0.0);
+    nav.planner->setCostToGoResolution(0.1);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6");
     EXPECT_GE(nav.planner->getStats().expansionsAgain, 1);
@@ -810,6 +845,10 @@ TEST(FRTree, GoalSelectionParameters)
     EXPECT_DOUBLE_EQ(nav.planner->getCostToGoWeight(), 1.5);
     EXPECT_TRUE(nav.planner->params().setParam("goal_selection", "hybrid"));
     EXPECT_EQ(nav.planner->getGoalSelectionMode(), GoalSelectionMode::Hybrid);
+    EXPECT_TRUE(nav.planner->getGuideDirection());
+    EXPECT_TRUE(nav.planner->params().setParam("guide_direction", "0"));
+    EXPECT_FALSE(nav.planner->getGuideDirection());
+    EXPECT_TRUE(nav.planner->params().setParam("guide_direction", "1"));
     // Every choice reaches the goal of the open world.
     for (const char *mode : {"paper", "hybrid", "global"})
     {

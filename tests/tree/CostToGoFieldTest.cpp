@@ -4,9 +4,11 @@
 #include <cmath>
 #include <random>
 
+#include "../support/ExceptionMessage.h"
 #include "ompl_frtree/tree/CostToGoField.h"
 
 using namespace ompl_frtree;
+using ompl_frtree::testing::messageOf;
 
 namespace
 {
@@ -86,6 +88,72 @@ TEST(CostToGoField, IsInfiniteWhereSeenObstaclesEncloseThePointOrOutsideTheBound
     EXPECT_TRUE(std::isinf(field.costToGo({2.0, 2.0})));
     EXPECT_TRUE(std::isinf(field.costToGo({11.0, 2.0})));
     EXPECT_FALSE(std::isinf(field.costToGo({5.0, 2.0})));
+}
+
+TEST(CostToGoField, TightGapsCostMoreAndTheWayTakesTheRoomierGap)
+{
+    // A wall across x = 5 with a 0.44 m gap straight ahead (y 1.78 to 2.22) and a 1.6 m one beside it (y 2.4 to
+    // 4): from (2, 2) to (8, 2) the tight gap is the shortest way (6 m, the roomy one about 6.6 m on the grid).
+    // Costed for room (0.36 m, ten times at the inflation's edge) the roomy gap is cheaper.
+    const auto build = [](double tightCost)
+    {
+        CostToGoParams params;
+        params.room = 0.36;
+        params.tightCost = tightCost;
+        CostToGoField field(kBounds, params);
+        field.addObstaclePoints(wall({5.0, 0.0}, {5.0, 1.78}));
+        field.addObstaclePoints(wall({5.0, 2.22}, {5.0, 2.4}));
+        field.addObstaclePoints(wall({5.0, 4.0}, {5.0, 6.0}));
+        field.update({8.0, 2.0});
+        return field;
+    };
+    const CostToGoField plain = build(0.0), roomy = build(10.0);
+    EXPECT_NEAR(plain.costToGo({2.0, 2.0}), 6.0, 0.15);
+    EXPECT_GT(roomy.costToGo({2.0, 2.0}), 6.5);
+    EXPECT_NEAR(roomy.costToGo({7.0, 5.0}), plain.costToGo({7.0, 5.0}), 1e-9);  // no point near: no extra
+    const auto highest = [](const std::vector<Eigen::Vector2d> &way)
+    {
+        double y = -1.0;
+        for (const Eigen::Vector2d &p : way)
+            y = std::max(y, p.y());
+        return y;
+    };
+    EXPECT_LT(highest(plain.wayFrom({2.0, 2.0}, 20.0)), 2.2);
+    EXPECT_GT(highest(roomy.wayFrom({2.0, 2.0}, 20.0)), 2.6);
+    CostToGoParams bad;
+    bad.room = -1.0;
+    EXPECT_EQ(messageOf([&] { CostToGoField field(kBounds, bad); }),
+              "CostToGoParams: room must be finite and >= 0 (got -1)");
+}
+
+TEST(CostToGoField, TheWayRunsDownTheFieldAroundSeenWalls)
+{
+    CostToGoField open(kBounds);
+    open.update({9.0, 3.0});
+    const auto straight = open.wayFrom({1.0, 3.0}, 20.0);
+    ASSERT_EQ(straight.size(), 2u);
+    EXPECT_EQ(straight.front(), Eigen::Vector2d(1.0, 3.0));
+    EXPECT_LT((straight.back() - Eigen::Vector2d(9.0, 3.0)).norm(), 0.15);
+    const auto cut = open.wayFrom({1.0, 3.0}, 3.0);
+    EXPECT_NEAR((cut.back() - cut.front()).norm(), 3.0, 0.15);
+
+    // The wall of GoesAroundASeenWall: the way leads up and over its top.
+    CostToGoField field(kBounds);
+    field.addObstaclePoints(wall({5.0, 0.0}, {5.0, 5.0}));
+    field.update({6.0, 1.0});
+    const auto way = field.wayFrom({4.0, 1.0}, 20.0);
+    ASSERT_GE(way.size(), 3u);
+    double length = 0.0, highest = 0.0;
+    for (std::size_t k = 1; k < way.size(); ++k)
+    {
+        EXPECT_TRUE(field.lineFree(way[k - 1], way[k])) << "leg " << k;
+        length += (way[k] - way[k - 1]).norm();
+        highest = std::max(highest, way[k].y());
+    }
+    EXPECT_GT(highest, 5.0);
+    EXPECT_NEAR(length, field.costToGo({4.0, 1.0}), 0.6);  // shorter by the grid's zigzag, straightened
+    EXPECT_FALSE(field.lineFree({4.0, 1.0}, {6.0, 1.0}));
+    EXPECT_TRUE(CostToGoField(kBounds).wayFrom({1.0, 1.0}, 5.0).empty());  // no goal yet: no way
 }
 
 TEST(CostToGoField, RejectsBadParametersAndBoundsNamingThem)

@@ -706,3 +706,47 @@ TEST(DynamicTreeUpdate, ReconsiderPrunedRevivesADeadParentButNotIntoHistory)
     EXPECT_EQ(tree.node(3).status, NodeStatus::Pruned);
     EXPECT_EQ(tree.node(id).status, NodeStatus::Visited);
 }
+
+// The way of least cost-to-go (ExpansionView::guideWay) gives one more child, built along the part of the way the
+// scan sees free, and it does not stand in for the rules' children: the sampled directions are still tried when it
+// is all that survives.
+TEST(DynamicTreeUpdate, TheGuideWayIsAChildAlongItsSeenPartAndLeavesTheSampledFallback)
+{
+    const Scan scan = Lidar(wallWithGap(0.6), LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+    DynamicTreeUpdate update(paperBox(), TreeParams(), FeaturePointParams(), withSampledDirections());
+    update.setTraversabilityCheck(
+        [](const FreeRegionTree &tree, NodeId id)
+        {
+            return tree.node(id).direction.rule != DirectionRule::Goal &&
+                   tree.node(id).direction.rule != DirectionRule::FreeGapMiddle &&
+                   tree.node(id).direction.rule != DirectionRule::FreeGapSide;
+        });
+    FreeRegionTree tree(Eigen::Vector2d::Zero());
+    ExpansionView view;
+    // Ahead, up, then on into the wall at x = 2 (it has no gap at y = 0.9): the seen part ends at the wall.
+    view.guideWay = {{0.0, 0.0}, {1.5, 0.0}, {1.5, 0.9}, {4.0, 0.9}};
+    const ExpansionReport report = update.expand(tree, tree.root(), scan, Eigen::Vector2d(5.0, 0.0), view);
+    const auto guides = std::count_if(report.children.begin(), report.children.end(),
+                                      [&](NodeId id) { return tree.node(id).direction.rule == DirectionRule::Guide; });
+    ASSERT_EQ(guides, 1);
+    const TreeNode &guide = tree.node(report.children.front());
+    ASSERT_EQ(guide.direction.rule, DirectionRule::Guide);
+    EXPECT_NEAR(guide.direction.angle, 0.0, 1e-9);
+    EXPECT_GT(guide.direction.freeLength, 2.7);  // 1.5 + 0.9 + about 0.45 to the wall
+    EXPECT_LT(guide.direction.freeLength, 2.9);
+    EXPECT_EQ(guide.status, NodeStatus::Open);
+    EXPECT_GT(guide.replanPoint.y(), 0.05);  // C(Q_B) lies by the bend, off the first leg
+    EXPECT_TRUE(guide.sequence.regions[2].contains(Eigen::Vector2d(1.5, 0.4)));
+    for (const ConvexPolygon &q : guide.sequence.regions)
+        for (double y : {0.5, 0.9, 1.5})
+            EXPECT_FALSE(q.containsStrictly(Eigen::Vector2d(2.05, y)));
+    // The rules' children were refused and the guide's survived: the sampled directions were tried all the same.
+    EXPECT_EQ(childrenByRule(tree, report.children, true).size(), kSampled);
+
+    // A way the scan sees free for less than 0.3 m gives no child.
+    FreeRegionTree shortTree(Eigen::Vector2d::Zero());
+    view.guideWay = {{0.0, 0.0}, {0.2, 0.0}};
+    const ExpansionReport none = update.expand(shortTree, shortTree.root(), scan, Eigen::Vector2d(5.0, 0.0), view);
+    for (NodeId id : none.children)
+        EXPECT_NE(shortTree.node(id).direction.rule, DirectionRule::Guide);
+}

@@ -73,6 +73,13 @@ namespace ompl_frtree
         RegionSequence build(const Eigen::Vector2d &origin, double angle, double length,
                              const std::vector<Eigen::Vector2d> &obstacles) const;
 
+        /** \brief The sequence along the polyline \e way (at least two finite points), as build() along a ray:
+            the sub-segments are the same fractions of its length d (at most maxLength), each region grown around
+            the chord between a sub-segment's ends. build() is this along the ray's segment. Throws
+            std::invalid_argument for fewer than two points or a non-finite one. */
+        RegionSequence buildAlong(const std::vector<Eigen::Vector2d> &way,
+                                  const std::vector<Eigen::Vector2d> &obstacles) const;
+
         /** \brief The decomposition used for each region (also serves seed regions for V and D). */
         const LineSegmentDecomposition &decomposition() const { return decomposition_; }
 
@@ -80,6 +87,11 @@ namespace ompl_frtree
         const RegionSequenceParams &params() const { return params_; }
 
     private:
+        class ArcLength;
+
+        /** \brief build() and buildAlong() after their checks, along \e path. */
+        RegionSequence along(const ArcLength &path, const std::vector<Eigen::Vector2d> &obstacles) const;
+
         /** \brief How well the sequence holds the robot: the least width of Q_A, Q_B and Q_C over tiltWidth (0
             when one is empty); 1 or more holds it. */
         double fit(const RegionSequence &sequence) const;

@@ -15,7 +15,8 @@ namespace ompl_frtree
         FreeGapMiddle,  ///< rule 3, gap angle <= theta0: one direction in the middle
         FreeGapSide,    ///< rule 3, gap angle > theta0: one of the two directions near the sides
         Goal,           ///< the goal is in line of sight
-        Sampled         ///< one of DirectionParams::sampledDirections evenly spread directions (an addition)
+        Sampled,        ///< one of DirectionParams::sampledDirections evenly spread directions (an addition)
+        Guide           ///< along the way of least cost-to-go, as far as the scan sees it (ExpansionView::guideWay)
     };
 
     /** \brief Parameters of interesting direction extraction. */

@@ -250,6 +250,14 @@ namespace ompl_frtree
         void setHandOversAlongEdges(bool alongEdges);
         /** \brief Whether hand-overs are also tried along their edges. */
         bool getHandOversAlongEdges() const;
+        /** \brief The guide direction (default on; global choice only): at each expansion, the way of least
+            cost-to-go from the robot (down the cost-to-go field, which prefers ways with room to turn), as far as
+            the scan sees it free, is one more interesting direction; its regions are built along that way and
+            only the drive to its replan point is tested. Off: the paper's rules and the sampled directions
+            alone. */
+        void setGuideDirection(bool guide);
+        /** \brief Whether the guide direction is added. */
+        bool getGuideDirection() const;
         /** \brief Directions evenly spread over the circle, tried at an expansion where none of the children of
             the paper's rules survives pruning (0: the paper's rules alone; default 36). Throws ompl::Exception
             above 3600. */
@@ -274,6 +282,18 @@ namespace ompl_frtree
         void setCostToGoWeight(double weight);
         /** \brief The cost-to-go weight. */
         double getCostToGoWeight() const;
+        /** \brief Global choice: ways nearer a seen point than the footprint's circumscribed radius (the room it
+            needs to turn) count up to 1 + \e cost times their length in the cost-to-go, as behind a costmap's
+            inflation layer (default 2; 0: every way its length). Throws ompl::Exception outside [0, 10]. */
+        void setTightWayCost(double cost);
+        /** \brief The tight way cost. */
+        double getTightWayCost() const;
+        /** \brief Global choice: the cost-to-go grid's cell size (m, default 0.05; coarsened as needed to at most
+            2 million cells); seen points block the cells within half the footprint's minimum width less 0.75
+            cells. Throws ompl::Exception outside [0.02, 1]. */
+        void setCostToGoResolution(double resolution);
+        /** \brief The cost-to-go grid's cell size (m). */
+        double getCostToGoResolution() const;
         /** \brief Upper bound on replanning cycles in one solve (a guard; the tree bounds them anyway). */
         void setMaxReplans(unsigned int replans);
         /** \brief The replanning guard. */

@@ -19,6 +19,15 @@ namespace ompl_frtree
             the grid (the estimate must be optimistic). */
         double inflation{0.125};
 
+        /** \brief Ways with less room than this (m, the distance from a cell's centre to the nearest seen point)
+            cost more, as behind a costmap's inflation layer: the robot keeps to ways it can drive through free
+            regions, and takes a tight gap only where it saves enough. 0 (or below inflation): every free cell
+            costs its length. */
+        double room{0.0};
+
+        /** \brief The extra cost of a cell at the inflation's edge, per metre, falling linearly to none at room. */
+        double tightCost{0.0};
+
         /** \brief Largest number of cells; bounds memory and time for very large worlds. */
         std::size_t maxCells{2000000};
 
@@ -48,6 +57,16 @@ namespace ompl_frtree
             enclose \e p or the goal, or \e p lies outside the bounds. */
         double costToGo(const Eigen::Vector2d &p) const;
 
+        /** \brief The way of least cost-to-go from \e from, at most about \e maxLength long: down the field cell
+            by cell (steepest descent), then straightened, each vertex the furthest later point of the way that a
+            straight line reaches over unblocked cells with as much room as the way between them had. Starts at \e from;
+           empty when \e from has no finite cost-to-go or is the goal's cell. */
+        std::vector<Eigen::Vector2d> wayFrom(const Eigen::Vector2d &from, double maxLength) const;
+
+        /** \brief True iff the segment \e a - \e b crosses no blocked cell beyond the first cell's length from
+            \e a (sampled every quarter cell; a may lie in a cell the inflation blocked). */
+        bool lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
+
         /** \brief True iff the cell of \e p is blocked (false outside the bounds). */
         bool blocked(const Eigen::Vector2d &p) const;
 
@@ -58,12 +77,22 @@ namespace ompl_frtree
         bool cellOf(const Eigen::Vector2d &p, int &i, int &j) const;
         Eigen::Vector2d centre(int i, int j) const;
         std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
+        /** \brief The cell about (ci, cj) (3 x 3) whose cost plus the way from \e p to its centre is least. */
+        double cheapestNear(const Eigen::Vector2d &p, int ci, int cj, int &bi, int &bj) const;
+        /** \brief lineFree() over cells with at least \e leastRoom of room (the distance to the nearest seen point,
+            as far as it is kept: up to CostToGoParams::room). */
+        bool lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom) const;
+        /** \brief How many times its length a step into a cell with \e room costs (tightCost: more where the room
+            is short). */
+        double stepFactor(float room) const;
 
         CostToGoParams params_;
         Box2 bounds_;
         double resolution_;
         int nx_{0}, ny_{0};
         std::vector<std::uint8_t> blocked_;
+        std::vector<float> room_;     ///< distance to the nearest seen point, kept up to params_.room
+        std::vector<double> factor_;  ///< stepFactor(room_) per cell
         std::vector<double> cost_;
     };
 }  // namespace ompl_frtree

@@ -56,6 +56,13 @@ namespace ompl_frtree
             may follow (a sensor with a limited field of view that can still turn to look): settle() decides
             later. */
         bool final{true};
+        /** \brief The way of least cost-to-go from the scan's position (CostToGoField::wayFrom), or empty. The part
+            of it the scan sees free (from its start) is one more direction, DirectionRule::Guide: its regions are
+            built along that part (RegionSequenceBuilder::buildAlong), it is tested only for the drive to its
+            C(Q_B) (as TreeParams::onlyTheDrive), it is preferred among near-duplicate siblings after the goal
+            direction, and it does not stand in for the rules' directions: the sampled ones are still tried when
+            it is all that survives. */
+        std::vector<Eigen::Vector2d> guideWay;
     };
 
     /** \brief An interesting direction with the region sequence built along it: the material of one child. */
@@ -99,8 +106,9 @@ namespace ompl_frtree
             its seed region (grown against \e obstacles) in D, as pruning does. Returns true iff it is dead. */
         bool settle(FreeRegionTree &tree, NodeId nodeId, const std::vector<Eigen::Vector2d> &obstacles) const;
 
-        /** \brief True iff some child of \e nodeId is open or visited. */
-        static bool isAlive(const FreeRegionTree &tree, NodeId nodeId);
+        /** \brief True iff some child of \e nodeId is open or visited (not counting the guide's child, \e countGuide
+            false). */
+        static bool isAlive(const FreeRegionTree &tree, NodeId nodeId, bool countGuide = true);
 
         /** \brief Algorithm 1 lines 3-4 with given material: add one open child of \e nodeId per element.
             Returns the new ids in order. */
@@ -150,6 +158,11 @@ namespace ompl_frtree
         const RegionSequenceBuilder &sequenceBuilder() const { return sequenceBuilder_; }
 
     private:
+        /** \brief Appends the guide's material to \e material: the part of \e way the scan sees free, if at least
+            0.3 m long (ExpansionView::guideWay). */
+        void addGuide(std::vector<DirectedSequence> &material, const Scan &scan,
+                      const std::vector<Eigen::Vector2d> &way, const std::vector<Eigen::Vector2d> &obstacles) const;
+
         /** \brief The geometric checks (area, narrow passage, region width) on the regions of \e child. */
         PruneReason checkGeometry(const TreeNode &child) const;
 
