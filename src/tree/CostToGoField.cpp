@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include "ompl_frtree/geometry/Validation.h"
@@ -92,35 +91,46 @@ namespace ompl_frtree
         int gi, gj;
         if (!cellOf(goal, gi, gj))
             return;
-        using Entry = std::pair<double, std::uint32_t>;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-        cost_[index(gi, gj)] = (centre(gi, gj) - goal).norm();
-        open.emplace(cost_[index(gi, gj)], static_cast<std::uint32_t>(index(gi, gj)));
-        const double diagonal = resolution_ * std::sqrt(2.0);
-        while (!open.empty())
+        // Dijkstra with buckets one cell wide (Dial's queue): every step costs at least one cell, so no cell can
+        // improve another of its own bucket, and the costs are those of a heap, without its log factor.
+        std::vector<std::vector<std::uint32_t>> buckets;
+        const auto push = [&](double c, std::size_t k)
         {
-            const auto [c, k] = open.top();
-            open.pop();
-            if (c > cost_[k])
-                continue;
-            const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
-                {
-                    const int ni = i + di, nj = j + dj;
-                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
-                        continue;
-                    const std::size_t nk = index(ni, nj);
-                    if (blocked_[nk])
-                        continue;
-                    const double nc = c + (di != 0 && dj != 0 ? diagonal : resolution_) * factor_[nk];
-                    if (nc < cost_[nk])
+            const std::size_t b = static_cast<std::size_t>(c / resolution_);
+            if (b >= buckets.size())
+                buckets.resize(b + 1);
+            buckets[b].push_back(static_cast<std::uint32_t>(k));
+        };
+        std::vector<std::uint8_t> settled(cost_.size(), 0);
+        cost_[index(gi, gj)] = (centre(gi, gj) - goal).norm();
+        push(cost_[index(gi, gj)], index(gi, gj));
+        const double diagonal = resolution_ * std::sqrt(2.0);
+        for (std::size_t b = 0; b < buckets.size(); ++b)
+            for (std::size_t n = 0; n < buckets[b].size(); ++n)
+            {
+                const std::size_t k = buckets[b][n];
+                if (settled[k] || static_cast<std::size_t>(cost_[k] / resolution_) != b)
+                    continue;  // done already, or improved into an earlier bucket since
+                settled[k] = 1;
+                const double c = cost_[k];
+                const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
+                for (int dj = -1; dj <= 1; ++dj)
+                    for (int di = -1; di <= 1; ++di)
                     {
-                        cost_[nk] = nc;
-                        open.emplace(nc, static_cast<std::uint32_t>(nk));
+                        const int ni = i + di, nj = j + dj;
+                        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                            continue;
+                        const std::size_t nk = index(ni, nj);
+                        if (blocked_[nk])
+                            continue;
+                        const double nc = c + (di != 0 && dj != 0 ? diagonal : resolution_) * factor_[nk];
+                        if (nc < cost_[nk])
+                        {
+                            cost_[nk] = nc;
+                            push(nc, nk);
+                        }
                     }
-                }
-        }
+            }
     }
 
     double CostToGoField::stepFactor(float room) const

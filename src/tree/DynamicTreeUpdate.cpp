@@ -20,6 +20,33 @@ namespace ompl_frtree
             return {&q[0], &child.intersections[0], &q[1], &child.intersections[1], &q[2]};
         }
 
+        // The way from the scan's position as far as the scan sees it free (sampled every 5 cm along each leg).
+        std::vector<Eigen::Vector2d> seenPart(const std::vector<Eigen::Vector2d> &way, const Scan &scan,
+                                              const ScanTopology &topology)
+        {
+            constexpr double kStep = 0.05;
+            const Eigen::Vector2d origin = scan.pose.position();
+            const auto seen = [&](const Eigen::Vector2d &p)
+            {
+                const Eigen::Vector2d r = p - origin;
+                return r.norm() <= topology.freeRange(std::atan2(r.y(), r.x()), 0.0);
+            };
+            std::vector<Eigen::Vector2d> part{origin};
+            for (std::size_t k = 1; k < way.size(); ++k)
+            {
+                const Eigen::Vector2d a = part.back(), b = way[k];
+                const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kStep)));
+                int s = 0;
+                while (s < steps && seen(a + (b - a) * (static_cast<double>(s + 1) / steps)))
+                    ++s;
+                if (s > 0)
+                    part.push_back(a + (b - a) * (static_cast<double>(s) / steps));
+                if (s < steps)
+                    break;
+            }
+            return part;
+        }
+
         // RegionSequence::isValid() on the intersections the node already holds (saves recomputing them).
         bool hasValidRegions(const TreeNode &child)
         {
@@ -29,13 +56,13 @@ namespace ompl_frtree
             return std::isfinite(child.direction.angle) && child.replanPoint.allFinite();
         }
 
-        // Siblings are merged in this order of preference: the goal direction, the guide, then the longer free
-        // length.
+        // Siblings are merged in this order of preference: the goal direction, then the longer free length.
         bool preferred(const TreeNode &a, const TreeNode &b)
         {
-            for (const DirectionRule rule : {DirectionRule::Goal, DirectionRule::Guide})
-                if ((a.direction.rule == rule) != (b.direction.rule == rule))
-                    return a.direction.rule == rule;
+            const bool aGoal = a.direction.rule == DirectionRule::Goal;
+            const bool bGoal = b.direction.rule == DirectionRule::Goal;
+            if (aGoal != bGoal)
+                return aGoal;
             if (a.direction.freeLength != b.direction.freeLength)
                 return a.direction.freeLength > b.direction.freeLength;
             return a.id < b.id;
@@ -159,34 +186,14 @@ namespace ompl_frtree
                                      const std::vector<Eigen::Vector2d> &way,
                                      const std::vector<Eigen::Vector2d> &obstacles) const
     {
-        // The way from its start as far as the scan sees it free, sampled every few centimetres.
-        constexpr double kStep = 0.05, kShortest = 0.3;
+        constexpr double kShortest = 0.6;
         if (way.size() < 2)
             return;
-        const ScanTopology topology(scan, directionExtractor_.params().discontinuity);
-        const Eigen::Vector2d origin = scan.pose.position();
-        const auto seen = [&](const Eigen::Vector2d &p)
-        {
-            const Eigen::Vector2d r = p - origin;
-            return r.norm() <= topology.freeRange(std::atan2(r.y(), r.x()), 0.0);
-        };
-        std::vector<Eigen::Vector2d> part{origin};
+        const std::vector<Eigen::Vector2d> part =
+            seenPart(way, scan, ScanTopology(scan, directionExtractor_.params().discontinuity));
         double length = 0.0;
-        for (std::size_t k = 1; k < way.size(); ++k)
-        {
-            const Eigen::Vector2d a = part.back(), b = way[k];
-            const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kStep)));
-            int s = 0;
-            while (s < steps && seen(a + (b - a) * (static_cast<double>(s + 1) / steps)))
-                ++s;
-            if (s > 0)
-            {
-                part.push_back(a + (b - a) * (static_cast<double>(s) / steps));
-                length += (part.back() - a).norm();
-            }
-            if (s < steps)
-                break;
-        }
+        for (std::size_t k = 1; k < part.size(); ++k)
+            length += (part[k] - part[k - 1]).norm();
         if (length < kShortest)
             return;
         const Eigen::Vector2d u = part[1] - part[0];
@@ -282,9 +289,11 @@ namespace ompl_frtree
     void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts,
                                           std::vector<double> keptAngles) const
     {
+        // The guide's child neither merges nor absorbs: its angle is only its way's first leg, and the way may
+        // bend where a rule's child goes straight on.
         std::vector<ChildVerdict *> survivors;
         for (ChildVerdict &v : verdicts)
-            if (v.reason == PruneReason::None)
+            if (v.reason == PruneReason::None && tree.node(v.node).direction.rule != DirectionRule::Guide)
                 survivors.push_back(&v);
         std::sort(survivors.begin(), survivors.end(),
                   [&tree](const ChildVerdict *a, const ChildVerdict *b)

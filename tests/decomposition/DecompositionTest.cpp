@@ -703,8 +703,12 @@ TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
     EXPECT_GE(behind, static_cast<int>(0.4 / spacing));
     // Without it, the unseen side is closed on the circle of radius spacing about the sensor.
     for (const Eigen::Vector2d &p : visibleBoundaryPoints(scan, spacing))
+    {
         if (!inView(p))
+        {
             EXPECT_NEAR(p.norm(), spacing, 1e-9) << p.transpose();
+        }
+    }
     // A full circle ignores the known free place.
     const Scan full = castScan(s, Pose2(0.0, 0.0, 0.0), 3.0, 360);
     EXPECT_EQ(visibleBoundaryPoints(full, spacing, place), visibleBoundaryPoints(full, spacing));

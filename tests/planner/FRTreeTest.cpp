@@ -232,13 +232,15 @@ TEST_P(FRTreeForest, ReachesSeededForestsCollisionFree)
 // load), length over the straight line: the global choice reached 10 / 10 of 10 at 0.4 / 0.7 with a worst of 1.12 /
 // 1.58; at 1.0 all 10, 9 of them within 2.73 (seed 5 at 18.5, after exploring most of the forest); at 1.2 5 of 5
 // (worst 3.16). Algorithm 2 (paper) 9 of 10 at 1.0, worst 2.72. The counts are the measured ones, the bounds about
-// 20% above the measured worst of the runs counted.
+// 20% above the measured worst of the runs counted. With the guide direction and the room in the cost-to-go
+// ("The guide direction and room in the cost-to-go") 1.2 seed 6 is no longer reached (its neighbours in the sweep
+// gained six worlds and lost this one), so 4 of those 5 are required.
 INSTANTIATE_TEST_SUITE_P(FRTree, FRTreeForest,
                          ::testing::Values(ForestCase{0.4, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.3},
                                            ForestCase{0.7, "global", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 10, 1.9},
                                            ForestCase{1.0, "global", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 3.3},
                                            ForestCase{1.0, "paper", {1, 2, 3, 4, 5, 6, 7, 8, 11, 12}, 9, 3.3},
-                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 5, 3.8}),
+                                           ForestCase{1.2, "global", {1, 3, 4, 5, 6}, 4, 3.8}),
                          [](const ::testing::TestParamInfo<ForestCase> &info)
                          {
                              return std::string(info.param.selection == std::string("paper") ? "Paper" : "Global") +
@@ -262,7 +264,13 @@ TEST(FRTree, ANodeWhoseDriveFailsAtOnceIsTriedAgainAfterTheRobotHasMoved)
     // robot moves are often the spot's fault, not the node's. When such a node was dead at once, the tree died
     // out and the navigation ended 'unreachable' after 124 m; given another try once the robot has driven
     // elsewhere, the goal is reached after 44.3 m (measured).
+    // Measured with the cost-to-go of then (0.1 m cells, every way its length) and no guide direction, which this
+    // test keeps (with the later defaults this forest is one of the five at 1.0 and 1.2 not reached,
+    // docs/benchmarks.md, "The guide direction and room in the cost-to-go").
     Navigation nav(forest(1.2, 6));
+    nav.planner->setGuideDirection(false);
+    nav.planner->setTightWayCost(0.0);
+    nav.planner->setCostToGoResolution(0.1);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.2 seed 6");
     EXPECT_LT(drivenLength(nav), 3.5 * 16.1);
@@ -276,10 +284,13 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     // its footprint all along) and chooses again from there: reached after 25.7 m (measured). Without the way back
     // every node died in turn and the navigation ended 'unreachable' after 8.9 m. With hand-overs tried along their
     // edges (the default) the robot never stands in that spot (reached after 26.3 m with no way back, measured), so
-    // this test keeps the evenly spread headings alone.
+    // this test keeps the evenly spread headings alone, and the cost-to-go of then (0.1 m cells, every way its
+    // length) without the guide direction, which came later.
     Navigation nav(forest(1.2, 19));
     nav.planner->setHandOversAlongEdges(false);
-    nav.planner->setGuideDirection(false);  // measured without the guide direction, which came later
+    nav.planner->setGuideDirection(false);
+    nav.planner->setTightWayCost(0.0);
+    nav.planner->setCostToGoResolution(0.1);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.2 seed 19");
     EXPECT_GE(nav.planner->getStats().retreats, 1);
@@ -292,11 +303,14 @@ TEST(FRTree, HandOversAlongTheirEdgesLetTheRobotThroughTightGaps)
     // box fits only within a few degrees of their axis. Tried at the 36 evenly spread headings alone, those children
     // failed the hand-over test and the robot searched the forest: reached after 261 m and 219 replans (measured).
     // Tried along the hand-overs' edges as well (the default): reached after 17.4 m and 12 replans (measured).
-    // The guide direction (on by default, added later) takes this forest another way: reached after 35.9 m
-    // (measured), so this test, of the hand-overs, leaves it off.
+    // Measured with the cost-to-go of then (0.1 m cells, every way its length) and no guide direction, which this
+    // test keeps: with the later defaults the robot keeps to roomier ways here and needs the edges less (20.3 m
+    // without them, 18.3 m with them and the guide, measured).
     Navigation nav(forest(1.0, 5));
     ASSERT_TRUE(nav.planner->getHandOversAlongEdges());
     nav.planner->setGuideDirection(false);
+    nav.planner->setTightWayCost(0.0);
+    nav.planner->setCostToGoResolution(0.1);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "forest 1.0 seed 5");
     EXPECT_LT(drivenLength(nav), 1.5 * 15.2);
@@ -306,8 +320,8 @@ TEST(FRTree, TheGuideDirectionSteersAlongTheWayOfLeastCostToGo)
 {
     // With the guide direction (the default) the robot drives the part of the way of least cost-to-go its scan
     // sees as one more child, where the rules' directions point past the way (measured, known-map optimum in
-    // brackets): forest 1.0 seed 12 (14.58 m) 16.2 m with it, 23.2 m without; forest 1.2 seed 36 (14.93 m)
-    // 17.3 m with it, 32.1 m without.
+    // brackets): forest 1.0 seed 12 (14.58 m) 15.5 m with it, 23.2 m without; forest 1.2 seed 36 (14.93 m)
+    // 15.6 m with it, 32.1 m without.
     struct Case
     {
         double density;

@@ -306,6 +306,23 @@ TEST(DynamicTreeUpdate, SiblingsInNearlyTheSameDirectionAreMerged)
                   (std::vector<PruneReason>{PruneReason::MergedWithSibling, PruneReason::None,
                                             PruneReason::MergedWithSibling, PruneReason::None}));
     }
+    {
+        // The guide's children neither merge nor absorb, not even beside the goal direction (1.6): a guide's angle
+        // is only its way's first leg.
+        std::vector<DirectedSequence> withGuide = children;
+        for (const double angle : {0.1, 1.6})
+        {
+            withGuide.push_back(along(kOrigin, angle, 3.5));
+            withGuide.back().first.rule = DirectionRule::Guide;
+        }
+        const DynamicTreeUpdate update(paperBox());
+        FreeRegionTree tree(kOrigin);
+        update.addChildren(tree, tree.root(), withGuide);
+        EXPECT_EQ(
+            reasons(update.prune(tree, tree.root(), std::nullopt)),
+            (std::vector<PruneReason>{PruneReason::MergedWithSibling, PruneReason::None, PruneReason::MergedWithSibling,
+                                      PruneReason::None, PruneReason::None, PruneReason::None}));
+    }
     TreeParams noMerging;
     noMerging.siblingMergeAngle = 0.0;
     const DynamicTreeUpdate update(paperBox(), noMerging);
@@ -743,7 +760,7 @@ TEST(DynamicTreeUpdate, TheGuideWayIsAChildAlongItsSeenPartAndLeavesTheSampledFa
     // The rules' children were refused and the guide's survived: the sampled directions were tried all the same.
     EXPECT_EQ(childrenByRule(tree, report.children, true).size(), kSampled);
 
-    // A way the scan sees free for less than 0.3 m gives no child.
+    // A way the scan sees free for less than 0.6 m gives no child.
     FreeRegionTree shortTree(Eigen::Vector2d::Zero());
     view.guideWay = {{0.0, 0.0}, {0.2, 0.0}};
     const ExpansionReport none = update.expand(shortTree, shortTree.root(), scan, Eigen::Vector2d(5.0, 0.0), view);

@@ -57,11 +57,11 @@ namespace ompl_frtree
             later. */
         bool final{true};
         /** \brief The way of least cost-to-go from the scan's position (CostToGoField::wayFrom), or empty. The part
-            of it the scan sees free (from its start) is one more direction, DirectionRule::Guide: its regions are
-            built along that part (RegionSequenceBuilder::buildAlong), it is tested only for the drive to its
-            C(Q_B) (as TreeParams::onlyTheDrive), it is preferred among near-duplicate siblings after the goal
-            direction, and it does not stand in for the rules' directions: the sampled ones are still tried when
-            it is all that survives. */
+            of it the scan sees free (from its start), if at least 0.6 m long, is one more direction,
+            DirectionRule::Guide: its regions are built along that part (RegionSequenceBuilder::buildAlong), it is
+            tested only for the drive to its C(Q_B) (as TreeParams::onlyTheDrive), it neither merges with nor
+            absorbs its siblings (its angle is only the way's first leg), and it does not stand in for the rules'
+            directions: the sampled ones are still tried when it is all that survives. */
         std::vector<Eigen::Vector2d> guideWay;
     };
 
@@ -159,7 +159,7 @@ namespace ompl_frtree
 
     private:
         /** \brief Appends the guide's material to \e material: the part of \e way the scan sees free, if at least
-            0.3 m long (ExpansionView::guideWay). */
+            0.6 m long (ExpansionView::guideWay). */
         void addGuide(std::vector<DirectedSequence> &material, const Scan &scan,
                       const std::vector<Eigen::Vector2d> &way, const std::vector<Eigen::Vector2d> &obstacles) const;
 
