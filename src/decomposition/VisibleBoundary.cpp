@@ -144,9 +144,11 @@ namespace ompl_frtree
         return true;
     }
 
-    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing, const ConvexPolygon &knownFree)
+    std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing, const ConvexPolygon &knownFree,
+                                                       double beamGapShare)
     {
         requirePositive(spacing, "visibleBoundaryPoints: spacing");
+        requireNonNegative(beamGapShare, "visibleBoundaryPoints: beamGapShare");
         if (scan.angles.size() != scan.ranges.size())
             throw std::invalid_argument("visibleBoundaryPoints: Scan angles (" + std::to_string(scan.angles.size()) +
                                         ") and ranges (" + std::to_string(scan.ranges.size()) + ") differ in size");
@@ -155,8 +157,17 @@ namespace ompl_frtree
         if (n == 0)
             return out;
         std::vector<Eigen::Vector2d> ends(n);
+        // The mean angle between neighbouring beams: what a corner between two of them can stand out by scales
+        // with it and the range.
+        const double beamGap =
+            n > 1 ? std::abs(scan.angles.back() - scan.angles.front()) / static_cast<double>(n - 1) : 0.0;
         for (std::size_t i = 0; i < n; ++i)
+        {
             ends[i] = scan.endpoint(i);
+            if (beamGapShare > 0.0 && scan.hit(i))
+                ends[i] = scan.pose.position() +
+                          (ends[i] - scan.pose.position()) * std::max(0.0, 1.0 - beamGapShare * beamGap);
+        }
         out.reserve(2 * n);
         Filler fill(spacing, out);
         const bool full = coversFullCircle(scan);

@@ -50,17 +50,17 @@ namespace ompl_frtree
         constexpr double kDefaultRegionMargin = 0.01;
 
         constexpr ParamRange kParamRanges[] = {
-            {"sensor_range", 0.5, 0.5, 100.0},         {"theta0", 0.1, 0.1, 3.14},
-            {"direction_bias", 0.0, 0.01, 0.5},        {"min_direction_angle", 0.0, 0.05, 1.5},
-            {"backward_angle", 0.1, 0.1, 3.14},        {"max_speed", 0.1, 0.1, 5.0},
-            {"max_yaw_rate", 0.1, 0.1, 6.0},           {"knots", 5, 1, 60},
-            {"goal_tolerance", 0.01, 0.01, 10.0},      {"safety_margin", 0.0, 0.005, 0.2},
-            {"sampled_directions", 0, 1, 360},         {"branch_switch_cost", 0.0, 0.1, 10.0},
-            {"cost_to_go_weight", 1.0, 0.1, 10.0},     {"max_replans", 1, 1, 5000},
-            {"max_acceleration", 0.0, 0.05, 20.0},     {"max_yaw_acceleration", 0.0, 0.05, 30.0},
-            {"planning_latency", 0.0, 0.01, 2.0},      {"region_margin", 0.005, 0.001, 0.1},
-            {"start_clearance", 0.0, 0.005, 0.1},      {"tight_way_cost", 0.0, 0.5, 10.0},
-            {"cost_to_go_resolution", 0.02, 0.01, 1.0}};
+            {"sensor_range", 0.5, 0.5, 100.0},      {"theta0", 0.1, 0.1, 3.14},
+            {"direction_bias", 0.0, 0.01, 0.5},     {"min_direction_angle", 0.0, 0.05, 1.5},
+            {"backward_angle", 0.1, 0.1, 3.14},     {"max_speed", 0.1, 0.1, 5.0},
+            {"max_yaw_rate", 0.1, 0.1, 6.0},        {"knots", 5, 1, 60},
+            {"goal_tolerance", 0.01, 0.01, 10.0},   {"safety_margin", 0.0, 0.005, 0.2},
+            {"sampled_directions", 0, 1, 360},      {"branch_switch_cost", 0.0, 0.1, 10.0},
+            {"cost_to_go_weight", 1.0, 0.1, 10.0},  {"max_replans", 1, 1, 5000},
+            {"max_acceleration", 0.0, 0.05, 20.0},  {"max_yaw_acceleration", 0.0, 0.05, 30.0},
+            {"planning_latency", 0.0, 0.01, 2.0},   {"region_margin", 0.005, 0.001, 0.1},
+            {"start_clearance", 0.0, 0.005, 0.1},   {"tight_way_cost", 0.0, 0.5, 10.0},
+            {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -128,6 +128,8 @@ namespace ompl_frtree
                              declaredRange("safety_margin"));
         declareParam<double>("region_margin", this, &FRTree::setRegionMargin, &FRTree::getRegionMargin,
                              declaredRange("region_margin"));
+        declareParam<double>("beam_gap_clearance", this, &FRTree::setBeamGapClearance, &FRTree::getBeamGapClearance,
+                             declaredRange("beam_gap_clearance"));
         declareParam<bool>("hand_over_repair", this, &FRTree::setHandOverRepair, &FRTree::getHandOverRepair, "0,1");
         declareParam<bool>("direction_aware_regions", this, &FRTree::setDirectionAwareRegions,
                            &FRTree::getDirectionAwareRegions, "0,1");
@@ -329,6 +331,15 @@ namespace ompl_frtree
     double FRTree::getRegionMargin() const
     {
         return impl_->sequenceParams.decomposition.margin;
+    }
+    void FRTree::setBeamGapClearance(double share)
+    {
+        requireInRange(share, "beam_gap_clearance");
+        impl_->treeParams.beamGapShare = share;
+    }
+    double FRTree::getBeamGapClearance() const
+    {
+        return impl_->treeParams.beamGapShare;
     }
     void FRTree::setHandOverRepair(bool repair)
     {

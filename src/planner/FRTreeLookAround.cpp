@@ -149,7 +149,7 @@ namespace ompl_frtree
         // saw free (they bound nothing).
         fullView = coversFullCircle(scan);
         if (fullView)
-            return visibleBoundaryPoints(scan, treeParams.boundarySpacing);
+            return visibleBoundaryPoints(scan, treeParams.boundarySpacing, ConvexPolygon(), treeParams.beamGapShare);
         const double margin = sequenceParams.decomposition.margin;
         std::vector<Eigen::Vector2d> points;
         for (std::size_t i = 0; i < recentScans.size(); ++i)
@@ -157,8 +157,8 @@ namespace ompl_frtree
             const SeenPlace &own = recentScans[i];
             // Closed a margin beyond the own place, so that regions (which keep the margin from every point) reach
             // its edges: the robot can move where it stands with the optimizer's margin.
-            for (const Eigen::Vector2d &p :
-                 visibleBoundaryPoints(own.scan, treeParams.boundarySpacing, own.place.inflated(margin)))
+            for (const Eigen::Vector2d &p : visibleBoundaryPoints(own.scan, treeParams.boundarySpacing,
+                                                                  own.place.inflated(margin), treeParams.beamGapShare))
             {
                 bool inner = false;
                 for (std::size_t j = 0; j < recentScans.size() && !inner; ++j)

@@ -138,7 +138,8 @@ namespace ompl_frtree
         report.featurePoints = featureExtractor_.extract(scan);
         report.directions = directionExtractor_.extract(scan, report.featurePoints, goal);
         const std::vector<Eigen::Vector2d> computed =
-            view.boundary ? std::vector<Eigen::Vector2d>() : visibleBoundaryPoints(scan, params_.boundarySpacing);
+            view.boundary ? std::vector<Eigen::Vector2d>()
+                          : visibleBoundaryPoints(scan, params_.boundarySpacing, ConvexPolygon(), params_.beamGapShare);
         const std::vector<Eigen::Vector2d> &obstacles = view.boundary ? *view.boundary : computed;
         if (nodeId == tree.root() && !tree.node(nodeId).expanded)
             tree.addVisitedRegion(sequenceBuilder_.decomposition().seed(tree.node(nodeId).replanPoint, obstacles,

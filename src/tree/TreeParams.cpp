@@ -19,6 +19,7 @@ namespace ompl_frtree
         requireNonNegative(areaSafetyFactor, "TreeParams: areaSafetyFactor");
         requireNonNegative(passageClearance, "TreeParams: passageClearance");
         requirePositive(boundarySpacing, "TreeParams: boundarySpacing");
+        requireNonNegative(beamGapShare, "TreeParams: beamGapShare");
         requireNonNegative(boundaryTolerance, "TreeParams: boundaryTolerance");
     }
 }  // namespace ompl_frtree

@@ -681,6 +681,50 @@ TEST(VisibleBoundary, RegionsAvoidTheWorldSeenByItsLidar)
     }
 }
 
+TEST(VisibleBoundary, ABeamGapClearanceKeepsRegionsOffACornerBetweenTwoBeams)
+{
+    // A square's corner points at the lidar 4 m away, half-way between two of its 720 beams: they hit the faces
+    // about 1.7 cm behind the tip, so regions 5 mm from the straight boundary between those hits take the tip in.
+    // With beamGapShare 0.5 every hit first moves that half gap towards the sensor, and no region reaches the tip.
+    LidarParams lp;
+    const double gap = 2.0 * M_PI / lp.beams;
+    const double angle = -M_PI + (lp.beams / 2 + 0.5) * gap;
+    const double side = 0.4;
+    const Vector2d tip = 4.0 * unitVector(angle);
+    World world(Box2(Vector2d(-6.0, -6.0), Vector2d(6.0, 6.0)));
+    world.addObstacle(
+        BoxObstacle{tip + 0.5 * std::sqrt(2.0) * side * unitVector(angle), {side, side}, angle + M_PI / 4});
+    const Lidar lidar(world, lp);
+    const Scan scan = lidar.scan(Pose2(0.0, 0.0, 0.0));
+    DecompositionParams params;
+    params.margin = 0.005;
+    const LineSegmentDecomposition decomposition(params);
+    const auto reachesTip = [&](double share)
+    {
+        // A region grown from the free segment up to 2 cm short of the tip.
+        const auto boundary = visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), share);
+        return decomposition.decompose(tip - 1.0 * unitVector(angle), tip - 0.02 * unitVector(angle), boundary)
+            .contains(tip, 0.0);
+    };
+    EXPECT_TRUE(reachesTip(0.0));
+    EXPECT_FALSE(reachesTip(0.5));
+    // Hits move by the share of the gap at their range; no-return beams stay at the range's end.
+    const auto moved = visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), 0.5);
+    for (std::size_t i = 0; i < scan.size(); i += 90)
+    {
+        if (scan.hit(i))
+            continue;
+        EXPECT_NE(std::find(moved.begin(), moved.end(), scan.endpoint(i)), moved.end()) << "beam " << i;
+    }
+    const std::size_t hit = lp.beams / 2;
+    ASSERT_TRUE(scan.hit(hit));
+    const Vector2d expected = scan.endpoint(hit) * (1.0 - 0.5 * gap);
+    EXPECT_TRUE(
+        std::any_of(moved.begin(), moved.end(), [&](const Vector2d &p) { return (p - expected).norm() < 1e-9; }));
+    EXPECT_EQ(messageOf([&] { visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), -0.1); }),
+              "visibleBoundaryPoints: beamGapShare must be finite and >= 0 (got -0.1)");
+}
+
 TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
 {
     // A 90 degree view heading +x, nothing in range; the robot's own place a 0.6 x 0.4 m box about the sensor.

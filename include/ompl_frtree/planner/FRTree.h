@@ -229,6 +229,12 @@ namespace ompl_frtree
         void setRegionMargin(double margin);
         /** \brief The free regions' clearance from seen points (m). */
         double getRegionMargin() const;
+        /** \brief Each hit moves towards the sensor by this share of the gap between beams at its range before
+            regions are built (TreeParams::beamGapShare, 0 by default): the clearance an obstacle's corner between
+            two beams needs grows with the range, which a fixed region_margin does not. */
+        void setBeamGapClearance(double share);
+        /** \brief The share of the beams' gap hits move towards the sensor by. */
+        double getBeamGapClearance() const;
         /** \brief Grow the hand-over Q_A -> Q_B until it can hold the robot: where Q_A ∩ Q_B is smaller or
             narrower than the footprint, Q_B's sub-segment reaches back along the direction
             (RegionSequenceParams::handOverArea), instead of the child being pruned at once. */

@@ -64,6 +64,11 @@ namespace ompl_frtree
             (visibleBoundaryPoints) when regions are built from it (m). */
         double boundarySpacing{0.03};
 
+        /** \brief Hits move towards the sensor by this share of the gap between beams at their range before the
+            boundary is filled in (visibleBoundaryPoints' beamGapShare): the clearance a corner between two beams
+            needs, growing with the range. 0: none (the paper). */
+        double beamGapShare{0.0};
+
         /** \brief Numerical tolerance: a vertex of an intersection closer than this to both boundaries is a
             crossing point of the two boundaries (m). */
         double boundaryTolerance{1e-7};
