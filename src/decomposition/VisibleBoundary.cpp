@@ -95,15 +95,21 @@ namespace ompl_frtree
                 previous = corner.second;
             }
         }
+
+        // The mean angle between neighbouring beams (0 with fewer than two).
+        double meanBeamStep(const Scan &scan)
+        {
+            const std::size_t n = scan.size();
+            return n > 1 ? (scan.angles.back() - scan.angles.front()) / static_cast<double>(n - 1) : 0.0;
+        }
     }  // namespace
 
     bool coversFullCircle(const Scan &scan)
     {
-        const std::size_t n = scan.size();
-        if (n < 3)
+        if (scan.size() < 3)
             return false;
         const double span = scan.angles.back() - scan.angles.front();
-        return kTwoPi - span <= kWrapSteps * span / static_cast<double>(n - 1);
+        return kTwoPi - span <= kWrapSteps * meanBeamStep(scan);
     }
 
     bool seesFreeDisc(const Scan &scan, const Eigen::Vector2d &centre, double radius)
@@ -157,21 +163,15 @@ namespace ompl_frtree
         if (n == 0)
             return out;
         std::vector<Eigen::Vector2d> ends(n);
-        // The mean angle between neighbouring beams: what a corner between two of them can stand out by scales
-        // with it and the range.
-        const double beamGap =
-            n > 1 ? std::abs(scan.angles.back() - scan.angles.front()) / static_cast<double>(n - 1) : 0.0;
+        // What a corner between two beams can stand out by scales with their gap and the range: hits keep this
+        // share of their range (none moves without a share: the boundary is then the paper's, bit for bit).
+        const double kept = std::max(0.0, 1.0 - beamGapShare * std::abs(meanBeamStep(scan)));
+        const Eigen::Vector2d o = scan.pose.position();
         for (std::size_t i = 0; i < n; ++i)
-        {
-            ends[i] = scan.endpoint(i);
-            if (beamGapShare > 0.0 && scan.hit(i))
-                ends[i] = scan.pose.position() +
-                          (ends[i] - scan.pose.position()) * std::max(0.0, 1.0 - beamGapShare * beamGap);
-        }
+            ends[i] = beamGapShare > 0.0 && scan.hit(i) ? o + kept * (scan.endpoint(i) - o) : scan.endpoint(i);
         out.reserve(2 * n);
         Filler fill(spacing, out);
         const bool full = coversFullCircle(scan);
-        const Eigen::Vector2d o = scan.pose.position();
         for (std::size_t i = 0; i < n; ++i)
         {
             out.push_back(ends[i]);
