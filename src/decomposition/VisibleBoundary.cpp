@@ -102,6 +102,19 @@ namespace ompl_frtree
             const std::size_t n = scan.size();
             return n > 1 ? (scan.angles.back() - scan.angles.front()) / static_cast<double>(n - 1) : 0.0;
         }
+
+        // Between neighbouring beams a and b, what hides behind the nearer return may reach sideways up to the farther
+        // beam's ray: keep to the nearer range across the gap, then run along the farther ray (a straight segment
+        // from near to far would let a trunk's flank bulge across it).
+        void fillShadowEdge(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b, Filler &fill,
+                            std::vector<Eigen::Vector2d> &out)
+        {
+            const double ra = (a - o).norm(), rb = (b - o).norm();
+            const Eigen::Vector2d corner = ra <= rb ? o + (ra / rb) * (b - o) : o + (rb / ra) * (a - o);
+            fill.segment(a, corner);
+            out.push_back(corner);
+            fill.segment(corner, b);
+        }
     }  // namespace
 
     bool coversFullCircle(const Scan &scan)
@@ -179,7 +192,12 @@ namespace ompl_frtree
             if (j == 0 && !full)
                 break;
             if (scan.hit(i) || scan.hit(j))
-                fill.segment(ends[i], ends[j]);
+            {
+                if (beamGapShare > 0.0)
+                    fillShadowEdge(o, ends[i], ends[j], fill, out);
+                else
+                    fill.segment(ends[i], ends[j]);
+            }
             else
             {
                 const double da = j > i ? scan.angles[j] - scan.angles[i] : scan.angles[j] + kTwoPi - scan.angles[i];

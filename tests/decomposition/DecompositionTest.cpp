@@ -725,6 +725,47 @@ TEST(VisibleBoundary, ABeamGapClearanceKeepsRegionsOffACornerBetweenTwoBeams)
               "visibleBoundaryPoints: beamGapShare must be finite and >= 0 (got -0.1)");
 }
 
+TEST(VisibleBoundary, ABeamGapClearanceKeepsATrunksFlankBehindAShadowEdge)
+{
+    // A 0.1 m trunk 3 m off, its silhouette ending 0.9 of a beam gap past the last beam that hits it; the next beam
+    // sees nothing. A straight boundary from that hit out to the far beam's end leaves the flank behind the hit,
+    // which bulges sideways, on the free side by about 2 cm. The shadow edge keeps the hit's range up to the far ray.
+    LidarParams lp;
+    const double gap = 2.0 * M_PI / lp.beams;
+    const double d = 3.0, radius = 0.1;
+    const Vector2d centre = d * unitVector(0.9 * gap - std::asin(radius / d));
+    World world(Box2(Vector2d(-6.0, -6.0), Vector2d(6.0, 6.0)));
+    world.addObstacle(CircleObstacle{centre, radius});
+    const Scan scan = Lidar(world, lp).scan(Pose2(0.0, 0.0, 0.0));
+    ASSERT_TRUE(scan.hit(lp.beams / 2));
+    ASSERT_FALSE(scan.hit(lp.beams / 2 + 1));
+    // How far the trunk stands into the polygon the boundary points enclose (0 when it stays out).
+    const auto intrusion = [&](double share)
+    {
+        const auto boundary = visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), share);
+        double deepest = 0.0;
+        for (int k = 0; k < 3600; ++k)
+        {
+            const Vector2d p = centre + radius * unitVector(2.0 * M_PI * k / 3600.0);
+            bool inside = false;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (std::size_t a = 0, b = boundary.size() - 1; a < boundary.size(); b = a++)
+            {
+                const Vector2d &u = boundary[a], &v = boundary[b];
+                if ((u.y() > p.y()) != (v.y() > p.y()) &&
+                    p.x() < u.x() + (p.y() - u.y()) * (v.x() - u.x()) / (v.y() - u.y()))
+                    inside = !inside;
+                nearest = std::min(nearest, pointSegmentDistance(p, u, v));
+            }
+            if (inside)
+                deepest = std::max(deepest, nearest);
+        }
+        return deepest;
+    };
+    EXPECT_GT(intrusion(0.0), 0.015);
+    EXPECT_EQ(intrusion(0.5), 0.0);
+}
+
 TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
 {
     // A 90 degree view heading +x, nothing in range; the robot's own place a 0.6 x 0.4 m box about the sensor.

@@ -66,7 +66,8 @@ namespace ompl_frtree
 
         /** \brief Hits move towards the sensor by this share of the gap between beams at their range before the
             boundary is filled in (visibleBoundaryPoints' beamGapShare): the clearance a corner between two beams
-            needs, growing with the range. 0: none (the paper). */
+            needs, growing with the range; above 0 shadow edges also keep the nearer range up to the farther
+            beam's ray. 0: none (the paper). */
         double beamGapShare{0.0};
 
         /** \brief Numerical tolerance: a vertex of an intersection closer than this to both boundaries is a
