@@ -110,7 +110,11 @@ namespace ompl_frtree
                             std::vector<Eigen::Vector2d> &out)
         {
             const double ra = (a - o).norm(), rb = (b - o).norm();
-            const Eigen::Vector2d corner = ra <= rb ? o + (ra / rb) * (b - o) : o + (rb / ra) * (a - o);
+            Eigen::Vector2d corner = o;  // both at the sensor
+            if (ra <= rb && rb > 0.0)
+                corner = o + (ra / rb) * (b - o);
+            else if (ra > rb)
+                corner = o + (rb / ra) * (a - o);
             fill.segment(a, corner);
             out.push_back(corner);
             fill.segment(corner, b);

@@ -37,9 +37,9 @@ namespace ompl_frtree
         between neighbouring beams at its range (its range times the mean angle between beams): between two beams
         the boundary is a straight line, and an obstacle's corner there can stand out of it by about half that gap,
         more than a fixed margin covers at long range (4.4 cm at 5 m with 720 beams). Near the sensor the boundary
-        then stays where the beams hit; far off it keeps the clearance the corners need. Across a jump in range
-        between neighbouring beams (a shadow edge) the boundary then keeps the nearer range up to the farther beam's
-        ray and runs out along that ray, since what hides behind the nearer return can reach sideways up to it. */
+        then stays where the beams hit; far off it keeps the clearance the corners need. Between neighbouring beams
+        the boundary then also keeps the nearer range up to the farther beam's ray and runs out along that ray: at a
+        shadow edge (a jump in range) what hides behind the nearer return can reach sideways up to that ray. */
     std::vector<Eigen::Vector2d> visibleBoundaryPoints(const Scan &scan, double spacing = 0.03,
                                                        const ConvexPolygon &knownFree = ConvexPolygon(),
                                                        double beamGapShare = 0.0);
