@@ -700,6 +700,22 @@ TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
     }
 }
 
+TEST(FRTree, ABeamGapClearanceKeepsLowClearancesOffFlanksBetweenBeams)
+{
+    // Forest 1.2 seed 89 with 0.8 cm in all (region_margin 5 mm, safety_margin 3 mm) and beam_gap_clearance 0.5.
+    // With shadow edges drawn straight from the last hit out to the next beam's far return this run drove 0.7 mm
+    // into a trunk's flank, which the scans from behind saw only at a grazing angle; kept at the near range up to
+    // the far beam's ray, the edge leaves no room for the flank and the goal is reached without touching.
+    ForestParams params;
+    params.density = 1.2;
+    params.seed = 89;
+    Navigation nav(generateForest(params));
+    nav.planner->setRegionMargin(0.005);
+    nav.planner->setSafetyMargin(0.003);
+    nav.planner->setBeamGapClearance(0.5);
+    expectReachedSafely(nav, nav.solve(600.0), "forest 1.2 seed 89");
+}
+
 TEST(FRTree, DrivesTheSamePathWhenEveryCoreIsBusy)
 {
     // Nothing FRTree decides may depend on the machine's load: Ipopt is bounded by iterations alone. The same
