@@ -1,7 +1,7 @@
 // Decomposition timings on the dense-forest scan (720 beams, 5 m, 75 trees in 15 x 5 m): one line-segment
 // decomposition against the scan's 720 end points (target: median <= 20 us), the seed variant, the visible
 // boundary, and one region sequence (three regions) against the visible boundary, along the ray and, at worst, with
-// every turn of the direction-aware regions tried.
+// every turn of the direction-aware regions tried; the boundary and the sequence also with beam_gap_clearance 0.5.
 #include <benchmark/benchmark.h>
 
 #include "../../tests/support/AnalyticScan.h"
@@ -13,13 +13,16 @@ using namespace ompl_frtree;
 
 namespace
 {
+    constexpr double kBeamGapShare = 0.5;
+
     struct Fixture
     {
         Scan scan = testing::denseForestScan();
         std::vector<Eigen::Vector2d> endPoints;
         std::vector<Eigen::Vector2d> boundary;
-        double angle{0.0};   // the beam that sees farthest
-        double length{0.0};  // min(its range, 3 m)
+        std::vector<Eigen::Vector2d> beamGapBoundary;  // with beam_gap_clearance 0.5 (shadow edges kept near)
+        double angle{0.0};                             // the beam that sees farthest
+        double length{0.0};                            // min(its range, 3 m)
 
         Fixture()
         {
@@ -34,6 +37,7 @@ namespace
             angle = scan.worldAngle(best);
             length = std::min(scan.hit(best) ? scan.ranges[best] : scan.maxRange, 3.0);
             boundary = visibleBoundaryPoints(scan);
+            beamGapBoundary = visibleBoundaryPoints(scan, 0.03, ConvexPolygon(), kBeamGapShare);
         }
     };
 
@@ -75,6 +79,15 @@ static void BM_VisibleBoundary(benchmark::State &state)
 }
 BENCHMARK(BM_VisibleBoundary)->Unit(benchmark::kMicrosecond);
 
+static void BM_VisibleBoundaryBeamGap(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(visibleBoundaryPoints(f.scan, 0.03, ConvexPolygon(), kBeamGapShare));
+    state.counters["points"] = static_cast<double>(f.beamGapBoundary.size());
+}
+BENCHMARK(BM_VisibleBoundaryBeamGap)->Unit(benchmark::kMicrosecond);
+
 static void BM_RegionSequence(benchmark::State &state)
 {
     const Fixture &f = fixture();
@@ -83,6 +96,15 @@ static void BM_RegionSequence(benchmark::State &state)
         benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.boundary));
 }
 BENCHMARK(BM_RegionSequence)->Unit(benchmark::kMicrosecond);
+
+static void BM_RegionSequenceBeamGap(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    const RegionSequenceBuilder builder;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.beamGapBoundary));
+}
+BENCHMARK(BM_RegionSequenceBeamGap)->Unit(benchmark::kMicrosecond);
 
 static void BM_RegionSequenceEveryTurnTried(benchmark::State &state)
 {
