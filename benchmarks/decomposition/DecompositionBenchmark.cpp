@@ -88,21 +88,27 @@ static void BM_VisibleBoundaryBeamGap(benchmark::State &state)
 }
 BENCHMARK(BM_VisibleBoundaryBeamGap)->Unit(benchmark::kMicrosecond);
 
+namespace
+{
+    // One region sequence along the farthest-seeing beam against the given boundary, timed.
+    void buildSequences(benchmark::State &state, const std::vector<Eigen::Vector2d> &boundary)
+    {
+        const Fixture &f = fixture();
+        const RegionSequenceBuilder builder;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, boundary));
+    }
+}  // namespace
+
 static void BM_RegionSequence(benchmark::State &state)
 {
-    const Fixture &f = fixture();
-    const RegionSequenceBuilder builder;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.boundary));
+    buildSequences(state, fixture().boundary);
 }
 BENCHMARK(BM_RegionSequence)->Unit(benchmark::kMicrosecond);
 
 static void BM_RegionSequenceBeamGap(benchmark::State &state)
 {
-    const Fixture &f = fixture();
-    const RegionSequenceBuilder builder;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(builder.build(f.scan.pose.position(), f.angle, f.length, f.beamGapBoundary));
+    buildSequences(state, fixture().beamGapBoundary);
 }
 BENCHMARK(BM_RegionSequenceBeamGap)->Unit(benchmark::kMicrosecond);
 
