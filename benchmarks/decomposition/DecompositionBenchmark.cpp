@@ -70,21 +70,32 @@ static void BM_SeedDecomposition720(benchmark::State &state)
 }
 BENCHMARK(BM_SeedDecomposition720)->Unit(benchmark::kMicrosecond);
 
+namespace
+{
+    // The visible boundary of the dense-forest scan with the given beam gap share, timed; the counter is its size.
+    void fillBoundaries(benchmark::State &state, double beamGapShare)
+    {
+        const Fixture &f = fixture();
+        std::size_t points = 0;
+        for (auto _ : state)
+        {
+            const auto boundary = visibleBoundaryPoints(f.scan, 0.03, ConvexPolygon(), beamGapShare);
+            points = boundary.size();
+            benchmark::DoNotOptimize(boundary.data());
+        }
+        state.counters["points"] = static_cast<double>(points);
+    }
+}  // namespace
+
 static void BM_VisibleBoundary(benchmark::State &state)
 {
-    const Fixture &f = fixture();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(visibleBoundaryPoints(f.scan));
-    state.counters["points"] = static_cast<double>(f.boundary.size());
+    fillBoundaries(state, 0.0);
 }
 BENCHMARK(BM_VisibleBoundary)->Unit(benchmark::kMicrosecond);
 
 static void BM_VisibleBoundaryBeamGap(benchmark::State &state)
 {
-    const Fixture &f = fixture();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(visibleBoundaryPoints(f.scan, 0.03, ConvexPolygon(), kBeamGapShare));
-    state.counters["points"] = static_cast<double>(f.beamGapBoundary.size());
+    fillBoundaries(state, kBeamGapShare);
 }
 BENCHMARK(BM_VisibleBoundaryBeamGap)->Unit(benchmark::kMicrosecond);
 

@@ -34,6 +34,22 @@ namespace
         return (a + t * e - p).norm();
     }
 
+    // How deep p lies inside the closed polygon through the points (crossing number; 0 outside).
+    double depthInside(const std::vector<Vector2d> &polygon, const Vector2d &p)
+    {
+        bool inside = false;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++)
+        {
+            const Vector2d &u = polygon[a], &v = polygon[b];
+            if ((u.y() > p.y()) != (v.y() > p.y()) &&
+                p.x() < u.x() + (p.y() - u.y()) * (v.x() - u.x()) / (v.y() - u.y()))
+                inside = !inside;
+            nearest = std::min(nearest, pointSegmentDistance(p, u, v));
+        }
+        return inside ? nearest : 0.0;
+    }
+
     // Euclidean distance from p to the polygon (0 inside, infinite when empty), from its vertices only.
     double distanceToPolygon(const ConvexPolygon &poly, const Vector2d &p)
     {
@@ -745,21 +761,7 @@ TEST(VisibleBoundary, ABeamGapClearanceKeepsATrunksFlankBehindAShadowEdge)
         const auto boundary = visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), share);
         double deepest = 0.0;
         for (int k = 0; k < 3600; ++k)
-        {
-            const Vector2d p = centre + radius * unitVector(2.0 * M_PI * k / 3600.0);
-            bool inside = false;
-            double nearest = std::numeric_limits<double>::infinity();
-            for (std::size_t a = 0, b = boundary.size() - 1; a < boundary.size(); b = a++)
-            {
-                const Vector2d &u = boundary[a], &v = boundary[b];
-                if ((u.y() > p.y()) != (v.y() > p.y()) &&
-                    p.x() < u.x() + (p.y() - u.y()) * (v.x() - u.x()) / (v.y() - u.y()))
-                    inside = !inside;
-                nearest = std::min(nearest, pointSegmentDistance(p, u, v));
-            }
-            if (inside)
-                deepest = std::max(deepest, nearest);
-        }
+            deepest = std::max(deepest, depthInside(boundary, centre + radius * unitVector(2.0 * M_PI * k / 3600.0)));
         return deepest;
     };
     EXPECT_GT(intrusion(0.0), 0.015);
