@@ -60,7 +60,8 @@ namespace ompl_frtree
             {"max_acceleration", 0.0, 0.05, 20.0},  {"max_yaw_acceleration", 0.0, 0.05, 30.0},
             {"planning_latency", 0.0, 0.01, 2.0},   {"region_margin", 0.005, 0.001, 0.1},
             {"start_clearance", 0.0, 0.005, 0.1},   {"tight_way_cost", 0.0, 0.5, 10.0},
-            {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0}};
+            {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0},
+            {"sequence_length", 1.0, 0.1, 5.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -144,6 +145,8 @@ namespace ompl_frtree
                              declaredRange("branch_switch_cost"));
         declareParam<double>("cost_to_go_weight", this, &FRTree::setCostToGoWeight, &FRTree::getCostToGoWeight,
                              declaredRange("cost_to_go_weight"));
+        declareParam<double>("sequence_length", this, &FRTree::setSequenceLength, &FRTree::getSequenceLength,
+                             declaredRange("sequence_length"));
         declareParam<double>("tight_way_cost", this, &FRTree::setTightWayCost, &FRTree::getTightWayCost,
                              declaredRange("tight_way_cost"));
         declareParam<double>("cost_to_go_resolution", this, &FRTree::setCostToGoResolution,
@@ -421,6 +424,15 @@ namespace ompl_frtree
     double FRTree::getCostToGoWeight() const
     {
         return impl_->costToGoWeight;
+    }
+    void FRTree::setSequenceLength(double length)
+    {
+        requireInRange(length, "sequence_length");
+        impl_->sequenceParams.maxLength = length;
+    }
+    double FRTree::getSequenceLength() const
+    {
+        return impl_->sequenceParams.maxLength;
     }
     void FRTree::setTightWayCost(double cost)
     {

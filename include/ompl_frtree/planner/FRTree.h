@@ -289,6 +289,12 @@ namespace ompl_frtree
         void setCostToGoWeight(double weight);
         /** \brief The cost-to-go weight. */
         double getCostToGoWeight() const;
+        /** \brief How far along a direction its region sequence reaches at most (m, default 3): d = min(free
+            length, this), and the robot replans at C(Q_B), about 0.55 d out. Throws ompl::Exception outside
+            [1, 5]. */
+        void setSequenceLength(double length);
+        /** \brief The sequence length (m). */
+        double getSequenceLength() const;
         /** \brief Global choice: ways nearer a seen point than the footprint's circumscribed radius (the room it
             needs to turn) count up to 1 + \e cost times their length in the cost-to-go, as behind a costmap's
             inflation layer (default 2; 0: every way its length). Throws ompl::Exception outside [0, 10]. */
