@@ -320,10 +320,12 @@ namespace ompl_frtree
             /** \brief The most row \e row of region \e region is tightened. */
             double maxMargin(int region, int row) const { return region == 0 ? startRowLimits[row] : INFINITY; }
         };
-        Schedule schedule(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible) const;
+        Schedule schedule(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible,
+                          bool pivot) const;
         CorridorNlpSetup nlpSetup(const CorridorProblem &problem, const Schedule &s) const;
         OptimizationResult solve(const CorridorProblem &problem, const Trajectory *warmStart);
-        OptimizationResult solveScheduled(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible);
+        OptimizationResult solveScheduled(const CorridorProblem &problem, const Trajectory *warmStart, bool reversible,
+                                          bool pivot = false);
     };
 
     void CorridorOptimizer::Impl::initializeIpopt()
@@ -542,15 +544,20 @@ namespace ompl_frtree
 
     CorridorOptimizer::Impl::Schedule CorridorOptimizer::Impl::schedule(const CorridorProblem &problem,
                                                                         const Trajectory *warmStart,
-                                                                        bool reversible) const
+                                                                        bool reversible, bool pivot) const
     {
         ReferenceOptions options;
         options.reversible = reversible;
+        options.pivot = pivot;
+        options.pivotClearance = params.margin;
         options.endClearance = 0.5 * footprint.minimumWidth();
         options.comfortSlack = params.handOverComfortSlack;
         options.yawStep = params.handOverYawStep;
         options.yawRange = params.handOverYawRange;
         const CorridorReference reference(problem, footprint, options);
+        Schedule s;
+        if (!reference.constructed())
+            return s;  // no steps: nothing to solve
         const std::vector<double> durations =
             reference.segmentDurations(params.nominalSpeedRatio * maxSpeed, params.nominalYawRateRatio * maxYawRate);
         double horizon = 0.0;
@@ -567,7 +574,6 @@ namespace ompl_frtree
         const int regionCount = static_cast<int>(problem.corridor.size());
         const int wanted = static_cast<int>(
             std::ceil(reference.length() / params.knotSpacing + reference.totalRotation() / params.knotYawSpacing));
-        Schedule s;
         s.steps = std::max(std::clamp(wanted, params.minSteps, params.maxSteps), regionCount + (problem.goal ? 1 : 0));
         s.dt = horizon / s.steps;
         const std::vector<int> handOvers = reference.handOverKnots(durations, s.steps, problem.goal.has_value());
@@ -576,7 +582,7 @@ namespace ompl_frtree
         s.knots = reference.knots(handOvers, s.steps);
         if (warmStart != nullptr && warmStart->knots.size() >= 2)
             s.knots = warmKnots(*warmStart, problem, s.dt, s.knots);
-        else
+        else if (!pivot)  // a pivoting reference lies in the corridor as it stands; smoothing could move it out
         {
             unwrapYaws(s.knots, problem.start.yaw);
             CorridorReference::smooth(s.knots, s.assignment, problem.corridor, problem.target, problem.goal.has_value(),
@@ -611,25 +617,35 @@ namespace ompl_frtree
     {
         // A unicycle's reference drives forward; where that fails and it may reverse, a reference that backs up
         // where the way lies behind it (in a tight spot it has no room to turn round first).
+        // An omnidirectional robot whose reference fails starts again from one that is feasible by construction
+        // (it turns only where the footprint fits the whole turn): Ipopt, started from a reference that turns
+        // the body across a tight region's edge, can end in a local infeasibility although a way exists.
         const bool omnidirectional = model == RobotModel::Omnidirectional;
         OptimizationResult result = solveScheduled(problem, warmStart, omnidirectional);
-        if (result.success || omnidirectional || !params.allowReverse || result.message == "stopped")
+        if (result.success || result.message == "stopped" ||
+            (omnidirectional ? warmStart != nullptr : !params.allowReverse))
             return result;
-        OptimizationResult backing = solveScheduled(problem, warmStart, true);
-        backing.iterations += result.iterations;
-        backing.solves += result.solves;
-        if (backing.success)
-            return backing;
-        result.iterations = backing.iterations;
-        result.solves = backing.solves;
+        OptimizationResult second = solveScheduled(problem, warmStart, true, omnidirectional);
+        second.iterations += result.iterations;
+        second.solves += result.solves;
+        if (second.success)
+            return second;
+        result.iterations = second.iterations;
+        result.solves = second.solves;
         return result;
     }
 
     OptimizationResult CorridorOptimizer::Impl::solveScheduled(const CorridorProblem &problem,
-                                                               const Trajectory *warmStart, bool reversible)
+                                                               const Trajectory *warmStart, bool reversible,
+                                                               bool pivot)
     {
         OptimizationResult result;
-        Schedule s = schedule(problem, warmStart, reversible);
+        Schedule s = schedule(problem, warmStart, reversible, pivot);
+        if (s.steps == 0)
+        {
+            result.message = "the footprint fits no turn or hand-over of a pivoting reference";
+            return result;
+        }
         CorridorNlpSetup setup = nlpSetup(problem, s);
         ConstraintSet selected;
         const std::size_t lastFree = problem.goal ? s.steps - 1 : s.steps;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace ompl_frtree
 {
@@ -33,11 +35,139 @@ namespace ompl_frtree
             }
             return std::max(0.0, t);
         }
+
+        /** \brief Headings of a turn are checked this far apart: the 0.36 m corner of the default box moves 0.1 mm
+            past a region's edge at most in between, far less than any clearance. */
+        constexpr double kTurnStep = M_PI / 90.0;
+
+        /** \brief True iff the footprint at \e p keeps \e clearance inside \e region at every heading from \e from
+            to \e to. */
+        bool fitsTurn(const ConvexPolygon &region, const Footprint &footprint, const Eigen::Vector2d &p, double from,
+                      double to, double clearance)
+        {
+            const int n = 1 + static_cast<int>(std::ceil(std::abs(to - from) / kTurnStep));
+            for (int k = 0; k <= n; ++k)
+                if (region.footprintSlack(footprint, Pose2(p, from + (to - from) * k / n)) < clearance)
+                    return false;
+            return true;
+        }
+
+        /** \brief The point of \e region farthest inside it where the footprint keeps \e clearance at every heading
+            from \e from to \e to (kTurnStep apart): the Chebyshev centre of the intersection over those headings of
+            the region shrunk by the turned footprint's support (each convex, so the intersection is). */
+        std::optional<Eigen::Vector2d> turnPoint(const ConvexPolygon &region, const Footprint &footprint, double from,
+                                                 double to, double clearance)
+        {
+            const int n = 1 + static_cast<int>(std::ceil(std::abs(to - from) / kTurnStep));
+            std::vector<HalfPlane> rows;
+            for (int k = 0; k <= n; ++k)
+            {
+                const Eigen::Matrix2d r = Pose2(0.0, 0.0, from + (to - from) * k / n).rotation();
+                for (const HalfPlane &h : region.halfPlanes())
+                {
+                    double support = -std::numeric_limits<double>::infinity();
+                    for (const Eigen::Vector2d &v : footprint.vertices())
+                        support = std::max(support, h.normal.dot(r * v));
+                    rows.push_back({h.normal, h.offset - support - clearance});
+                }
+            }
+            const ConvexPolygon feasible = ConvexPolygon::fromHalfPlanes(rows, region.boundingBox());
+            if (feasible.isEmpty())
+                return std::nullopt;
+            return feasible.chebyshevBall().center;
+        }
+
+        /** \brief The best placement in \e region at the heading nearest \e yaw (either way, kTurnStep apart) where
+            the footprint keeps \e clearance; none if it fits at no heading. */
+        std::optional<Pose2> nearestFit(const ConvexPolygon &region, const Footprint &footprint, double yaw,
+                                        double clearance)
+        {
+            const int steps = static_cast<int>(std::round(M_PI / kTurnStep));
+            for (int j = 0; j <= steps; ++j)
+                for (const double sign : {1.0, -1.0})
+                {
+                    const double heading = yaw + sign * j * kTurnStep;
+                    const FootprintPlacement p = region.bestFootprintPlacement(footprint, 0, {heading});
+                    if (p.slack >= clearance)
+                        return Pose2(p.pose.position(), heading);
+                }
+            return std::nullopt;
+        }
+
+        /** \brief \e from translated towards \e target as far as the footprint keeps \e clearance in \e region
+            (\e from itself if it does not). */
+        Pose2 towards(const ConvexPolygon &region, const Footprint &footprint, const Pose2 &from,
+                      const Eigen::Vector2d &target, double clearance)
+        {
+            const Eigen::Vector2d d = target - from.position();
+            double t = 1.0;
+            const ConvexPolygon body = footprint.polygonAt(from);
+            for (const Eigen::Vector2d &w : body.vertices())
+                t = std::min(t, clipFraction(region, w, w + d, clearance));
+            return Pose2(from.position() + t * d, from.yaw);
+        }
+
+        /** \brief A turn that no single point holds is made in parts of at most this much (rad), each in place. */
+        constexpr double kStairStep = M_PI / 18.0;
+
+        /** \brief The turn from \e from to \e to in \e parts equal parts, each made in place at its turnPoint and
+            joined by translations (both ends of each lie where the footprint fits that heading: convex, so the
+            translation does too). None if a part fits nowhere. */
+        std::optional<std::vector<Pose2>> stairs(const ConvexPolygon &region, const Footprint &footprint, double from,
+                                                 double to, int parts, double clearance)
+        {
+            std::vector<Pose2> way;
+            for (int k = 0; k < parts; ++k)
+            {
+                const double a = from + (to - from) * k / parts, b = from + (to - from) * (k + 1) / parts;
+                const std::optional<Eigen::Vector2d> p = turnPoint(region, footprint, a, b, clearance);
+                if (!p)
+                    return std::nullopt;
+                way.emplace_back(*p, a);
+                way.emplace_back(*p, b);
+            }
+            return way;
+        }
+
+        /** \brief The poses between \e enter and \e leave (both in \e region) of a way that translates and turns
+            in place where the footprint fits the turn: at \e enter or \e leave, else at one point, else in parts
+            of kStairStep, either way round. \e leave's heading is unwrapped to the turn made. None if no part of
+            the turn fits anywhere. */
+        std::optional<std::vector<Pose2>> turnWay(const ConvexPolygon &region, const Footprint &footprint,
+                                                  const Pose2 &enter, Pose2 &leave, double clearance)
+        {
+            const double d = leave.yaw - enter.yaw;
+            if (std::abs(d) < 1e-12)
+                return std::vector<Pose2>{};
+            const double turns[2] = {d, d - std::copysign(2.0 * M_PI, d)};
+            for (const double turn : turns)
+                for (const Eigen::Vector2d &p : {enter.position(), leave.position()})
+                    if (fitsTurn(region, footprint, p, enter.yaw, enter.yaw + turn, clearance))
+                    {
+                        leave.yaw = enter.yaw + turn;
+                        return std::vector<Pose2>{Pose2(p, p == enter.position() ? leave.yaw : enter.yaw)};
+                    }
+            for (const double turn : turns)
+                for (const int parts : {1, static_cast<int>(std::ceil(std::abs(turn) / kStairStep))})
+                    if (std::optional<std::vector<Pose2>> way =
+                            stairs(region, footprint, enter.yaw, enter.yaw + turn, parts, clearance))
+                    {
+                        leave.yaw = enter.yaw + turn;
+                        return way;
+                    }
+            return std::nullopt;
+        }
     }  // namespace
 
     CorridorReference::CorridorReference(const CorridorProblem &problem, const Footprint &footprint,
                                          const ReferenceOptions &options)
+        : turnRadius_(footprint.circumscribedRadius())
     {
+        if (options.pivot)
+        {
+            constructed_ = buildPivoting(problem, footprint, options.pivotClearance);
+            return;
+        }
         const std::vector<ConvexPolygon> &corridor = problem.corridor;
         const bool given = problem.handOverPoses.size() + 1 == corridor.size();
         points_.push_back(problem.start.position());
@@ -81,6 +211,44 @@ namespace ompl_frtree
         }
         anchorYaws_.push_back(problem.goal ? unwrapNear(problem.goal->yaw, directions.back(), 2.0 * M_PI)
                                            : directions.back());
+    }
+
+    bool CorridorReference::buildPivoting(const CorridorProblem &problem, const Footprint &footprint,
+                                          double clearance)
+    {
+        const std::vector<ConvexPolygon> &corridor = problem.corridor;
+        Pose2 at = problem.start;
+        points_.assign(1, at.position());
+        anchorYaws_.assign(1, at.yaw);
+        for (std::size_t i = 0; i < corridor.size(); ++i)
+        {
+            std::optional<Pose2> next;
+            if (i + 1 < corridor.size())
+                next = nearestFit(corridor[i].intersection(corridor[i + 1]), footprint, at.yaw, clearance);
+            else if (problem.goal)
+                next = *problem.goal;
+            else
+                next = towards(corridor[i], footprint, at, problem.target, clearance);
+            if (!next)
+                return false;
+            std::optional<std::vector<Pose2>> way = turnWay(corridor[i], footprint, at, *next, clearance);
+            if (!way)
+                return false;
+            turns_.push_back(std::move(*way));
+            points_.push_back(next->position());
+            anchorYaws_.push_back(next->yaw);
+            at = *next;
+        }
+        return true;
+    }
+
+    std::vector<Pose2> CorridorReference::leg(std::size_t i) const
+    {
+        std::vector<Pose2> poses{Pose2(points_[i], anchorYaws_[i])};
+        if (i < turns_.size())
+            poses.insert(poses.end(), turns_[i].begin(), turns_[i].end());
+        poses.emplace_back(points_[i + 1], anchorYaws_[i + 1]);
+        return poses;
     }
 
     void CorridorReference::fitHandOver(std::size_t i, const ConvexPolygon &intersection, const Footprint &footprint,
@@ -158,15 +326,23 @@ namespace ompl_frtree
     {
         double total = 0.0;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-            total += (points_[i + 1] - points_[i]).norm();
+        {
+            const std::vector<Pose2> poses = leg(i);
+            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
+                total += (poses[j + 1].position() - poses[j].position()).norm();
+        }
         return total;
     }
 
     double CorridorReference::totalRotation() const
     {
         double total = 0.0;
-        for (std::size_t i = 0; i + 1 < anchorYaws_.size(); ++i)
-            total += std::abs(anchorYaws_[i + 1] - anchorYaws_[i]);
+        for (std::size_t i = 0; i + 1 < points_.size(); ++i)
+        {
+            const std::vector<Pose2> poses = leg(i);
+            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
+                total += std::abs(poses[j + 1].yaw - poses[j].yaw);
+        }
         return total;
     }
 
@@ -174,8 +350,14 @@ namespace ompl_frtree
     {
         std::vector<double> durations;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-            durations.push_back(std::max((points_[i + 1] - points_[i]).norm() / speed,
-                                         std::abs(anchorYaws_[i + 1] - anchorYaws_[i]) / yawRate));
+        {
+            const std::vector<Pose2> poses = leg(i);
+            double duration = 0.0;
+            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
+                duration += std::max((poses[j + 1].position() - poses[j].position()).norm() / speed,
+                                     std::abs(poses[j + 1].yaw - poses[j].yaw) / yawRate);
+            durations.push_back(duration);
+        }
         return durations;
     }
 
@@ -224,12 +406,30 @@ namespace ompl_frtree
             const int from = anchorsAt[i], to = anchorsAt[i + 1];
             // A segment without knots of its own (the last hand-over is the last knot) keeps its start point.
             for (int k = from; k <= to && to > from; ++k)
-            {
-                const double t = static_cast<double>(k - from) / (to - from);
-                knots[k] = Pose2(points_[i] + t * (points_[i + 1] - points_[i]),
-                                 anchorYaws_[i] + t * (anchorYaws_[i + 1] - anchorYaws_[i]));
-            }
+                knots[k] = along(i, static_cast<double>(k - from) / (to - from));
         }
         return knots;
+    }
+
+    Pose2 CorridorReference::along(std::size_t i, double t) const
+    {
+        // Along leg i by the way its footprint's farthest corner moves (translation plus turn at the circumscribed
+        // radius); a leg of one segment is interpolated linearly, as the corner's way is then proportional.
+        const std::vector<Pose2> poses = leg(i);
+        std::vector<double> ways;
+        double total = 0.0;
+        for (std::size_t j = 0; j + 1 < poses.size(); ++j)
+        {
+            ways.push_back((poses[j + 1].position() - poses[j].position()).norm() +
+                           turnRadius_ * std::abs(poses[j + 1].yaw - poses[j].yaw));
+            total += ways.back();
+        }
+        double rest = t * total;
+        std::size_t j = 0;
+        while (j + 1 < ways.size() && rest > ways[j])
+            rest -= ways[j++];
+        const double u = ways.size() == 1 ? t : ways[j] > 0.0 ? std::min(1.0, rest / ways[j]) : 1.0;
+        const Pose2 &a = poses[j], &b = poses[j + 1];
+        return Pose2(a.position() + u * (b.position() - a.position()), a.yaw + u * (b.yaw - a.yaw));
     }
 }  // namespace ompl_frtree

@@ -669,3 +669,88 @@ TEST(Optimization, UnicycleBacksOutOfASpotTooTightToTurnRoundIn)
     CorridorOptimizer forward(jackal, RobotModel::Unicycle, 1.0, 2.0, forwardOnly);
     EXPECT_FALSE(forward.solve(p).success);
 }
+
+namespace
+{
+    // A window FRTree drove into in forest 1.0 seed 30 (density 1.0, seed 30, printed at full precision): the robot
+    // at 1.03 rad under way, the three regions ahead between trunks. The turning reference swings the body across
+    // the regions' edges and Ipopt ends in a local infeasibility ("restoration failed"), although the body can turn
+    // in the first two regions (Chebyshev radii 0.43 and 0.47 m against its 0.36 m circumscribed radius).
+    CorridorProblem forestWindow()
+    {
+        const auto region = [](std::vector<Vector2d> vertices) { return ConvexPolygon::fromPoints(vertices); };
+        CorridorProblem p = problem(
+            Pose2(10.026631245224545, 4.3806350600471973, 1.0267480875298027),
+            {region({{10.118457819693509, 4.8864058519042315}, {9.2975272720160849, 4.260382601861747},
+                     {9.8052182356053716, 3.9532570476051632}, {10.567996229089342, 3.9176633647005246},
+                     {10.653542603010548, 4.1861739202405639}, {10.751570715726317, 4.5034068169669652}}),
+             region({{10.336407447756578, 3.7981310630715086}, {10.941642485662852, 4.5765406828201831},
+                     {10.765458802902668, 4.9877977844036119}, {10.340301566167287, 4.9900221136887559},
+                     {9.9767839808862728, 4.9868087573542166}, {9.7488908059041535, 4.4420028377666378},
+                     {9.9441682888715768, 3.9861759961912782}, {10.060237721221053, 3.92982909720152}}),
+             region({{11.225747123443222, 4.9762778571207269}, {10.741904647390784, 4.9900400679880494},
+                     {10.220089321557779, 4.9881305634886308}, {10.239943892696669, 4.2058595466407578},
+                     {10.793693584235497, 4.3211529560969995}, {11.23959846708774, 4.4305342799008001}})},
+            {10.702127724301272, 4.6468455409971643});
+        p.startVelocity = Eigen::Vector3d(0.35647602151794056, -0.1829352883327402, -0.030408056686525714);
+        return p;
+    }
+
+    // Every knot of the pivoting reference of \e p keeps the clearance in each region it is assigned to.
+    void expectPivotingReferenceInside(const CorridorProblem &p, double clearance)
+    {
+        ReferenceOptions options;
+        options.pivot = true;
+        options.pivotClearance = clearance;
+        const CorridorReference reference(p, kRobot, options);
+        ASSERT_TRUE(reference.constructed());
+        const int steps = 40;
+        const std::vector<int> handOvers =
+            reference.handOverKnots(reference.segmentDurations(0.5, 0.75), steps, p.goal.has_value());
+        const std::vector<RegionAssignment> assignment = CorridorReference::assignment(handOvers, steps);
+        const std::vector<Pose2> knots = reference.knots(handOvers, steps);
+        for (int k = 1; k <= steps; ++k)
+            for (int r = assignment[k].first; r <= assignment[k].last; ++r)
+                EXPECT_GE(p.corridor[r].footprintSlack(kRobot, knots[k]), clearance - 1e-9)
+                    << "knot " << k << " (" << knots[k].x << ", " << knots[k].y << ", " << knots[k].yaw
+                    << ") region " << r;
+    }
+}  // namespace
+
+TEST(Optimization, OmnidirectionalStartsAgainFromAReferenceThatTurnsWhereItFits)
+{
+    // The window of forest 1.0 seed 30 is solved (from the pivoting reference, after the turning one fails) and
+    // stays in its corridor; without the second start FRTree gave that node up and drove 19.5 m instead of 15.5.
+    OptimizerParams params;
+    params.margin = 0.005;
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate, params);
+    const CorridorProblem p = forestWindow();
+    const OptimizationResult result = optimizer.solve(p);
+    ASSERT_TRUE(result.success) << result.message;
+    expectInsideCorridor(result.trajectory, p.corridor);
+    EXPECT_LT((result.trajectory.knots.back().position() - p.target).norm(), 0.2);
+}
+
+TEST(Optimization, PivotingReferenceLiesInTheCorridorOrIsNotBuilt)
+{
+    // By construction every knot keeps the clearance in its regions: in the forest window, and from a 1 m square
+    // room up a 0.45 m slot (hand-over 0.65 m tall), where the body lies across the slot at the start and can turn
+    // the quarter only near the room's centre (not at the start, 0.25 m off the floor, nor at the hand-over, 0.325 m
+    // below the ceiling, both nearer than its 0.36 m reach); with a fixed goal too. Where the footprint fits no
+    // hand-over (a 0.3 m wide corridor for the 0.4 m wide body) there is no such reference.
+    expectPivotingReferenceInside(forestWindow(), 0.005);
+    CorridorProblem slot =
+        problem(Pose2(0.35, 0.25, 0.0), {box(0.0, 0.0, 1.0, 1.0), box(0.275, 0.35, 0.725, 2.0)}, {0.5, 1.8});
+    expectPivotingReferenceInside(slot, 0.005);
+    slot.goal = Pose2(0.5, 1.5, M_PI / 2.0);
+    expectPivotingReferenceInside(slot, 0.005);
+    ReferenceOptions options;
+    options.pivot = true;
+    options.pivotClearance = 0.005;
+    const CorridorReference turning(slot, kRobot, options);
+    ASSERT_EQ(turning.points().size(), 3u);
+    EXPECT_NEAR(turning.anchorYaws()[1], M_PI / 2.0, 0.1);  // up the slot
+    const CorridorProblem narrow =
+        problem(Pose2(0.4, 0.0, 0.0), {box(0.0, -0.5, 1.0, 0.5), box(0.8, -0.15, 2.0, 0.15)}, {1.8, 0.0});
+    EXPECT_FALSE(CorridorReference(narrow, kRobot, options).constructed());
+}

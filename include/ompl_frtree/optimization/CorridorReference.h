@@ -23,6 +23,14 @@ namespace ompl_frtree
         double comfortSlack{0.05};
         double yawStep{M_PI / 36.0};  ///< heading search step (rad)
         double yawRange{M_PI / 2.0};  ///< heading search range (+-) around the bisector (rad)
+        /** \brief A reference feasible by construction (omnidirectional robots): each hand-over at the heading
+            nearest the one before where the footprint fits it with \e pivotClearance, and in each region the turn
+            made where the footprint keeps that clearance at every heading of the turn (where the region is
+            entered, where it is left, or at its Chebyshev centre), the rest pure translation. Regions are
+            convex, so the whole reference lies in the corridor. CorridorReference::constructed() tells whether
+            every hand-over and turn fitted. */
+        bool pivot{false};
+        double pivotClearance{0.0};  ///< the footprint's least slack along a pivoting reference (m)
     };
 
     /** \brief The reference path through a corridor Q_0..Q_{m-1} that seeds the optimization: the polyline
@@ -40,6 +48,10 @@ namespace ompl_frtree
         /** \brief Build the reference for \e problem; its corridor must be non-empty with overlapping consecutive
             regions (CorridorOptimizer checks this first). */
         CorridorReference(const CorridorProblem &problem, const Footprint &footprint, const ReferenceOptions &options);
+
+        /** \brief False iff a pivoting reference (ReferenceOptions::pivot) could not be built: a hand-over or a
+            turn the footprint does not fit. Always true otherwise. */
+        bool constructed() const { return constructed_; }
 
         /** \brief The polyline points (m + 1 of them for m regions). */
         const std::vector<Eigen::Vector2d> &points() const { return points_; }
@@ -84,8 +96,21 @@ namespace ompl_frtree
         void fitHandOver(std::size_t i, const ConvexPolygon &intersection, const Footprint &footprint,
                          const ReferenceOptions &options);
 
+        /** \brief Builds the pivoting reference (ReferenceOptions::pivot); false if a hand-over or turn does not
+            fit. */
+        bool buildPivoting(const CorridorProblem &problem, const Footprint &footprint, double clearance);
+
+        /** \brief Leg i (in Q_i): point i, its turning poses, point i + 1. */
+        std::vector<Pose2> leg(std::size_t i) const;
+
+        /** \brief The pose at fraction \e t in [0, 1] of leg i. */
+        Pose2 along(std::size_t i, double t) const;
+
         std::vector<Eigen::Vector2d> points_;
         std::vector<double> anchorYaws_;
+        std::vector<std::vector<Pose2>> turns_;  ///< per leg, the poses between its ends (pivoting only)
+        double turnRadius_;  ///< the footprint's circumscribed radius (m)
+        bool constructed_{true};
     };
 }  // namespace ompl_frtree
 
