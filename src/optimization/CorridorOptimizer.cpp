@@ -617,13 +617,13 @@ namespace ompl_frtree
     {
         // A unicycle's reference drives forward; where that fails and it may reverse, a reference that backs up
         // where the way lies behind it (in a tight spot it has no room to turn round first).
-        // An omnidirectional robot whose reference fails starts again from one that is feasible by construction
-        // (it turns only where the footprint fits the whole turn): Ipopt, started from a reference that turns
-        // the body across a tight region's edge, can end in a local infeasibility although a way exists.
+        // With pivotRetry an omnidirectional robot whose reference fails starts again from one that is feasible by
+        // construction (it turns only where the footprint fits the whole turn): Ipopt, started from a reference
+        // that turns the body across a tight region's edge, can end in a local infeasibility although a way exists.
         const bool omnidirectional = model == RobotModel::Omnidirectional;
         OptimizationResult result = solveScheduled(problem, warmStart, omnidirectional);
         if (result.success || result.message == "stopped" ||
-            (omnidirectional ? warmStart != nullptr : !params.allowReverse))
+            (omnidirectional ? !params.pivotRetry || warmStart != nullptr : !params.allowReverse))
             return result;
         OptimizationResult second = solveScheduled(problem, warmStart, true, omnidirectional);
         second.iterations += result.iterations;

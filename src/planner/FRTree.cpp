@@ -131,6 +131,8 @@ namespace ompl_frtree
                              declaredRange("region_margin"));
         declareParam<double>("beam_gap_clearance", this, &FRTree::setBeamGapClearance, &FRTree::getBeamGapClearance,
                              declaredRange("beam_gap_clearance"));
+        declareParam<bool>("pivoting_reference", this, &FRTree::setPivotingReference, &FRTree::getPivotingReference,
+                           "0,1");
         declareParam<bool>("hand_over_repair", this, &FRTree::setHandOverRepair, &FRTree::getHandOverRepair, "0,1");
         declareParam<bool>("direction_aware_regions", this, &FRTree::setDirectionAwareRegions,
                            &FRTree::getDirectionAwareRegions, "0,1");
@@ -343,6 +345,14 @@ namespace ompl_frtree
     double FRTree::getBeamGapClearance() const
     {
         return impl_->treeParams.beamGapShare;
+    }
+    void FRTree::setPivotingReference(bool pivot)
+    {
+        impl_->optimizerParams.pivotRetry = pivot;
+    }
+    bool FRTree::getPivotingReference() const
+    {
+        return impl_->optimizerParams.pivotRetry;
     }
     void FRTree::setHandOverRepair(bool repair)
     {

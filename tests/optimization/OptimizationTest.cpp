@@ -719,12 +719,15 @@ namespace
 
 TEST(Optimization, OmnidirectionalStartsAgainFromAReferenceThatTurnsWhereItFits)
 {
-    // The window of forest 1.0 seed 30 is solved (from the pivoting reference, after the turning one fails) and
-    // stays in its corridor; without the second start FRTree gave that node up and drove 19.5 m instead of 15.5.
+    // The window of forest 1.0 seed 30 is solved with pivotRetry (from the pivoting reference, after the turning
+    // one fails) and stays in its corridor; without it the solve fails, and FRTree (pivoting_reference 0) gives
+    // that node up and drives 19.5 m instead of 15.7.
     OptimizerParams params;
     params.margin = 0.005;
-    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate, params);
     const CorridorProblem p = forestWindow();
+    EXPECT_FALSE(CorridorOptimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate, params).solve(p).success);
+    params.pivotRetry = true;
+    CorridorOptimizer optimizer(kRobot, RobotModel::Omnidirectional, kMaxSpeed, kMaxYawRate, params);
     const OptimizationResult result = optimizer.solve(p);
     ASSERT_TRUE(result.success) << result.message;
     expectInsideCorridor(result.trajectory, p.corridor);

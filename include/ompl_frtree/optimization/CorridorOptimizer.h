@@ -78,6 +78,11 @@ namespace ompl_frtree
         /** \brief Unicycle only: allow negative forward speed. */
         bool allowReverse{true};
 
+        /** \brief Omnidirectional only: a cold solve that fails is tried once more from a pivoting reference
+            (ReferenceOptions::pivot), which lies in the corridor by construction. Off by default: FRTree's
+            navigation with it was measured no better (docs/benchmarks.md, "A second start for the optimizer"). */
+        bool pivotRetry{false};
+
         /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. Solves are bounded by iterations
             alone by default (maxCpuTime 0: no CPU-time limit), so no outcome depends on the machine's load. */
         int maxIterations{100};
@@ -178,8 +183,9 @@ namespace ompl_frtree
         is checked densely (checkInCorridor). A failed check grows the margin. Each such re-solve starts from the
         last solution and its multipliers. A unicycle's reference drives forward; where that fails and it may
         reverse (allowReverse), the problem is solved once more from a reference that backs up where the way lies
-        behind it (a spot too tight to turn round in). Success is never reported for a trajectory that leaves the
-        corridor.
+        behind it (a spot too tight to turn round in); with pivotRetry an omnidirectional robot's cold solve that
+        fails is tried once more from a reference that turns only where the footprint fits the turn. Success is never
+        reported for a trajectory that leaves the corridor.
 
         Bad input (empty corridor, an empty region, disjoint consecutive regions, the start footprint outside the
         first region, a goal outside the last, NaN anywhere) never throws: solve() returns success = false with a

@@ -236,6 +236,12 @@ namespace ompl_frtree
         void setBeamGapClearance(double share);
         /** \brief The share of the beams' gap hits move towards the sensor by. */
         double getBeamGapClearance() const;
+        /** \brief pivoting_reference (off by default): an omnidirectional robot's trajectory optimization that
+            fails is tried once more from a reference that turns only where the footprint fits the turn
+            (OptimizerParams::pivotRetry). */
+        void setPivotingReference(bool pivot);
+        /** \brief Whether failed optimizations start again from a pivoting reference. */
+        bool getPivotingReference() const;
         /** \brief Grow the hand-over Q_A -> Q_B until it can hold the robot: where Q_A ∩ Q_B is smaller or
             narrower than the footprint, Q_B's sub-segment reaches back along the direction
             (RegionSequenceParams::handOverArea), instead of the child being pruned at once. */
