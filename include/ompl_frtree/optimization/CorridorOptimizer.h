@@ -80,7 +80,8 @@ namespace ompl_frtree
 
         /** \brief Omnidirectional only: a cold solve that fails is tried once more from a pivoting reference
             (ReferenceOptions::pivot), which lies in the corridor by construction. Off by default: FRTree's
-            navigation with it was measured no better (docs/benchmarks.md, "A second start for the optimizer"). */
+            navigation with it was measured no better (docs/benchmarks.md, "Shorter sequences and a second start for
+            the optimizer"). */
         bool pivotRetry{false};
 
         /** \brief Ipopt: iteration limit, CPU-time limit (s) and print level. Solves are bounded by iterations
