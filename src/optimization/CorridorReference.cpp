@@ -322,15 +322,21 @@ namespace ompl_frtree
             }
     }
 
+    template <typename StepCost>
+    double CorridorReference::legSum(std::size_t i, StepCost cost) const
+    {
+        const std::vector<Pose2> poses = leg(i);
+        double total = 0.0;
+        for (std::size_t j = 0; j + 1 < poses.size(); ++j)
+            total += cost(poses[j], poses[j + 1]);
+        return total;
+    }
+
     double CorridorReference::length() const
     {
         double total = 0.0;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-        {
-            const std::vector<Pose2> poses = leg(i);
-            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
-                total += (poses[j + 1].position() - poses[j].position()).norm();
-        }
+            total += legSum(i, [](const Pose2 &a, const Pose2 &b) { return (b.position() - a.position()).norm(); });
         return total;
     }
 
@@ -338,11 +344,7 @@ namespace ompl_frtree
     {
         double total = 0.0;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-        {
-            const std::vector<Pose2> poses = leg(i);
-            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
-                total += std::abs(poses[j + 1].yaw - poses[j].yaw);
-        }
+            total += legSum(i, [](const Pose2 &a, const Pose2 &b) { return std::abs(b.yaw - a.yaw); });
         return total;
     }
 
@@ -350,14 +352,12 @@ namespace ompl_frtree
     {
         std::vector<double> durations;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-        {
-            const std::vector<Pose2> poses = leg(i);
-            double duration = 0.0;
-            for (std::size_t j = 0; j + 1 < poses.size(); ++j)
-                duration += std::max((poses[j + 1].position() - poses[j].position()).norm() / speed,
-                                     std::abs(poses[j + 1].yaw - poses[j].yaw) / yawRate);
-            durations.push_back(duration);
-        }
+            durations.push_back(legSum(i,
+                                       [&](const Pose2 &a, const Pose2 &b)
+                                       {
+                                           return std::max((b.position() - a.position()).norm() / speed,
+                                                           std::abs(b.yaw - a.yaw) / yawRate);
+                                       }));
         return durations;
     }
 

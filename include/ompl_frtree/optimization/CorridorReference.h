@@ -25,8 +25,9 @@ namespace ompl_frtree
         double yawRange{M_PI / 2.0};  ///< heading search range (+-) around the bisector (rad)
         /** \brief A reference feasible by construction (omnidirectional robots): each hand-over at the heading
             nearest the one before where the footprint fits it with \e pivotClearance, and in each region the turn
-            made where the footprint keeps that clearance at every heading of the turn (where the region is
-            entered, where it is left, or at its Chebyshev centre), the rest pure translation. Regions are
+            made in place where the footprint keeps that clearance at every heading of the turn (where the region
+            is entered or left, else at the point farthest inside where it does, else in parts of 10 degrees), the
+            rest pure translation. Regions are
             convex, so the whole reference lies in the corridor. CorridorReference::constructed() tells whether
             every hand-over and turn fitted. */
         bool pivot{false};
@@ -105,6 +106,10 @@ namespace ompl_frtree
 
         /** \brief The pose at fraction \e t in [0, 1] of leg i. */
         Pose2 along(std::size_t i, double t) const;
+
+        /** \brief The sum of \e cost(a, b) over the consecutive poses a, b of leg i. */
+        template <typename StepCost>
+        double legSum(std::size_t i, StepCost cost) const;
 
         std::vector<Eigen::Vector2d> points_;
         std::vector<double> anchorYaws_;
