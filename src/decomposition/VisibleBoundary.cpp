@@ -108,8 +108,8 @@ namespace ompl_frtree
         // from near to far would let a trunk's flank bulge across it). Where the ranges differ by no more than
         // pullIn of the nearer (one surface facing the sensor), the corner stands off the straight segment by less
         // than the hits' own pull-in, so the segment serves.
-        void fillShadowEdge(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
-                            double pullIn, Filler &fill, std::vector<Eigen::Vector2d> &out)
+        void fillShadowEdge(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b, double pullIn,
+                            Filler &fill, std::vector<Eigen::Vector2d> &out)
         {
             const double ra = (a - o).norm(), rb = (b - o).norm();
             if (std::abs(ra - rb) <= pullIn * std::min(ra, rb))

@@ -543,8 +543,8 @@ namespace ompl_frtree
     }
 
     CorridorOptimizer::Impl::Schedule CorridorOptimizer::Impl::schedule(const CorridorProblem &problem,
-                                                                        const Trajectory *warmStart,
-                                                                        bool reversible, bool pivot) const
+                                                                        const Trajectory *warmStart, bool reversible,
+                                                                        bool pivot) const
     {
         ReferenceOptions options;
         options.reversible = reversible;
@@ -636,8 +636,7 @@ namespace ompl_frtree
     }
 
     OptimizationResult CorridorOptimizer::Impl::solveScheduled(const CorridorProblem &problem,
-                                                               const Trajectory *warmStart, bool reversible,
-                                                               bool pivot)
+                                                               const Trajectory *warmStart, bool reversible, bool pivot)
     {
         OptimizationResult result;
         Schedule s = schedule(problem, warmStart, reversible, pivot);

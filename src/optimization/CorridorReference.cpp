@@ -213,8 +213,7 @@ namespace ompl_frtree
                                            : directions.back());
     }
 
-    bool CorridorReference::buildPivoting(const CorridorProblem &problem, const Footprint &footprint,
-                                          double clearance)
+    bool CorridorReference::buildPivoting(const CorridorProblem &problem, const Footprint &footprint, double clearance)
     {
         const std::vector<ConvexPolygon> &corridor = problem.corridor;
         Pose2 at = problem.start;
@@ -352,12 +351,9 @@ namespace ompl_frtree
     {
         std::vector<double> durations;
         for (std::size_t i = 0; i + 1 < points_.size(); ++i)
-            durations.push_back(legSum(i,
-                                       [&](const Pose2 &a, const Pose2 &b)
-                                       {
-                                           return std::max((b.position() - a.position()).norm() / speed,
-                                                           std::abs(b.yaw - a.yaw) / yawRate);
-                                       }));
+            durations.push_back(legSum(
+                i, [&](const Pose2 &a, const Pose2 &b)
+                { return std::max((b.position() - a.position()).norm() / speed, std::abs(b.yaw - a.yaw) / yawRate); }));
         return durations;
     }
 

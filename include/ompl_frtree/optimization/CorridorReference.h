@@ -114,7 +114,7 @@ namespace ompl_frtree
         std::vector<Eigen::Vector2d> points_;
         std::vector<double> anchorYaws_;
         std::vector<std::vector<Pose2>> turns_;  ///< per leg, the poses between its ends (pivoting only)
-        double turnRadius_;  ///< the footprint's circumscribed radius (m)
+        double turnRadius_;                      ///< the footprint's circumscribed radius (m)
         bool constructed_{true};
     };
 }  // namespace ompl_frtree
