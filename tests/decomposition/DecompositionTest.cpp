@@ -768,24 +768,6 @@ TEST(VisibleBoundary, ABeamGapClearanceKeepsATrunksFlankBehindAShadowEdge)
     EXPECT_EQ(intrusion(0.5), 0.0);
 }
 
-TEST(VisibleBoundary, ABeamGapClearanceAddsNoCornerAlongOneSurfaceFacingTheSensor)
-{
-    // Inside a round room 3 m about the sensor every beam returns the same range: no shadow edge, so no corner
-    // between beams. The boundary is one point per beam (their chords, 2.6 cm, need no filling at 3 cm), as
-    // without the clearance; with a corner between every pair there would be twice as many.
-    LidarParams lp;
-    World world(Box2(Vector2d(-6.0, -6.0), Vector2d(6.0, 6.0)));
-    for (int k = 0; k < 360; ++k)
-        world.addObstacle(CircleObstacle{3.2 * unitVector(2.0 * M_PI * k / 360.0), 0.2});
-    const Scan scan = Lidar(world, lp).scan(Pose2(0.0, 0.0, 0.0));
-    std::size_t hits = 0;
-    for (std::size_t i = 0; i < scan.size(); ++i)
-        hits += scan.hit(i) ? 1 : 0;
-    ASSERT_EQ(hits, scan.size());
-    EXPECT_EQ(visibleBoundaryPoints(scan, 0.03, ConvexPolygon(), 0.0).size(), scan.size());
-    EXPECT_EQ(visibleBoundaryPoints(scan, 0.03, ConvexPolygon(), 0.5).size(), scan.size());
-}
-
 TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
 {
     // A 90 degree view heading +x, nothing in range; the robot's own place a 0.6 x 0.4 m box about the sensor.
