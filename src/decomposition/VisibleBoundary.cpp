@@ -105,15 +105,11 @@ namespace ompl_frtree
 
         // Between neighbouring beams a and b, what hides behind the nearer return may reach sideways up to the farther
         // beam's ray: keep to the nearer range across the gap, then run along the farther ray (a straight segment
-        // from near to far would let a trunk's flank bulge across it). Where the ranges differ by no more than
-        // pullIn of the nearer (one surface facing the sensor), the corner stands off the straight segment by less
-        // than the hits' own pull-in, so the segment serves.
-        void fillShadowEdge(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b, double pullIn,
-                            Filler &fill, std::vector<Eigen::Vector2d> &out)
+        // from near to far would let a trunk's flank bulge across it).
+        void fillShadowEdge(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b, Filler &fill,
+                            std::vector<Eigen::Vector2d> &out)
         {
             const double ra = (a - o).norm(), rb = (b - o).norm();
-            if (std::abs(ra - rb) <= pullIn * std::min(ra, rb))
-                return fill.segment(a, b);
             Eigen::Vector2d corner = o;  // both at the sensor
             if (ra <= rb && rb > 0.0)
                 corner = o + (ra / rb) * (b - o);
@@ -186,8 +182,7 @@ namespace ompl_frtree
         std::vector<Eigen::Vector2d> ends(n);
         // What a corner between two beams can stand out by scales with their gap and the range: hits keep this
         // share of their range (none moves without a share: the boundary is then the paper's, bit for bit).
-        const double pullIn = beamGapShare * std::abs(meanBeamStep(scan));
-        const double kept = std::max(0.0, 1.0 - pullIn);
+        const double kept = std::max(0.0, 1.0 - beamGapShare * std::abs(meanBeamStep(scan)));
         const Eigen::Vector2d o = scan.pose.position();
         for (std::size_t i = 0; i < n; ++i)
             ends[i] = beamGapShare > 0.0 && scan.hit(i) ? o + kept * (scan.endpoint(i) - o) : scan.endpoint(i);
@@ -203,7 +198,7 @@ namespace ompl_frtree
             if (scan.hit(i) || scan.hit(j))
             {
                 if (beamGapShare > 0.0)
-                    fillShadowEdge(o, ends[i], ends[j], pullIn, fill, out);
+                    fillShadowEdge(o, ends[i], ends[j], fill, out);
                 else
                     fill.segment(ends[i], ends[j]);
             }
