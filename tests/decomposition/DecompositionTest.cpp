@@ -768,6 +768,35 @@ TEST(VisibleBoundary, ABeamGapClearanceKeepsATrunksFlankBehindAShadowEdge)
     EXPECT_EQ(intrusion(0.5), 0.0);
 }
 
+TEST(VisibleBoundary, ABeamGapClearanceKeepsATurnedRightAngledCornerOut)
+{
+    // A square's corner 3 m off anywhere between two beams, turned up to 40 degrees either way (both faces towards
+    // the sensor): with beamGapShare 0.5 the tip never lies inside the boundary (to a micrometre), as computed for
+    // wedges of 90 degrees (docs/benchmarks.md, "Shorter sequences and a second start for the optimizer"). The paper's
+    // boundary (share 0) takes a turned tip in by 2.0 cm on this grid, more than the defaults' 1.5 cm; one without the
+    // shadow-edge corner where neighbouring ranges differ little took it in by 1.9 mm (measured; 2.8 mm at worst,
+    // computed).
+    LidarParams lp;
+    const double gap = 2.0 * M_PI / lp.beams;
+    const double side = 0.4;
+    double deepestPaper = 0.0, deepest = 0.0;
+    for (int f = 1; f < 10; ++f)
+        for (int turn = -40; turn <= 40; turn += 4)
+        {
+            const Vector2d tip = 3.0 * unitVector(0.1 * f * gap);
+            const double bisector = 0.1 * f * gap + turn * M_PI / 180.0;
+            World world(Box2(Vector2d(-6.0, -6.0), Vector2d(6.0, 6.0)));
+            world.addObstacle(BoxObstacle{
+                tip + 0.5 * std::sqrt(2.0) * side * unitVector(bisector), {side, side}, bisector + M_PI / 4});
+            const Scan scan = Lidar(world, lp).scan(Pose2(0.0, 0.0, 0.0));
+            deepestPaper =
+                std::max(deepestPaper, depthInside(visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), 0.0), tip));
+            deepest = std::max(deepest, depthInside(visibleBoundaryPoints(scan, 0.0075, ConvexPolygon(), 0.5), tip));
+        }
+    EXPECT_GT(deepestPaper, 0.015) << deepestPaper;
+    EXPECT_LT(deepest, 1e-6) << deepest;  // on the boundary at most (rounding)
+}
+
 TEST(VisibleBoundary, ALimitedViewIsClosedAlongTheKnownFreePlaceBehindTheSensor)
 {
     // A 90 degree view heading +x, nothing in range; the robot's own place a 0.6 x 0.4 m box about the sensor.
