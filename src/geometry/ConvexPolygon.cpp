@@ -291,6 +291,21 @@ namespace ompl_frtree
         return footprintSlack(footprint, pose) >= -tolerance;
     }
 
+    std::vector<HalfPlane> ConvexPolygon::footprintPositionRows(const Footprint &footprint, double yaw) const
+    {
+        const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
+        std::vector<HalfPlane> rows;
+        rows.reserve(halfPlanes_.size());
+        for (const HalfPlane &h : halfPlanes_)
+        {
+            double support = -std::numeric_limits<double>::infinity();
+            for (const auto &v : footprint.vertices())
+                support = std::max(support, h.normal.dot(r * v));
+            rows.push_back({h.normal, h.offset - support});
+        }
+        return rows;
+    }
+
     FootprintPlacement ConvexPolygon::bestFootprintPlacement(const Footprint &footprint, int yawSamples) const
     {
         return bestFootprintPlacement(footprint, yawSamples, {});
@@ -305,22 +320,13 @@ namespace ompl_frtree
         if (isEmpty() || (yawSamples < 1 && moreYaws.empty()))
             return best;
         const Box2 box = boundingBox();
-        std::vector<HalfPlane> shrunk(halfPlanes_.size());
         const int samples = std::max(yawSamples, 0);
         for (std::size_t k = 0; k < static_cast<std::size_t>(samples) + moreYaws.size(); ++k)
         {
             const double yaw = k < static_cast<std::size_t>(samples)
                                    ? -M_PI + 2.0 * M_PI * static_cast<double>(k) / samples
                                    : moreYaws[k - static_cast<std::size_t>(samples)];
-            const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
-            for (std::size_t j = 0; j < halfPlanes_.size(); ++j)
-            {
-                double support = -std::numeric_limits<double>::infinity();
-                for (const auto &v : footprint.vertices())
-                    support = std::max(support, halfPlanes_[j].normal.dot(r * v));
-                shrunk[j] = {halfPlanes_[j].normal, halfPlanes_[j].offset - support};
-            }
-            const ConvexPolygon feasible = fromHalfPlanes(shrunk, box);
+            const ConvexPolygon feasible = fromHalfPlanes(footprintPositionRows(footprint, yaw), box);
             if (feasible.isEmpty())
                 continue;
             const ChebyshevBall ball = feasible.chebyshevBall();

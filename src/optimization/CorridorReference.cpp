@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 namespace ompl_frtree
@@ -61,16 +60,8 @@ namespace ompl_frtree
             const int n = 1 + static_cast<int>(std::ceil(std::abs(to - from) / kTurnStep));
             std::vector<HalfPlane> rows;
             for (int k = 0; k <= n; ++k)
-            {
-                const Eigen::Matrix2d r = Pose2(0.0, 0.0, from + (to - from) * k / n).rotation();
-                for (const HalfPlane &h : region.halfPlanes())
-                {
-                    double support = -std::numeric_limits<double>::infinity();
-                    for (const Eigen::Vector2d &v : footprint.vertices())
-                        support = std::max(support, h.normal.dot(r * v));
-                    rows.push_back({h.normal, h.offset - support - clearance});
-                }
-            }
+                for (const HalfPlane &h : region.footprintPositionRows(footprint, from + (to - from) * k / n))
+                    rows.push_back({h.normal, h.offset - clearance});
             const ConvexPolygon feasible = ConvexPolygon::fromHalfPlanes(rows, region.boundingBox());
             if (feasible.isEmpty())
                 return std::nullopt;
