@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "ompl_frtree/geometry/Footprint.h"
 #include "ompl_frtree/geometry/Segment.h"
@@ -23,6 +24,21 @@ namespace ompl_frtree
         double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
         {
             return a.x() * b.y() - a.y() * b.x();
+        }
+
+        // The least and greatest of normal . R v over the footprint's vertices v turned by R (its support both
+        // ways).
+        std::pair<double, double> supportRange(const Footprint &footprint, const Eigen::Matrix2d &r,
+                                               const Eigen::Vector2d &normal)
+        {
+            std::pair<double, double> range{std::numeric_limits<double>::infinity(),
+                                            -std::numeric_limits<double>::infinity()};
+            for (const auto &v : footprint.vertices())
+            {
+                const double d = normal.dot(r * v);
+                range = {std::min(range.first, d), std::max(range.second, d)};
+            }
+            return range;
         }
 
         // One Sutherland-Hodgman step: keep the part of convex polygon `in` with normal . x <= offset.
@@ -297,12 +313,7 @@ namespace ompl_frtree
         std::vector<HalfPlane> rows;
         rows.reserve(halfPlanes_.size());
         for (const HalfPlane &h : halfPlanes_)
-        {
-            double support = -std::numeric_limits<double>::infinity();
-            for (const auto &v : footprint.vertices())
-                support = std::max(support, h.normal.dot(r * v));
-            rows.push_back({h.normal, h.offset - support});
-        }
+            rows.push_back({h.normal, h.offset - supportRange(footprint, r, h.normal).second});
         return rows;
     }
 
@@ -320,13 +331,32 @@ namespace ompl_frtree
         if (isEmpty() || (yawSamples < 1 && moreYaws.empty()))
             return best;
         const Box2 box = boundingBox();
+        // This polygon's extent along each row's normal, from its lowest vertex to the row: the positions where
+        // the footprint fits lie within it shrunk by the turned footprint's extent, so half of what is left bounds
+        // the slack at a heading, and a heading that cannot beat the best so far is skipped unsolved.
+        std::vector<double> lowest(halfPlanes_.size(), std::numeric_limits<double>::infinity());
+        for (std::size_t j = 0; j < halfPlanes_.size(); ++j)
+            for (const auto &v : vertices_)
+                lowest[j] = std::min(lowest[j], halfPlanes_[j].normal.dot(v));
+        std::vector<HalfPlane> rows(halfPlanes_.size());
         const int samples = std::max(yawSamples, 0);
         for (std::size_t k = 0; k < static_cast<std::size_t>(samples) + moreYaws.size(); ++k)
         {
             const double yaw = k < static_cast<std::size_t>(samples)
                                    ? -M_PI + 2.0 * M_PI * static_cast<double>(k) / samples
                                    : moreYaws[k - static_cast<std::size_t>(samples)];
-            const ConvexPolygon feasible = fromHalfPlanes(footprintPositionRows(footprint, yaw), box);
+            const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
+            double halfWidth = std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < halfPlanes_.size(); ++j)
+            {
+                const HalfPlane &h = halfPlanes_[j];
+                const auto [low, high] = supportRange(footprint, r, h.normal);
+                rows[j] = {h.normal, h.offset - high};
+                halfWidth = std::min(halfWidth, 0.5 * (rows[j].offset - (lowest[j] - low)));
+            }
+            if (halfWidth < 0.0 || halfWidth + 1e-9 <= best.slack)
+                continue;
+            const ConvexPolygon feasible = fromHalfPlanes(rows, box);
             if (feasible.isEmpty())
                 continue;
             const ChebyshevBall ball = feasible.chebyshevBall();

@@ -391,6 +391,53 @@ TEST(Geometry, BestFootprintPlacementFindsTheFittingHeading)
     EXPECT_LT(ConvexPolygon().bestFootprintPlacement(fp).slack, 0.0);
 }
 
+TEST(Geometry, BestFootprintPlacementSkipsOnlyHeadingsThatCannotWin)
+{
+    // The search skips a heading when half the polygon's extent left after the turned footprint's, along some
+    // row, is no more than the best slack so far. Solving every heading instead must give the very same placement
+    // on random polygons, including ones a box fits only barely and at few headings.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> radius(0.25, 0.9), stretch(0.4, 1.0), turn(-M_PI, M_PI);
+    const Footprint fp = Footprint::box(0.6, 0.4);
+    int fitted = 0;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        std::vector<Vector2d> points;
+        const double r = radius(rng), sy = stretch(rng), yaw = turn(rng);
+        for (int k = 0; k < 9; ++k)
+        {
+            const double a = turn(rng);
+            const Vector2d p(r * std::cos(a), r * sy * std::sin(a));
+            points.push_back(
+                Vector2d(std::cos(yaw) * p.x() - std::sin(yaw) * p.y(), std::sin(yaw) * p.x() + std::cos(yaw) * p.y()));
+        }
+        const ConvexPolygon polygon = ConvexPolygon::fromPoints(points);
+        const std::vector<double> more = polygon.edgeHeadings();
+        FootprintPlacement solved;
+        for (std::size_t k = 0; k < 36 + more.size(); ++k)
+        {
+            const double heading = k < 36 ? -M_PI + 2.0 * M_PI * static_cast<double>(k) / 36 : more[k - 36];
+            const ConvexPolygon feasible =
+                ConvexPolygon::fromHalfPlanes(polygon.footprintPositionRows(fp, heading), polygon.boundingBox());
+            if (feasible.isEmpty())
+                continue;
+            const ChebyshevBall ball = feasible.chebyshevBall();
+            if (ball.radius > solved.slack)
+                solved = {Pose2(ball.center, heading), ball.radius};
+        }
+        const FootprintPlacement best = polygon.bestFootprintPlacement(fp, 36, more);
+        ASSERT_EQ(best.slack, solved.slack) << "trial " << trial;
+        if (solved.slack > -std::numeric_limits<double>::infinity())
+        {
+            ++fitted;
+            EXPECT_EQ(best.pose.yaw, solved.pose.yaw) << "trial " << trial;
+            EXPECT_EQ(best.pose.position(), solved.pose.position()) << "trial " << trial;
+        }
+    }
+    EXPECT_GT(fitted, 100);  // the box fits in many of them, so the skip was exercised where it matters
+    EXPECT_LT(fitted, 300);
+}
+
 TEST(Geometry, NearestPointsOnSegmentsAndPolygons)
 {
     // Segment: interior projection, clamped ends, a degenerate segment.
