@@ -44,17 +44,20 @@ namespace ompl_frtree
         // room for the rounding of the filled-in points.
         constexpr double kBoundarySpacingPerMargin = 1.5;
 
-        // region_margin's default (DecompositionParams' own is 0.02): with safety_margin, 1.5 cm in all from what
-        // was seen. Measured on the dense forests (docs/benchmarks.md, "Clearance and the final approach"): 2 cm
-        // closes gaps the robot passes with 1.5 cm, and no run touched an obstacle at 1 cm.
-        constexpr double kDefaultRegionMargin = 0.01;
+        // The clearances' defaults (DecompositionParams' own margin is 0.02, OptimizerParams' 0.005, TreeParams'
+        // share 0): 0.8 cm in all from what was seen, below the 1 cm the dense forests' yardstick passes, and the
+        // scans' hits pulled in by half the gap between beams at their range, so a corner a far scan missed between
+        // two beams stays out of the regions (docs/benchmarks.md, "The low clearance as the default").
+        constexpr double kDefaultRegionMargin = 0.005;
+        constexpr double kDefaultSafetyMargin = 0.003;
+        constexpr double kDefaultBeamGapClearance = 0.5;
 
         constexpr ParamRange kParamRanges[] = {
             {"sensor_range", 0.5, 0.5, 100.0},      {"theta0", 0.1, 0.1, 3.14},
             {"direction_bias", 0.0, 0.01, 0.5},     {"min_direction_angle", 0.0, 0.05, 1.5},
             {"backward_angle", 0.1, 0.1, 3.14},     {"max_speed", 0.1, 0.1, 5.0},
             {"max_yaw_rate", 0.1, 0.1, 6.0},        {"knots", 5, 1, 60},
-            {"goal_tolerance", 0.01, 0.01, 10.0},   {"safety_margin", 0.0, 0.005, 0.2},
+            {"goal_tolerance", 0.01, 0.01, 10.0},   {"safety_margin", 0.0, 0.001, 0.2},
             {"sampled_directions", 0, 1, 360},      {"branch_switch_cost", 0.0, 0.1, 10.0},
             {"cost_to_go_weight", 1.0, 0.1, 10.0},  {"max_replans", 1, 1, 5000},
             {"max_acceleration", 0.0, 0.05, 20.0},  {"max_yaw_acceleration", 0.0, 0.05, 30.0},
@@ -157,6 +160,8 @@ namespace ompl_frtree
                                    declaredRange("max_replans"));
 
         setRegionMargin(kDefaultRegionMargin);
+        setSafetyMargin(kDefaultSafetyMargin);
+        setBeamGapClearance(kDefaultBeamGapClearance);
 
         addPlannerProgressProperty("replans INTEGER", [this] { return std::to_string(progressReplans_.load()); });
         addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(progressNodes_.load()); });

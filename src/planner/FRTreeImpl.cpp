@@ -18,6 +18,8 @@ namespace ompl_frtree
     {
         // Turns to face a chosen target outside the field of view, at most, per replanning cycle.
         constexpr int kMaxFacings = 2;
+        // A place to stand for a goal in no free region counts when it is within this share of the tolerance.
+        constexpr double kGoalStandShare = 0.9;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -162,6 +164,34 @@ namespace ompl_frtree
         if (goalSelection == GoalSelectionMode::Hybrid)
             return m.selection.select(*tree, current, goal, &costs);
         return m.selection.selectGlobal(*tree, current, goal, costs);
+    }
+
+    std::optional<Eigen::Vector2d> FRTree::Impl::goalTarget(const TreeNode &chosen, const Eigen::Vector2d &goal) const
+    {
+        const auto &regions = chosen.sequence.regions;
+        if (std::any_of(regions.begin(), regions.end(), [&goal](const ConvexPolygon &q) { return q.contains(goal); }))
+            return goal;
+        // A goal against a wall or an obstacle lies in no free region, yet the robot may stand within the tolerance
+        // of it: aim at the nearest such place (a tenth of the tolerance to spare for where the trajectory ends).
+        std::optional<Eigen::Vector2d> best;
+        double nearest = kGoalStandShare * goalTolerance;
+        for (const ConvexPolygon &q : regions)
+            for (const double yaw : {pose.yaw, chosen.direction.angle})
+            {
+                std::vector<HalfPlane> rows = q.footprintPositionRows(robot.footprint, yaw);
+                for (HalfPlane &h : rows)
+                    h.offset -= optimizerParams.margin;
+                const ConvexPolygon stands = ConvexPolygon::fromHalfPlanes(rows, q.boundingBox());
+                if (stands.isEmpty())
+                    continue;
+                const Eigen::Vector2d p = stands.nearestPoint(goal);
+                if ((p - goal).norm() < nearest)
+                {
+                    nearest = (p - goal).norm();
+                    best = p;
+                }
+            }
+        return best;
     }
 
     void FRTree::Impl::endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
@@ -655,9 +685,9 @@ namespace ompl_frtree
                 OMPL_DEBUG("FRTree: chose node %zu at (%.2f, %.2f) of %zu candidates: drive %.2f + to go %.2f = %.2f",
                            choice.node, chosen.replanPoint.x(), chosen.replanPoint.y(), choice.candidates.size(),
                            choice.candidates.front().pathLength, choice.candidates.front().costToGo, choice.cost);
-                const bool goalInReach = std::any_of(chosen.sequence.regions.begin(), chosen.sequence.regions.end(),
-                                                     [&goal](const ConvexPolygon &q) { return q.contains(goal); });
-                const Eigen::Vector2d target = goalInReach ? goal : chosen.replanPoint;
+                const std::optional<Eigen::Vector2d> goalAim = goalTarget(chosen, goal);
+                const bool goalInReach = goalAim.has_value();
+                const Eigen::Vector2d target = goalAim.value_or(chosen.replanPoint);
                 if (facings < kMaxFacings && faceTarget(m, sensor, current, target, goal, rec, robotArea))
                 {
                     ++facings;
@@ -683,7 +713,7 @@ namespace ompl_frtree
                     if (corridor.empty())
                         continue;
                     if (goalInReach)
-                        endAtGoal(corridor, chosen, goal);
+                        endAtGoal(corridor, chosen, target);
                     outcome = drive(m, sensor, std::move(corridor), target, rec, robotArea, lastNode);
                 }
                 moved = plans.size() > plansBefore;

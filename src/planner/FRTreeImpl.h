@@ -271,6 +271,9 @@ namespace ompl_frtree
         bool follow(Sensor &sensor, double until, double &scanMs);
         void startPlan(Sensor &sensor);
         void brakeToRest(Sensor &sensor);
+        // Where the robot aims at the goal through the chosen node's regions: the goal itself where a region holds
+        // it, else the place nearest it, within the goal tolerance, where a region holds the robot; none if neither.
+        std::optional<Eigen::Vector2d> goalTarget(const TreeNode &chosen, const Eigen::Vector2d &goal) const;
         // Cuts the corridor after the first region that holds the robot at the goal, or adds the chosen node's Q_C.
         void endAtGoal(std::vector<CorridorRegion> &corridor, const TreeNode &chosen,
                        const Eigen::Vector2d &goal) const;

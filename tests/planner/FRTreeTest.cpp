@@ -125,6 +125,16 @@ namespace
         return s;
     }
 
+    // The clearances before the low-clearance defaults: regions 1 cm from what was seen, the footprint 5 mm from
+    // the regions, the hits where the beams struck. The tests whose worlds were chosen and measured then keep them
+    // (at 0.5 + 0.3 cm with the beam-gap clearance those worlds no longer show what the tests are about).
+    void keepFormerClearance(FRTree &planner)
+    {
+        planner.setRegionMargin(0.01);
+        planner.setSafetyMargin(0.005);
+        planner.setBeamGapClearance(0.0);
+    }
+
     // The length of the path the robot drove (m).
     double drivenLength(const Navigation &nav)
     {
@@ -149,6 +159,7 @@ TEST(FRTree, ReachesTheGoalInAnOpenWorld)
 TEST(FRTree, ReachesTheShippedMazeCollisionFree)
 {
     Navigation nav(loadScenario(FRTREE_SOURCE_DIR "/scenarios/maze.yaml"));
+    keepFormerClearance(*nav.planner);  // at the defaults the narrow-passage test closes the gap before it is reached
     // Algorithm 2's goal choice, set explicitly: it is the one that backtracks. The global choice (the default)
     // compares every open node at once and drives the long way round with no backtracking to see.
     nav.planner->setGoalSelection("paper");
@@ -268,6 +279,7 @@ TEST(FRTree, ANodeWhoseDriveFailsAtOnceIsTriedAgainAfterTheRobotHasMoved)
     // test keeps (with the later defaults this forest is one of the five at 1.0 and 1.2 not reached,
     // docs/benchmarks.md, "The guide direction and room in the cost-to-go").
     Navigation nav(forest(1.2, 6));
+    keepFormerClearance(*nav.planner);
     nav.planner->setGuideDirection(false);
     nav.planner->setTightWayCost(0.0);
     nav.planner->setCostToGoResolution(0.1);
@@ -287,6 +299,7 @@ TEST(FRTree, ARobotEveryDriveFailsFromDrivesBackTheWayItCame)
     // this test keeps the evenly spread headings alone, and the cost-to-go of then (0.1 m cells, every way its
     // length) without the guide direction, which came later.
     Navigation nav(forest(1.2, 19));
+    keepFormerClearance(*nav.planner);
     nav.planner->setHandOversAlongEdges(false);
     nav.planner->setGuideDirection(false);
     nav.planner->setTightWayCost(0.0);
@@ -332,10 +345,12 @@ TEST(FRTree, TheGuideDirectionSteersAlongTheWayOfLeastCostToGo)
     {
         const std::string label = "forest " + std::to_string(c.density) + " seed " + std::to_string(c.seed);
         Navigation guided(forest(c.density, c.seed));
+        keepFormerClearance(*guided.planner);
         ASSERT_TRUE(guided.planner->getGuideDirection());
         expectReachedSafely(guided, guided.solve(200.0), label);
         EXPECT_LT(drivenLength(guided), 1.25 * c.optimum) << label;
         Navigation unguided(forest(c.density, c.seed));
+        keepFormerClearance(*unguided.planner);
         unguided.planner->setGuideDirection(false);
         unguided.solve(200.0);
         EXPECT_TRUE(unguided.check().collisionFree) << label;
@@ -368,6 +383,7 @@ TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
     // 0.1 m cells counting every way its length, as when this was measured (with any of the later defaults the
     // tree is not exhausted here).
     Navigation nav(obliqueGapForest());
+    keepFormerClearance(*nav.planner);
     nav.planner->setDirectionAwareRegions(false);
     nav.planner->setHandOversAlongEdges(false);
     nav.planner->setGuideDirection(false);
@@ -387,6 +403,7 @@ TEST(FRTree, DirectionAwareRegionsOpenTheGapsTheRaysCrossObliquely)
     // at the evenly spread headings alone, as then: along their edges too the robot takes another way here (24.4 m,
     // measured; docs/benchmarks.md, "Hand-overs tried along their edges").
     Navigation nav(obliqueGapForest());
+    keepFormerClearance(*nav.planner);
     ASSERT_TRUE(nav.planner->getDirectionAwareRegions());
     nav.planner->setHandOversAlongEdges(false);
     const auto status = nav.solve(200.0);
@@ -676,20 +693,27 @@ TEST(FRTree, EnclosedGoalEndsWithTheDrivenPathAsAnApproximateSolution)
 TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
 {
     // A wall across the world with one 0.44 m gap. The 0.4 m wide robot needs its width plus twice the regions'
-    // clearance from seen points (region_margin) and the footprint's own (safety_margin, 5 mm): 0.45 m at 2 cm,
-    // 0.43 m at 1 cm.
-    Scenario s = openWorld();
-    const double gap = 0.44;
-    for (const double sign : {-1.0, 1.0})
-        s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * gap + 1.5)}, {0.2, 3.0}, 0.0});
-    for (const double margin : {0.02, 0.01})
+    // clearance from seen points (region_margin) and the footprint's own (safety_margin, 3 mm): 0.446 m at 2 cm,
+    // 0.426 m at 1 cm, 0.416 m at the default 5 mm, and the hits are pulled in by a quarter of the beams' spacing
+    // at their range (beam_gap_clearance 0.5: 0.4 cm per side for a gap seen from 1 m). So the gap is closed at
+    // 2 cm and open at 1 cm and at the default. (A 0.43 m gap is closed at the default too: seen from 1.5-2 m,
+    // the pull-in takes back what the smaller margin gave.)
+    struct Case
     {
+        double gap, margin;
+        bool passes;
+    };
+    for (const Case &c : {Case{0.44, 0.02, false}, Case{0.44, 0.01, true}, Case{0.44, 0.005, true}})
+    {
+        Scenario s = openWorld();
+        for (const double sign : {-1.0, 1.0})
+            s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * c.gap + 1.5)}, {0.2, 3.0}, 0.0});
         Navigation nav(s);
-        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(margin)));
-        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), margin);
+        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(c.margin)));
+        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), c.margin);
         const auto status = nav.solve(120.0);
-        const std::string what = "region_margin " + std::to_string(margin);
-        if (margin > 0.015)
+        const std::string what = "gap " + std::to_string(c.gap) + ", region_margin " + std::to_string(c.margin);
+        if (!c.passes)
         {
             EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << what;
             EXPECT_TRUE(nav.planner->getStats().exhausted) << what;
@@ -1136,9 +1160,12 @@ TEST(FRTree, ScanOfAllHitsAtZeroRangeEndsWithoutMoving)
 TEST(FRTree, GoalOnTheBoundsEndsCleanly)
 {
     // On the far wall of a 5 x 3 m world, within reach of a 0.4 m tolerance (the robot's centre can come within
-    // 0.3 m, half its length, plus FRTree's 2.5 cm): reached. In the corner, where it cannot come within 0.36 m
-    // plus the margins: the goal lies in no free region, so the robot only ever aims at replanning points,
-    // explores everything and gives up with the driven path.
+    // 0.3 m, half its length, plus the margins): the goal lies in no free region, so the robot aims at the nearest
+    // place within the tolerance where a region holds it, and reaches the goal. (Before, it aimed at replanning
+    // points only and reached the goal when one happened to lie within the tolerance: at the defaults none did,
+    // and it explored the box for 58 replans.) In the corner it cannot come within 0.9 times the tolerance (0.36 m
+    // for the box aligned, plus the margins and what the regions keep from the walls there): it explores everything
+    // and gives up with the driven path.
     const std::vector<std::pair<Eigen::Vector2d, ob::PlannerStatus::StatusType>> cases{
         {Eigen::Vector2d(5.0, 1.5), ob::PlannerStatus::EXACT_SOLUTION},
         {Eigen::Vector2d(5.0, 3.0), ob::PlannerStatus::APPROXIMATE_SOLUTION}};
@@ -1280,17 +1307,19 @@ TEST_P(FRTreeFieldOfView, RecognisesADeadEndOnlyAfterTurningRound)
 TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
 {
     // The shipped forests with a limited field of view, every run reached, and a bound on the driven length where
-    // it is steady (measured: moderate 20.5 / 18.1 m at 270 / 180 degrees, sparse 14.9 m at 90, for 14.0 m
-    // straight lines; the moderate forest at 90 degrees is reached after 111 m: a 90 degree view explores much
-    // more in clutter, see docs/benchmarks.md).
+    // it is steady (measured: moderate 15.6 / 16.3 m at 270 / 180 degrees, sparse 14.4 m at 90, for 14.0 m
+    // straight lines; the moderate forest at 90 degrees is reached after 45.4 m: a 90 degree view explores much
+    // more in clutter, see docs/benchmarks.md). There the robot must turn to look around (in the sparse forest at
+    // 90 degrees it did so at the former 1.5 cm clearance, and reaches the goal without at the defaults).
     struct Case
     {
         const char *world;
         double fov;
         double bound;  // driven length over the straight line; 0: none
+        bool looks;    // it must turn to look around
     };
-    for (const Case &c : {Case{"forest_moderate", 270.0, 1.6}, Case{"forest_moderate", 180.0, 1.6},
-                          Case{"forest_sparse", 90.0, 1.3}, Case{"forest_moderate", 90.0, 0.0}})
+    for (const Case &c : {Case{"forest_moderate", 270.0, 1.6, false}, Case{"forest_moderate", 180.0, 1.6, false},
+                          Case{"forest_sparse", 90.0, 1.3, false}, Case{"forest_moderate", 90.0, 0.0, true}})
     {
         Scenario s = loadScenario(std::string(FRTREE_SOURCE_DIR "/scenarios/") + c.world + ".yaml");
         s.sensor.fovDeg = c.fov;
@@ -1298,7 +1327,7 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         nav.planner->setGoalSelection("global");
         const std::string what = std::string(c.world) + ", fov " + std::to_string(c.fov);
         expectReachedSafely(nav, nav.solve(600.0), what);
-        if (c.fov <= 90.0)  // a 90 degree view must look around here (270 and 180 reach the goal without)
+        if (c.looks)
         {
             EXPECT_GT(nav.planner->getStats().looks, 0) << what;
         }
@@ -1306,6 +1335,8 @@ TEST(FRTree, NavigatesTheShippedForestsWithAnyFieldOfView)
         {
             EXPECT_LT(drivenLength(nav), c.bound * (s.goal - s.start.position()).norm()) << what;
         }
+        RecordProperty(std::string(c.world) + "_" + std::to_string(static_cast<int>(c.fov)) + "_driven_m",
+                       std::to_string(drivenLength(nav)));
     }
 }
 

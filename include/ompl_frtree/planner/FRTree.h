@@ -219,20 +219,21 @@ namespace ompl_frtree
         void setGoalTolerance(double tolerance);
         /** \brief The goal tolerance (m). FRTree uses it, not the goal's own threshold. */
         double getGoalTolerance() const;
-        /** \brief Safety margin kept between the footprint and every free-region boundary (m). */
+        /** \brief Safety margin kept between the footprint and every free-region boundary (m; default 0.003). */
         void setSafetyMargin(double margin);
         /** \brief The footprint's safety margin (m). */
         double getSafetyMargin() const;
-        /** \brief Clearance every free region keeps from every point a scan saw (m); the footprint keeps
-            safety_margin more from the regions. The scans' boundary points are then filled in 1.5 x margin apart
+        /** \brief Clearance every free region keeps from every point a scan saw (m; default 0.005); the footprint
+            keeps safety_margin more from the regions. The scans' boundary points are then filled in 1.5 x margin apart
             (TreeParams::boundarySpacing), so no region can reach between two of them into space no scan saw. */
         void setRegionMargin(double margin);
         /** \brief The free regions' clearance from seen points (m). */
         double getRegionMargin() const;
         /** \brief Each hit moves towards the sensor by this share of the gap between beams at its range before
-            regions are built (TreeParams::beamGapShare, 0 by default): the clearance an obstacle's corner between
-            two beams needs grows with the range, which a fixed region_margin does not. Above 0 the boundary also
-            keeps a shadow edge's nearer range up to the farther beam's ray, so no flank bulges across it. */
+            regions are built (TreeParams::beamGapShare; default 0.5, 0 is the paper's boundary): the clearance an
+           obstacle's corner between two beams needs grows with the range, which a fixed region_margin does not. Above 0
+           the boundary also keeps a shadow edge's nearer range up to the farther beam's ray, so no flank bulges across
+           it. */
         void setBeamGapClearance(double share);
         /** \brief The share of the beams' gap hits move towards the sensor by. */
         double getBeamGapClearance() const;
