@@ -694,7 +694,7 @@ TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
 {
     // A wall across the world with one 0.44 m gap. The 0.4 m wide robot needs its width plus twice the regions'
     // clearance from seen points (region_margin) and the footprint's own (safety_margin, 3 mm): 0.446 m at 2 cm,
-    // 0.426 m at 1 cm, 0.416 m at the default 5 mm, and the hits are pulled in by a quarter of the beams' spacing
+    // 0.426 m at 1 cm, 0.416 m at the default 5 mm, and the hits are pulled in by half the beams' spacing
     // at their range (beam_gap_clearance 0.5: 0.4 cm per side for a gap seen from 1 m). So the gap is closed at
     // 2 cm and open at 1 cm and at the default. (A 0.43 m gap is closed at the default too: seen from 1.5-2 m,
     // the pull-in takes back what the smaller margin gave.)
