@@ -20,6 +20,8 @@ namespace ompl_frtree
         constexpr int kMaxFacings = 2;
         // A place to stand for a goal in no free region counts when it is within this share of the tolerance.
         constexpr double kGoalStandShare = 0.9;
+        // ... and lies this far (m) inside the optimizer's margin, so that rounding never puts it outside.
+        constexpr double kGoalStandInset = 1e-6;
     }  // namespace
 
     // ------------------------------------------------------------------------------------- the replanning loop
@@ -180,7 +182,7 @@ namespace ompl_frtree
             {
                 std::vector<HalfPlane> rows = q.footprintPositionRows(robot.footprint, yaw);
                 for (HalfPlane &h : rows)
-                    h.offset -= optimizerParams.margin;
+                    h.offset -= optimizerParams.margin + kGoalStandInset;
                 const ConvexPolygon stands = ConvexPolygon::fromHalfPlanes(rows, q.boundingBox());
                 if (stands.isEmpty())
                     continue;

@@ -231,9 +231,9 @@ namespace ompl_frtree
         double getRegionMargin() const;
         /** \brief Each hit moves towards the sensor by this share of the gap between beams at its range before
             regions are built (TreeParams::beamGapShare; default 0.5, 0 is the paper's boundary): the clearance an
-           obstacle's corner between two beams needs grows with the range, which a fixed region_margin does not. Above 0
-           the boundary also keeps a shadow edge's nearer range up to the farther beam's ray, so no flank bulges across
-           it. */
+            obstacle's corner between two beams needs grows with the range, which a fixed region_margin does not.
+            Above 0 the boundary also keeps a shadow edge's nearer range up to the farther beam's ray, so no flank
+            bulges across it. */
         void setBeamGapClearance(double share);
         /** \brief The share of the beams' gap hits move towards the sensor by. */
         double getBeamGapClearance() const;
