@@ -698,22 +698,18 @@ TEST(FRTree, RegionMarginDecidesWhichGapsThe0_4mWideRobotPasses)
     // at their range (beam_gap_clearance 0.5: 0.4 cm per side for a gap seen from 1 m). So the gap is closed at
     // 2 cm and open at 1 cm and at the default. (A 0.43 m gap is closed at the default too: seen from 1.5-2 m,
     // the pull-in takes back what the smaller margin gave.)
-    struct Case
+    Scenario s = openWorld();
+    const double gap = 0.44;
+    for (const double sign : {-1.0, 1.0})
+        s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * gap + 1.5)}, {0.2, 3.0}, 0.0});
+    for (const double margin : {0.02, 0.01, 0.005})
     {
-        double gap, margin;
-        bool passes;
-    };
-    for (const Case &c : {Case{0.44, 0.02, false}, Case{0.44, 0.01, true}, Case{0.44, 0.005, true}})
-    {
-        Scenario s = openWorld();
-        for (const double sign : {-1.0, 1.0})
-            s.world.addObstacle(BoxObstacle{{5.0, 2.5 + sign * (0.5 * c.gap + 1.5)}, {0.2, 3.0}, 0.0});
         Navigation nav(s);
-        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(c.margin)));
-        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), c.margin);
+        ASSERT_TRUE(nav.planner->params().setParam("region_margin", std::to_string(margin)));
+        EXPECT_DOUBLE_EQ(nav.planner->getRegionMargin(), margin);
         const auto status = nav.solve(120.0);
-        const std::string what = "gap " + std::to_string(c.gap) + ", region_margin " + std::to_string(c.margin);
-        if (!c.passes)
+        const std::string what = "region_margin " + std::to_string(margin);
+        if (margin > 0.015)
         {
             EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION) << what;
             EXPECT_TRUE(nav.planner->getStats().exhausted) << what;
