@@ -307,13 +307,14 @@ namespace ompl_frtree
         return footprintSlack(footprint, pose) >= -tolerance;
     }
 
-    std::vector<HalfPlane> ConvexPolygon::footprintPositionRows(const Footprint &footprint, double yaw) const
+    std::vector<HalfPlane> ConvexPolygon::footprintPositionRows(const Footprint &footprint, double yaw,
+                                                                double clearance) const
     {
         const Eigen::Matrix2d r = Pose2(0.0, 0.0, yaw).rotation();
         std::vector<HalfPlane> rows;
         rows.reserve(halfPlanes_.size());
         for (const HalfPlane &h : halfPlanes_)
-            rows.push_back({h.normal, h.offset - supportRange(footprint, r, h.normal).second});
+            rows.push_back({h.normal, h.offset - supportRange(footprint, r, h.normal).second - clearance});
         return rows;
     }
 

@@ -60,8 +60,11 @@ namespace ompl_frtree
             const int n = 1 + static_cast<int>(std::ceil(std::abs(to - from) / kTurnStep));
             std::vector<HalfPlane> rows;
             for (int k = 0; k <= n; ++k)
-                for (const HalfPlane &h : region.footprintPositionRows(footprint, from + (to - from) * k / n))
-                    rows.push_back({h.normal, h.offset - clearance});
+            {
+                const std::vector<HalfPlane> atHeading =
+                    region.footprintPositionRows(footprint, from + (to - from) * k / n, clearance);
+                rows.insert(rows.end(), atHeading.begin(), atHeading.end());
+            }
             const ConvexPolygon feasible = ConvexPolygon::fromHalfPlanes(rows, region.boundingBox());
             if (feasible.isEmpty())
                 return std::nullopt;

@@ -178,12 +178,16 @@ namespace ompl_frtree
         std::optional<Eigen::Vector2d> best;
         double nearest = kGoalStandShare * goalTolerance;
         for (const ConvexPolygon &q : regions)
+        {
+            // Where q holds the robot, its position lies within the footprint's reach of q: a region farther from
+            // the goal than that plus the best so far holds no nearer place (the usual case, far from the goal).
+            if (q.isEmpty() || (q.nearestPoint(goal) - goal).norm() - robot.footprint.circumscribedRadius() >= nearest)
+                continue;
             for (const double yaw : {pose.yaw, chosen.direction.angle})
             {
-                std::vector<HalfPlane> rows = q.footprintPositionRows(robot.footprint, yaw);
-                for (HalfPlane &h : rows)
-                    h.offset -= optimizerParams.margin + kGoalStandInset;
-                const ConvexPolygon stands = ConvexPolygon::fromHalfPlanes(rows, q.boundingBox());
+                const ConvexPolygon stands = ConvexPolygon::fromHalfPlanes(
+                    q.footprintPositionRows(robot.footprint, yaw, optimizerParams.margin + kGoalStandInset),
+                    q.boundingBox());
                 if (stands.isEmpty())
                     continue;
                 const Eigen::Vector2d p = stands.nearestPoint(goal);
@@ -193,6 +197,7 @@ namespace ompl_frtree
                     best = p;
                 }
             }
+        }
         return best;
     }
 

@@ -126,9 +126,11 @@ namespace ompl_frtree
         /** \brief True iff the footprint at \e pose lies inside up to \e tolerance. */
         bool containsFootprint(const Footprint &footprint, const Pose2 &pose, double tolerance = 1e-9) const;
 
-        /** \brief The rows a position p must satisfy for \e footprint at heading \e yaw to lie inside: this
-            polygon's rows shrunk by the turned footprint's support (a_j . p <= b_j - max_i a_j . R v_i). */
-        std::vector<HalfPlane> footprintPositionRows(const Footprint &footprint, double yaw) const;
+        /** \brief The rows a position p must satisfy for \e footprint at heading \e yaw to lie inside with
+            \e clearance to spare: this polygon's rows shrunk by the turned footprint's support and the clearance
+            (a_j . p <= b_j - max_i a_j . R v_i - clearance). */
+        std::vector<HalfPlane> footprintPositionRows(const Footprint &footprint, double yaw,
+                                                     double clearance = 0.0) const;
 
         /** \brief The placement of \e footprint inside this polygon with the largest slack, searched over
             \e yawSamples evenly spaced headings (and exactly at each heading, the best position: the Chebyshev
