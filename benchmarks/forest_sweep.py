@@ -8,7 +8,10 @@ The summary gives per density and mode: completion over the passable worlds, col
 (mean, median, 90th percentile, max) and the median whole replanning cycle. With --optimistic, the mode
 'optimistic' is the idealised navigator of frtree_scenario_info --optimistic on the same worlds (a disc, unknown
 space free, replanning after every scan; cached in OUT/optimistic.json): its length over its own known-map optimum
-is what not knowing the map costs (docs/benchmarks.md, "The price of an unknown world").
+is what not knowing the map costs (docs/benchmarks.md, "The price of an unknown world"). With two or more modes a
+paired table follows: each mode against the first on the worlds both reach, which separates a mode's effect from
+which worlds it happens to finish. With --every-world no reference is searched and every world is navigated
+(fresh forests, no passability filter): completion is over all worlds and only the paired lengths are given.
 
   benchmarks/forest_sweep.py --build build --densities 0.4 0.7 1.0 --seeds 1-50 --out /tmp/sweep \\
       --mode global: --mode paper:goal_selection=paper --jobs 2
@@ -16,6 +19,7 @@ is what not knowing the map costs (docs/benchmarks.md, "The price of an unknown 
 import argparse
 import concurrent.futures as cf
 import json
+import math
 import os
 import re
 import statistics
@@ -64,8 +68,9 @@ def with_fov(scenario, params):
 def navigate(build, scenario, params, out_json, time_limit, reference_length):
     scenario = with_fov(scenario, params)
     params = [p for p in params if not p.startswith("fov_deg=")]
-    cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit),
-           "--reference-length", str(reference_length)]
+    cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit)]
+    if reference_length is not None:
+        cmd += ["--reference-length", str(reference_length)]
     for p in params:
         cmd += ["--param", p]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -99,6 +104,8 @@ def main():
     ap.add_argument("--summary-only", action="store_true",
                     help="print the tables again from OUT/runs.json (the forests' robot: max speed 1 m/s)")
     ap.add_argument("--width", type=float, default=5.0)
+    ap.add_argument("--every-world", action="store_true",
+                    help="navigate every world, passable or not, without a reference (paired lengths only)")
     ap.add_argument("--optimistic", action="store_true",
                     help="also run the optimistic grid navigator on every passable world (mode 'optimistic')")
     args = ap.parse_args()
@@ -109,6 +116,7 @@ def main():
     if args.summary_only:
         rows = json.load(open(os.path.join(args.out, "runs.json")))
         summarize(rows, args.densities, mode_names(modes, rows))
+        summarize_paired(rows, args.densities, mode_names(modes, rows))
         return 0
     os.makedirs(args.out, exist_ok=True)
     ref_file = os.path.join(args.out, "references.json")
@@ -126,20 +134,21 @@ def main():
 
     with cf.ThreadPoolExecutor(args.jobs) as pool:
         todo = {pool.submit(reference, args.build, sc, args.clearance): (d, s, sc) for d, s, sc in worlds
-                if sc not in refs}
+                if sc not in refs and not args.every_world}
         for f in cf.as_completed(todo):
             refs[todo[f][2]] = f.result()
         json.dump(refs, open(ref_file, "w"), indent=1)
         jobs = {}
         for d, s, sc in worlds:
-            if refs[sc] is None:
+            if not args.every_world and refs[sc] is None:
                 continue
+            optimum = None if args.every_world else refs[sc]
             for name, params in modes:
                 out_json = os.path.join(args.out, f"run_{name}_{d}_{s}.json")
-                jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit, refs[sc])] = (d, s, name)
+                jobs[pool.submit(navigate, args.build, sc, params, out_json, args.time_limit, optimum)] = (d, s, name)
         opt_file = os.path.join(args.out, "optimistic.json")
         opt = json.load(open(opt_file)) if os.path.exists(opt_file) else {}
-        if args.optimistic:
+        if args.optimistic and not args.every_world:
             for d, s, sc in worlds:
                 if refs[sc] is not None and sc not in opt:
                     jobs[pool.submit(optimistic, args.build, sc, args.clearance)] = (d, s, "optimistic")
@@ -157,18 +166,47 @@ def main():
     rows = []
     for (d, s, name), r in sorted(results.items()):
         sc = os.path.join(args.out, f"forest_{d}_{s}.yaml")
-        r.update(density=d, seed=s, mode=name, optimum=refs[sc])
-        if "path_length" in r:
+        r.update(density=d, seed=s, mode=name, optimum=None if args.every_world else refs[sc])
+        if "path_length" in r and r["optimum"] is not None:
             r["over_optimal"] = r["path_length"] / r.get("grid_optimum", refs[sc])
         rows.append(r)
     json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
     summarize(rows, args.densities, mode_names(modes, rows))
+    summarize_paired(rows, args.densities, mode_names(modes, rows))
     return 0
 
 
 def mode_names(modes, rows):
     """The modes asked for, then any other the rows hold (the optimistic navigator's), each once."""
     return list(dict.fromkeys([name for name, _ in modes] + [r["mode"] for r in rows]))
+
+
+def reached(r):
+    return bool(r.get("reached") and r.get("collision_free"))
+
+
+def summarize_paired(rows, densities, mode_names):
+    """Each mode against the first on the worlds both reach: the ratio of driven lengths, geometric mean and median,
+    how many are over 10% longer or shorter, and the worlds only one of the two reaches."""
+    if len(mode_names) < 2:
+        return
+    first = mode_names[0]
+    print()
+    print(f"| density | mode | both reached | length / {first}'s: geometric mean | median | > 1.1 | < 0.9 "
+          f"| reached only by the mode | only by {first} |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for d in densities:
+        base = {r["seed"]: r for r in rows if r["density"] == d and r["mode"] == first}
+        for name in mode_names[1:]:
+            mine = {r["seed"]: r for r in rows if r["density"] == d and r["mode"] == name}
+            both = [s for s in mine if s in base and reached(mine[s]) and reached(base[s])]
+            ratios = [mine[s]["path_length"] / base[s]["path_length"] for s in both]
+            only_mine = sorted(s for s in mine if reached(mine[s]) and not (s in base and reached(base[s])))
+            only_base = sorted(s for s in base if reached(base[s]) and not (s in mine and reached(mine[s])))
+            stat = (f"{math.exp(statistics.mean(math.log(x) for x in ratios)):.3f} | {statistics.median(ratios):.3f} "
+                    f"| {sum(x > 1.1 for x in ratios)} | {sum(x < 0.9 for x in ratios)}") if ratios else "- | - | - | -"
+            print(f"| {d} | {name} | {len(both)} | {stat} | {len(only_mine)} {only_mine} "
+                  f"| {len(only_base)} {only_base} |")
 
 
 def barn_score(r, max_speed):
@@ -188,7 +226,7 @@ def summarize(rows, densities, mode_names, max_speed=1.0):
             rs = [r for r in rows if r["density"] == d and r["mode"] == name]
             ok = [r for r in rs if r.get("reached") and r.get("collision_free")]
             coll = sum(1 for r in rs if r.get("collision_free") is False)
-            ratios = [r["over_optimal"] for r in ok]
+            ratios = [r["over_optimal"] for r in ok if "over_optimal" in r]
             cycles = [r["replanning_cycle_ms"] for r in rs if "replanning_cycle_ms" in r]
             failed = ", ".join(f"{r['seed']}: {r.get('status', r.get('error'))}" for r in rs if r not in ok)
             stat = (f"{statistics.mean(ratios):.2f} | {statistics.median(ratios):.2f} | {percentile(ratios, 0.9):.2f}"
@@ -209,10 +247,11 @@ def summarize(rows, densities, mode_names, max_speed=1.0):
             stopped = [r["stopped_time_s"] for r in ok]
             frac = sum(stopped) / sum(travel) if travel else 0.0
             stops = sum(r.get("emergency_stops", 0) for r in rs)
-            score = statistics.mean(barn_score(r, max_speed) for r in rs)
+            scored = [r for r in rs if r.get("optimum") is not None]
+            score = f"{statistics.mean(barn_score(r, max_speed) for r in scored):.3f}" if scored else "-"
             t = f"{statistics.mean(travel):.1f} | {statistics.median(travel):.1f}" if travel else "- | -"
             sm = f"{statistics.mean(stopped):.2f}" if stopped else "-"
-            print(f"| {d} | {name} | {len(ok)} | {t} | {sm} | {100 * frac:.2f}% | {stops} | {score:.3f} |")
+            print(f"| {d} | {name} | {len(ok)} | {t} | {sm} | {100 * frac:.2f}% | {stops} | {score} |")
 
 
 if __name__ == "__main__":
