@@ -48,3 +48,13 @@ if(frtree_with_ros)
                                                                     RESOURCE_LOCK ros_real_time)
     endforeach()
 endif()
+
+# ForestSweep.*: benchmarks/forest_sweep.py's tables from a fixture of runs (--summary-only; Python 3 only). Label
+# docs: no compiled code of ours runs in it, so the sanitizer pass leaves it out.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME ForestSweep.PairedTableComparesModesOnTheWorldsBothReach
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/forest_sweep_paired_test.py
+                     ${PROJECT_SOURCE_DIR}/benchmarks/forest_sweep.py)
+    set_tests_properties(ForestSweep.PairedTableComparesModesOnTheWorldsBothReach PROPERTIES TIMEOUT 60 LABELS docs)
+endif()
