@@ -182,6 +182,7 @@ def mode_names(modes, rows):
 
 
 def reached(r):
+    """Reached the goal without touching anything."""
     return bool(r.get("reached") and r.get("collision_free"))
 
 
@@ -211,7 +212,7 @@ def summarize_paired(rows, densities, mode_names):
 
 def barn_score(r, max_speed):
     """BARN: reached x OT / clip(T, 2 OT, 8 OT), OT = the optimum's length at the maximum speed."""
-    if not (r.get("reached") and r.get("collision_free")) or "travel_time_s" not in r:
+    if not reached(r) or "travel_time_s" not in r:
         return 0.0
     ot = r["optimum"] / max_speed
     return ot / min(max(r["travel_time_s"], 2 * ot), 8 * ot)
@@ -224,7 +225,7 @@ def summarize(rows, densities, mode_names, max_speed=1.0):
     for d in densities:
         for name in mode_names:
             rs = [r for r in rows if r["density"] == d and r["mode"] == name]
-            ok = [r for r in rs if r.get("reached") and r.get("collision_free")]
+            ok = [r for r in rs if reached(r)]
             coll = sum(1 for r in rs if r.get("collision_free") is False)
             ratios = [r["over_optimal"] for r in ok if "over_optimal" in r]
             cycles = [r["replanning_cycle_ms"] for r in rs if "replanning_cycle_ms" in r]
@@ -240,7 +241,7 @@ def summarize(rows, densities, mode_names, max_speed=1.0):
     for d in densities:
         for name in mode_names:
             rs = [r for r in rows if r["density"] == d and r["mode"] == name]
-            ok = [r for r in rs if r.get("reached") and r.get("collision_free") and "travel_time_s" in r]
+            ok = [r for r in rs if reached(r) and "travel_time_s" in r]
             if not rs:
                 continue
             travel = [r["travel_time_s"] for r in ok]
