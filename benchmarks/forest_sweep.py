@@ -115,8 +115,7 @@ def main():
         modes.append((name, [p for p in params.split(",") if p]))
     if args.summary_only:
         rows = json.load(open(os.path.join(args.out, "runs.json")))
-        summarize(rows, args.densities, mode_names(modes, rows))
-        summarize_paired(rows, args.densities, mode_names(modes, rows))
+        print_tables(rows, args.densities, mode_names(modes, rows))
         return 0
     os.makedirs(args.out, exist_ok=True)
     ref_file = os.path.join(args.out, "references.json")
@@ -171,14 +170,19 @@ def main():
             r["over_optimal"] = r["path_length"] / r.get("grid_optimum", refs[sc])
         rows.append(r)
     json.dump(rows, open(os.path.join(args.out, "runs.json"), "w"), indent=1)
-    summarize(rows, args.densities, mode_names(modes, rows))
-    summarize_paired(rows, args.densities, mode_names(modes, rows))
+    print_tables(rows, args.densities, mode_names(modes, rows))
     return 0
 
 
 def mode_names(modes, rows):
     """The modes asked for, then any other the rows hold (the optimistic navigator's), each once."""
     return list(dict.fromkeys([name for name, _ in modes] + [r["mode"] for r in rows]))
+
+
+def print_tables(rows, densities, names):
+    """The completion and length table, the travel-time table and, with two or more modes, the paired one."""
+    summarize(rows, densities, names)
+    summarize_paired(rows, densities, names)
 
 
 def reached(r):
@@ -219,7 +223,8 @@ def barn_score(r, max_speed):
 
 
 def summarize(rows, densities, mode_names, max_speed=1.0):
-    print(f"| density | mode | passable | reached | collisions | length / optimal mean | median | p90 | max "
+    worlds = "passable" if any(r.get("optimum") is not None for r in rows) else "worlds"  # --every-world: all
+    print(f"| density | mode | {worlds} | reached | collisions | length / optimal mean | median | p90 | max "
           f"| cycle median (ms) | not reached (seed: status) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for d in densities:

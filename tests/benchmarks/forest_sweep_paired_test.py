@@ -38,6 +38,9 @@ def main():
     if "| 1.0 | a | 4 | 2 | 1 | - | - | - | - |" not in text:
         print(f"expected a's completion row (4 worlds, 2 reached, 1 collision, no reference) in\n{text}")
         return 1
+    if "| density | mode | worlds | reached |" not in text:
+        print(f"expected the completion table over all worlds (no reference: not 'passable') in\n{text}")
+        return 1
     print("paired table as expected")
     return 0
 
