@@ -64,7 +64,7 @@ namespace ompl_frtree
             {"planning_latency", 0.0, 0.01, 2.0},   {"region_margin", 0.005, 0.001, 0.1},
             {"start_clearance", 0.0, 0.005, 0.1},   {"tight_way_cost", 0.0, 0.5, 10.0},
             {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0},
-            {"sequence_length", 1.0, 0.1, 5.0}};
+            {"sequence_length", 1.0, 0.1, 5.0},     {"guide_pinch_cost", 0.0, 0.5, 20.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -154,6 +154,8 @@ namespace ompl_frtree
                              declaredRange("sequence_length"));
         declareParam<double>("tight_way_cost", this, &FRTree::setTightWayCost, &FRTree::getTightWayCost,
                              declaredRange("tight_way_cost"));
+        declareParam<double>("guide_pinch_cost", this, &FRTree::setGuidePinchCost, &FRTree::getGuidePinchCost,
+                             declaredRange("guide_pinch_cost"));
         declareParam<double>("cost_to_go_resolution", this, &FRTree::setCostToGoResolution,
                              &FRTree::getCostToGoResolution, declaredRange("cost_to_go_resolution"));
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
@@ -457,6 +459,15 @@ namespace ompl_frtree
     double FRTree::getTightWayCost() const
     {
         return impl_->costToGoTightCost;
+    }
+    void FRTree::setGuidePinchCost(double cost)
+    {
+        requireInRange(cost, "guide_pinch_cost");
+        impl_->guidePinchCost = cost;
+    }
+    double FRTree::getGuidePinchCost() const
+    {
+        return impl_->guidePinchCost;
     }
     void FRTree::setCostToGoResolution(double resolution)
     {

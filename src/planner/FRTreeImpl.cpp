@@ -132,6 +132,63 @@ namespace ompl_frtree
         return field->wayFrom(scan.pose.position(), scan.maxRange);
     }
 
+    bool FRTree::Impl::avoidPinch(const TreeNode &failed, PruneReason reason, const std::vector<Eigen::Vector2d> &way,
+                                  const Eigen::Vector2d &goal)
+    {
+        // A pinch is a gap narrower than the footprint's minimum width plus 10 cm, which the field, kept
+        // optimistic, leaves open although the footprint may not pass. Its cost covers about the gap's width, and
+        // at most three failures add up there, so a gap that is the only way stays a way.
+        constexpr double kTighterThan = 0.05, kRadius = 0.15, kFailures = 3.0;
+        if (!testsTheFootprint(reason))
+            return false;
+        const std::optional<Eigen::Vector2d> pinch = tightestPoint(way, failed.direction.freeLength);
+        if (!pinch || field->room(*pinch) > 0.5 * robot.footprint.minimumWidth() + kTighterThan)
+            return false;
+        OMPL_DEBUG("FRTree: the guide's child %zu failed (%s): its way's pinch (%.2f, %.2f) has %.3f m of room",
+                   failed.id, toString(reason), pinch->x(), pinch->y(), field->room(*pinch));
+        field->addPassageCost(*pinch, kRadius, guidePinchCost, kFailures * guidePinchCost);
+        field->update(goal);
+        return true;
+    }
+
+    std::optional<Eigen::Vector2d> FRTree::Impl::tightestPoint(const std::vector<Eigen::Vector2d> &way,
+                                                               double length) const
+    {
+        // Sampled every quarter cell along the first length of the way.
+        const double step = 0.25 * field->resolution();
+        double walked = 0.0, least = std::numeric_limits<double>::infinity();
+        std::optional<Eigen::Vector2d> pinch;
+        for (std::size_t k = 1; k < way.size() && walked < length; ++k)
+        {
+            const Eigen::Vector2d a = way[k - 1], b = way[k];
+            const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+            for (int s = 1; s <= steps && walked < length; ++s)
+            {
+                const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(s) / steps);
+                walked += (b - a).norm() / steps;
+                if (field->room(p) < least)
+                {
+                    least = field->room(p);
+                    pinch = p;
+                }
+            }
+        }
+        return pinch;
+    }
+
+    ExpansionView FRTree::Impl::expansionView(std::vector<Eigen::Vector2d> &way, const Eigen::Vector2d &goal)
+    {
+        ExpansionView view{&boundary, fullView, guideWay(), {}};
+        way = view.guideWay;
+        if (!way.empty() && guidePinchCost > 0.0)
+            view.nextGuideWay = [this, &way, goal](const TreeNode &failed, PruneReason reason)
+            {
+                way = avoidPinch(failed, reason, way, goal) ? guideWay() : std::vector<Eigen::Vector2d>();
+                return way;
+            };
+        return view;
+    }
+
     void FRTree::Impl::addRobotArea(const ConvexPolygon &robotArea, NodeId current)
     {
         // The robot area is the last cycle's region again when this scan gave none that holds the footprint.
@@ -361,12 +418,13 @@ namespace ompl_frtree
                                                       r == PruneReason::RegionWidth || r == PruneReason::HandOver);
         }
 
-        // The verdicts of an expansion for the debug log, " reason" per child.
-        std::string verdictList(const PruneReport &report)
+        // The verdicts of an expansion for the debug log, " reason" per child (" guide:reason" for the guide's).
+        std::string verdictList(const FreeRegionTree &tree, const PruneReport &report)
         {
             std::string list;
             for (const ChildVerdict &v : report.verdicts)
-                list += std::string(" ") + toString(v.reason);
+                list += std::string(tree.node(v.node).direction.rule == DirectionRule::Guide ? " guide:" : " ") +
+                        toString(v.reason);
             return list;
         }
     }  // namespace
@@ -427,10 +485,10 @@ namespace ompl_frtree
         if (tree->node(node).status == NodeStatus::Dead)
             tree->markVisited(node, ConvexPolygon());
         const ExpansionReport report =
-            m.lastResortUpdate.addView(*tree, node, scan, goal, ExpansionView{&boundary, true, {}});
+            m.lastResortUpdate.addView(*tree, node, scan, goal, ExpansionView{&boundary, true, {}, {}});
         ++stats.expansionsAgain;
         OMPL_DEBUG("FRTree: node %zu expanded again: %zu directions, kept %zu:%s", node, report.directions.size(),
-                   report.prune.kept().size(), verdictList(report.prune).c_str());
+                   report.prune.kept().size(), verdictList(*tree, report.prune).c_str());
     }
 
     std::size_t FRTree::Impl::holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from,
@@ -637,13 +695,13 @@ namespace ompl_frtree
                 anchors.resize(tree->size());  // the tree only grows; nodes not expanded have no anchor yet
                 anchors[current] = robotArea;
                 // With a limited field of view the node is settled only after looking around (lookAround).
-                const ExpansionReport report =
-                    m.update.expand(*tree, current, scan, goal, ExpansionView{&boundary, fullView, guideWay()});
+                std::vector<Eigen::Vector2d> way;  // the guide's way, the field's next after a pinch
+                const ExpansionReport report = m.update.expand(*tree, current, scan, goal, expansionView(way, goal));
                 markSeen(current);
                 looks[current].pending = !fullView;
                 OMPL_DEBUG("FRTree: node %zu at (%.2f, %.2f): %zu feature points, %zu directions, kept %zu:%s", current,
                            pose.x, pose.y, report.featurePoints.size(), report.directions.size(),
-                           report.prune.kept().size(), verdictList(report.prune).c_str());
+                           report.prune.kept().size(), verdictList(*tree, report.prune).c_str());
             }
             if (expandAgainAt == current)
                 expandAgain(m, current, goal);

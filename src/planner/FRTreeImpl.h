@@ -90,6 +90,10 @@ namespace ompl_frtree
         /** \brief Global choice: the way of least cost-to-go from each expanded node's place is one more
             interesting direction (DirectionRule::Guide, ExpansionView::guideWay). */
         bool guideDirection{true};
+        /** \brief Global choice: when the guide's child fails a test of the footprint, each step through its way's
+            pinch costs this many times more in the cost-to-go, and the guide tries the field's next way
+            (avoidPinch; 0: neither). */
+        double guidePinchCost{0.0};
 
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
@@ -216,6 +220,18 @@ namespace ompl_frtree
         /** \brief This scan's ExpansionView::guideWay: the cost-to-go field's way from the robot, one scan range
             long (none unless guideDirection and the global choice). */
         std::vector<Eigen::Vector2d> guideWay() const;
+        /** \brief The expansion's view of this scan: the guide's way, kept in \e way, and its next way: when its
+            child fails a test of the footprint, the field's way once the pinch costs more (avoidPinch). */
+        ExpansionView expansionView(std::vector<Eigen::Vector2d> &way, const Eigen::Vector2d &goal);
+        /** \brief When \e failed, the guide's child along \e way, failed \e reason, a test of the footprint, and the
+            way's tightest point within the child's reach has less room than half the footprint's minimum width plus
+            5 cm (a gap under the width plus 10 cm), that pinch costs more in the field (guidePinchCost) and the
+            field is updated towards \e goal; false when nothing changed. */
+        bool avoidPinch(const TreeNode &failed, PruneReason reason, const std::vector<Eigen::Vector2d> &way,
+                        const Eigen::Vector2d &goal);
+        /** \brief The point of least room (CostToGoField::room) along the first \e length of \e way; none for a way
+            of fewer than two points. */
+        std::optional<Eigen::Vector2d> tightestPoint(const std::vector<Eigen::Vector2d> &way, double length) const;
         void addRobotArea(const ConvexPolygon &robotArea, NodeId current);
         void searchFromRobot(const ConvexPolygon &robotArea, NodeId current);
         GoalSelectionResult selectGoal(const Modules &m, NodeId current, const Eigen::Vector2d &goal);

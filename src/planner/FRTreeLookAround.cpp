@@ -388,7 +388,7 @@ namespace ompl_frtree
         {
             viewApproach = look.spotPath;
             const ExpansionReport report =
-                m.update.addView(*tree, node, scan, goal, ExpansionView{&boundary, false, {}});
+                m.update.addView(*tree, node, scan, goal, ExpansionView{&boundary, false, {}, {}});
             viewApproach.clear();
             OMPL_DEBUG("FRTree: looked around at node %zu from (%.2f, %.2f, %.2f): %zu directions, kept %zu", node,
                        pose.x, pose.y, pose.yaw, report.directions.size(), report.prune.kept().size());

@@ -41,6 +41,7 @@ namespace ompl_frtree
         cost_.assign(blocked_.size(), kInf);
         room_.assign(blocked_.size(), std::numeric_limits<float>::infinity());
         factor_.assign(blocked_.size(), 1.0);
+        passageCost_.assign(blocked_.size(), 0.0);
     }
 
     bool CostToGoField::cellOf(const Eigen::Vector2d &p, int &i, int &j) const
@@ -123,7 +124,8 @@ namespace ompl_frtree
                         const std::size_t nk = index(ni, nj);
                         if (blocked_[nk])
                             continue;
-                        const double nc = c + (di != 0 && dj != 0 ? diagonal : resolution_) * factor_[nk];
+                        const double nc =
+                            c + (di != 0 && dj != 0 ? diagonal : resolution_) * (factor_[nk] + passageCost_[nk]);
                         if (nc < cost_[nk])
                         {
                             cost_[nk] = nc;
@@ -131,6 +133,24 @@ namespace ompl_frtree
                         }
                     }
             }
+    }
+
+    void CostToGoField::addPassageCost(const Eigen::Vector2d &p, double radius, double extra, double most)
+    {
+        int ci, cj;
+        if (!cellOf(p, ci, cj))
+            return;
+        const int reach = static_cast<int>(std::ceil(radius / resolution_));
+        for (int j = std::max(0, cj - reach); j <= std::min(ny_ - 1, cj + reach); ++j)
+            for (int i = std::max(0, ci - reach); i <= std::min(nx_ - 1, ci + reach); ++i)
+                if ((centre(i, j) - p).squaredNorm() <= radius * radius)
+                    passageCost_[index(i, j)] = std::min(most, passageCost_[index(i, j)] + extra);
+    }
+
+    double CostToGoField::room(const Eigen::Vector2d &p) const
+    {
+        int i, j;
+        return cellOf(p, i, j) ? static_cast<double>(room_[index(i, j)]) : kInf;
     }
 
     double CostToGoField::stepFactor(float room) const
@@ -175,6 +195,7 @@ namespace ompl_frtree
         // Down the field: to the neighbour of least cost until the goal's cell (cost below one cell) or maxLength.
         std::vector<Eigen::Vector2d> cells{from, centre(i, j)};
         std::vector<float> room{room_[index(i, j)], room_[index(i, j)]};
+        std::vector<double> extra{passageCost_[index(i, j)], passageCost_[index(i, j)]};
         double walked = (cells[1] - from).norm();
         while (walked < maxLength && cost_[index(i, j)] > resolution_)
         {
@@ -196,17 +217,20 @@ namespace ompl_frtree
             walked += (centre(i, j) - cells.back()).norm();
             cells.push_back(centre(i, j));
             room.push_back(room_[index(i, j)]);
+            extra.push_back(passageCost_[index(i, j)]);
         }
         if (cells.size() < 3)
             return {};
         // Straightened: from each vertex on to the furthest later cell in line of sight over cells with as much
-        // room as the way there had (a shortcut must not cut through the tight gap the costs steered around).
+        // room and no more passage cost as the way there had (a shortcut must not cut through the tight gap or the
+        // pinch the costs steered around).
         std::vector<Eigen::Vector2d> way{from};
         for (std::size_t at = 0; at + 1 < cells.size();)
         {
             std::size_t next = cells.size() - 1;
             while (next > at + 1 &&
-                   !lineFree(cells[at], cells[next], *std::min_element(room.begin() + at + 1, room.begin() + next + 1)))
+                   !lineFree(cells[at], cells[next], *std::min_element(room.begin() + at + 1, room.begin() + next + 1),
+                             *std::max_element(extra.begin() + at + 1, extra.begin() + next + 1)))
                 --next;
             way.push_back(cells[next]);
             at = next;
@@ -216,10 +240,11 @@ namespace ompl_frtree
 
     bool CostToGoField::lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
     {
-        return lineFree(a, b, 0.0f);
+        return lineFree(a, b, 0.0f, kInf);
     }
 
-    bool CostToGoField::lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom) const
+    bool CostToGoField::lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom,
+                                 double mostExtra) const
     {
         const int samples = static_cast<int>(std::ceil((b - a).norm() / (0.25 * resolution_)));
         for (int k = 1; k <= samples; ++k)
@@ -227,7 +252,7 @@ namespace ompl_frtree
             const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / samples);
             int i, j;
             if ((p - a).norm() > resolution_ && cellOf(p, i, j) &&
-                (blocked_[index(i, j)] || room_[index(i, j)] < leastRoom))
+                (blocked_[index(i, j)] || room_[index(i, j)] < leastRoom || passageCost_[index(i, j)] > mostExtra))
                 return false;
         }
         return true;

@@ -154,17 +154,27 @@ namespace ompl_frtree
         {
             if (stage > 0 && (stages[stage].empty() || isAlive(tree, nodeId, false)))
                 break;
-            std::vector<DirectedSequence> material;
-            material.reserve(stages[stage].size() + 1);
+            std::vector<NodeId> ids;
+            std::optional<GuideChild> guide;
             if (stage == 0)
-                addGuide(material, scan, view.guideWay, obstacles);
+            {
+                const std::size_t first = tree.size();
+                guide = addGuides(tree, nodeId, scan, view, obstacles, travel, report.prune.verdicts);
+                for (NodeId id = first; id < tree.size(); ++id)
+                    report.children.push_back(id);
+                if (guide)
+                    ids.push_back(guide->node);
+            }
+            std::vector<DirectedSequence> material;
+            material.reserve(stages[stage].size());
             for (const InterestingDirection &d : stages[stage])
                 material.emplace_back(d,
                                       sequenceBuilder_.build(scan.pose.position(), d.angle, d.freeLength, obstacles));
-            const std::vector<NodeId> ids = addChildren(tree, nodeId, material);
-            report.children.insert(report.children.end(), ids.begin(), ids.end());
+            const std::vector<NodeId> rules = addChildren(tree, nodeId, material);
+            report.children.insert(report.children.end(), rules.begin(), rules.end());
+            ids.insert(ids.end(), rules.begin(), rules.end());
             const bool final = view.final && (stage + 1 == stages.size() || stages[stage + 1].empty());
-            const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final, ids);
+            const PruneReport part = pruneOpen(tree, nodeId, travel, obstacles, final, ids, guide);
             report.prune.verdicts.insert(report.prune.verdicts.end(), part.verdicts.begin(), part.verdicts.end());
             report.prune.nodeDead = part.nodeDead;
         }
@@ -200,6 +210,31 @@ namespace ompl_frtree
         const Eigen::Vector2d u = part[1] - part[0];
         material.emplace_back(InterestingDirection{std::atan2(u.y(), u.x()), length, DirectionRule::Guide},
                               sequenceBuilder_.buildAlong(part, obstacles));
+    }
+
+    std::optional<DynamicTreeUpdate::GuideChild> DynamicTreeUpdate::addGuides(
+        FreeRegionTree &tree, NodeId nodeId, const Scan &scan, const ExpansionView &view,
+        const std::vector<Eigen::Vector2d> &obstacles, std::optional<double> travel,
+        std::vector<ChildVerdict> &verdicts) const
+    {
+        std::vector<Eigen::Vector2d> way = view.guideWay;
+        for (int k = 0; k < params_.maxGuides; ++k)
+        {
+            std::vector<DirectedSequence> material;
+            addGuide(material, scan, way, obstacles);
+            if (material.empty())
+                return std::nullopt;
+            const NodeId id = addChildren(tree, nodeId, material).front();
+            if (!view.nextGuideWay || k + 1 == params_.maxGuides)
+                return GuideChild{id, std::nullopt};
+            const PruneReason reason = check(tree, tree.node(id), travel);
+            if (!testsTheFootprint(reason))
+                return GuideChild{id, reason};
+            tree.markPruned(id, reason);
+            verdicts.push_back({id, reason});
+            way = view.nextGuideWay(tree.node(id), reason);
+        }
+        return std::nullopt;
     }
 
     bool DynamicTreeUpdate::settle(FreeRegionTree &tree, NodeId nodeId,
@@ -324,7 +359,8 @@ namespace ompl_frtree
 
     PruneReport DynamicTreeUpdate::pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
                                              const std::vector<Eigen::Vector2d> &obstacles, bool final,
-                                             const std::vector<NodeId> &candidates) const
+                                             const std::vector<NodeId> &candidates,
+                                             const std::optional<GuideChild> &judged) const
     {
         // The candidates are judged; the node's other open children (an earlier view's) stay as they are, and a
         // candidate pointing where one of them points merges into it.
@@ -334,7 +370,9 @@ namespace ompl_frtree
         {
             if (tree.node(c).status != NodeStatus::Open)
                 continue;
-            if (std::find(candidates.begin(), candidates.end(), c) != candidates.end())
+            if (judged && judged->node == c && judged->reason)
+                report.verdicts.push_back({c, *judged->reason});
+            else if (std::find(candidates.begin(), candidates.end(), c) != candidates.end())
                 report.verdicts.push_back({c, check(tree, tree.node(c), travelDirection)});
             else
                 keptAngles.push_back(tree.node(c).direction.angle);

@@ -78,6 +78,12 @@ namespace ompl_frtree
         return "unknown";
     }
 
+    bool testsTheFootprint(PruneReason reason)
+    {
+        return reason == PruneReason::Area || reason == PruneReason::NarrowPassage ||
+               reason == PruneReason::RegionWidth || reason == PruneReason::HandOver;
+    }
+
     void FreeRegionTree::RegionSet::add(const ConvexPolygon &region)
     {
         if (region.isEmpty())

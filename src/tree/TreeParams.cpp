@@ -14,6 +14,8 @@ namespace ompl_frtree
             throw std::invalid_argument("TreeParams: backwardAngle must be at most pi, got " +
                                         std::to_string(backwardAngle));
         requireNonNegative(siblingMergeAngle, "TreeParams: siblingMergeAngle");
+        if (maxGuides < 1)
+            throw std::invalid_argument("TreeParams: maxGuides must be at least 1, got " + std::to_string(maxGuides));
         requirePositive(visitedSeedHalfSize, "TreeParams: visitedSeedHalfSize");
         requirePositive(deadSeedHalfSize, "TreeParams: deadSeedHalfSize");
         requireNonNegative(areaSafetyFactor, "TreeParams: areaSafetyFactor");

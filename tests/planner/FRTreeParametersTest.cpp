@@ -103,7 +103,7 @@ TEST(FRTreeParameters, DeclaredRangesAreExactlyWhatTheSettersAccept)
         auto planner = makePlanner();
         EXPECT_FALSE(accepts(*planner, name, "nan")) << name;
     }
-    EXPECT_EQ(numeric, 23);
+    EXPECT_EQ(numeric, 24);
 }
 
 TEST(FRTreeParameters, SettersRefuseOutsideTheRangeWithTheRangeInTheMessage)

@@ -358,6 +358,23 @@ TEST(FRTree, TheGuideDirectionSteersAlongTheWayOfLeastCostToGo)
     }
 }
 
+TEST(FRTree, AGuideFailingInAPinchMakesThePinchCostMoreAndTriesTheNextWay)
+{
+    // Forest 1.0 seed 18 (known-map optimum 15.05 m): at the start the way of least cost-to-go runs through a gap
+    // between two trunks with about 0.2 m of room from the cells' centres; the guide's child along it fails its
+    // hand-over. Without the pinch cost (the default) the robot sets off up the start's side of the forest
+    // (17.81 m, measured); with it the field's next way is the guide and the robot takes the way below (16.60 m).
+    const double optimum = 15.05;
+    Navigation plain(forest(1.0, 18));
+    ASSERT_DOUBLE_EQ(plain.planner->getGuidePinchCost(), 0.0);
+    expectReachedSafely(plain, plain.solve(200.0), "pinch cost 0");
+    EXPECT_GT(drivenLength(plain), 1.15 * optimum);
+    Navigation learning(forest(1.0, 18));
+    learning.planner->setGuidePinchCost(4.0);
+    expectReachedSafely(learning, learning.solve(200.0), "pinch cost 4");
+    EXPECT_LT(drivenLength(learning), 1.12 * optimum);
+}
+
 namespace
 {
     // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6) whose way on runs through gaps the rays cross obliquely.

@@ -126,6 +126,58 @@ TEST(CostToGoField, TightGapsCostMoreAndTheWayTakesTheRoomierGap)
               "CostToGoParams: room must be finite and >= 0 (got -1)");
 }
 
+TEST(CostToGoField, APassageCostSendsTheWayThroughTheOtherGapAndIsCapped)
+{
+    // The walls of TightGapsCostMoreAndTheWayTakesTheRoomierGap, without the costs for room: the way takes the
+    // 0.44 m gap at y = 2 (6 m). A passage cost there (4 more times the length of the two 0.1 m cells within
+    // 0.15 m of its middle: 0.8 m more) makes the 1.6 m gap (about 6.6 m) the cheaper way.
+    CostToGoParams params;
+    params.room = 0.36;
+    const auto build = [&](bool roomyGap)
+    {
+        CostToGoField field(kBounds, params);
+        field.addObstaclePoints(wall({5.0, 0.0}, {5.0, 1.78}));
+        field.addObstaclePoints(wall({5.0, 2.22}, {5.0, roomyGap ? 2.4 : 6.0}));
+        if (roomyGap)
+            field.addObstaclePoints(wall({5.0, 4.0}, {5.0, 6.0}));
+        field.update({8.0, 2.0});
+        return field;
+    };
+    const auto highest = [](const std::vector<Eigen::Vector2d> &way)
+    {
+        double y = -1.0;
+        for (const Eigen::Vector2d &p : way)
+            y = std::max(y, p.y());
+        return y;
+    };
+    CostToGoField field = build(true);
+    EXPECT_NEAR(field.room({5.0, 2.0}), std::hypot(0.05, 0.17), 1e-6);  // its cell's centre to the nearest point
+    EXPECT_TRUE(std::isinf(field.room({2.0, 2.0})));                    // nothing seen within the room kept
+    EXPECT_NEAR(field.costToGo({2.0, 2.0}), 6.0, 0.15);
+    EXPECT_LT(highest(field.wayFrom({2.0, 2.0}, 20.0)), 2.2);
+    field.addPassageCost({5.0, 2.0}, 0.15, 4.0, 12.0);
+    field.update({8.0, 2.0});
+    EXPECT_GT(field.costToGo({2.0, 2.0}), 6.4);
+    EXPECT_LT(field.costToGo({2.0, 2.0}), 7.0);
+    // Straightened, the way still keeps out of the pinch (a straight line through it has the room of the wall's
+    // end at y = 2.4).
+    EXPECT_GT(highest(field.wayFrom({2.0, 2.0}, 20.0)), 2.5);
+
+    // With the tight gap the only way, the costs add up to the most, then no further: the gap stays a way.
+    CostToGoField only = build(false);
+    const double free = only.costToGo({2.0, 2.0});
+    std::vector<double> costs;
+    for (int k = 0; k < 4; ++k)
+    {
+        only.addPassageCost({5.0, 2.0}, 0.15, 4.0, 12.0);
+        only.update({8.0, 2.0});
+        costs.push_back(only.costToGo({2.0, 2.0}) - free);
+    }
+    EXPECT_NEAR(costs[0], 0.8, 1e-9);
+    EXPECT_NEAR(costs[2], 3.0 * costs[0], 0.05);
+    EXPECT_DOUBLE_EQ(costs[3], costs[2]);
+}
+
 TEST(CostToGoField, TheWayRunsDownTheFieldAroundSeenWalls)
 {
     CostToGoField open(kBounds);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "../support/ExceptionMessage.h"
 #include "TreeTestUtils.h"
 #include "ompl_frtree/tree/DynamicTreeUpdate.h"
 #include "ompl_frtree/tree/NarrowPassage.h"
@@ -417,6 +418,10 @@ TEST(DynamicTreeUpdate, RejectsBadInput)
     params = TreeParams();
     params.deadSeedHalfSize = -1.0;
     EXPECT_THROW(DynamicTreeUpdate(paperBox(), params), std::invalid_argument);
+    params = TreeParams();
+    params.maxGuides = 0;
+    EXPECT_EQ(ompl_frtree::testing::messageOf([&] { DynamicTreeUpdate update(paperBox(), params); }),
+              "TreeParams: maxGuides must be at least 1, got 0");
 
     const DynamicTreeUpdate update(paperBox());
     FreeRegionTree tree(kOrigin);
@@ -766,4 +771,64 @@ TEST(DynamicTreeUpdate, TheGuideWayIsAChildAlongItsSeenPartAndLeavesTheSampledFa
     const ExpansionReport none = update.expand(shortTree, shortTree.root(), scan, Eigen::Vector2d(5.0, 0.0), view);
     for (NodeId id : none.children)
         EXPECT_NE(shortTree.node(id).direction.rule, DirectionRule::Guide);
+}
+
+// When the guide's child fails a test of the footprint, ExpansionView::nextGuideWay is asked for another way with
+// that child and the reason, and the next guide's child is built along it; at most TreeParams::maxGuides in all.
+TEST(DynamicTreeUpdate, AGuideThatFailsTheFootprintIsFollowedByTheNextWay)
+{
+    const Scan scan = Lidar(wallWithGap(0.6), LidarParams()).scan(Pose2(0.0, 0.0, 0.0));
+    // The bent way of TheGuideWayIsAChildAlongItsSeenPartAndLeavesTheSampledFallback ends at the wall (about 2.8 m
+    // seen); the straight one runs on through the gap. Guides seen for less than 3 m fail their hand-overs here.
+    const std::vector<Eigen::Vector2d> bent{{0.0, 0.0}, {1.5, 0.0}, {1.5, 0.9}, {4.0, 0.9}};
+    const std::vector<Eigen::Vector2d> straight{{0.0, 0.0}, {4.0, 0.0}};
+    const auto run = [&](int maxGuides, const std::vector<Eigen::Vector2d> &next, std::vector<ChildVerdict> &asked)
+    {
+        TreeParams params;
+        params.maxGuides = maxGuides;
+        DynamicTreeUpdate update(paperBox(), params);
+        update.setTraversabilityCheck(
+            [](const FreeRegionTree &tree, NodeId id) {
+                return tree.node(id).direction.rule != DirectionRule::Guide || tree.node(id).direction.freeLength > 3.0;
+            });
+        auto tree = std::make_shared<FreeRegionTree>(Eigen::Vector2d::Zero());
+        ExpansionView view;
+        view.guideWay = bent;
+        view.nextGuideWay = [&](const TreeNode &failed, PruneReason reason)
+        {
+            asked.push_back({failed.id, reason});
+            return next;
+        };
+        const ExpansionReport report = update.expand(*tree, tree->root(), scan, Eigen::Vector2d(5.0, 0.0), view);
+        std::vector<NodeId> guides;
+        for (NodeId id : report.children)
+            if (tree->node(id).direction.rule == DirectionRule::Guide)
+                guides.push_back(id);
+        return std::make_pair(tree, guides);
+    };
+
+    std::vector<ChildVerdict> asked;
+    const auto [tree, guides] = run(3, straight, asked);
+    ASSERT_EQ(guides.size(), 2u);
+    EXPECT_EQ(tree->node(guides[0]).status, NodeStatus::Pruned);
+    EXPECT_EQ(tree->node(guides[0]).pruneReason, PruneReason::HandOver);
+    EXPECT_LT(tree->node(guides[0]).direction.freeLength, 2.9);
+    EXPECT_EQ(tree->node(guides[1]).status, NodeStatus::Open);
+    EXPECT_GT(tree->node(guides[1]).direction.freeLength, 3.0);
+    ASSERT_EQ(asked.size(), 1u);
+    EXPECT_EQ(asked[0].node, guides[0]);
+    EXPECT_EQ(asked[0].reason, PruneReason::HandOver);
+
+    // A next way that fails as well: three guides, the callback asked twice (not after the last).
+    std::vector<ChildVerdict> again;
+    const auto [bentTree, bentGuides] = run(3, bent, again);
+    ASSERT_EQ(bentGuides.size(), 3u);
+    for (NodeId id : bentGuides)
+        EXPECT_EQ(bentTree->node(id).pruneReason, PruneReason::HandOver);
+    EXPECT_EQ(again.size(), 2u);
+
+    // One guide at most: never asked.
+    std::vector<ChildVerdict> never;
+    EXPECT_EQ(run(1, straight, never).second.size(), 1u);
+    EXPECT_TRUE(never.empty());
 }

@@ -308,6 +308,15 @@ namespace ompl_frtree
         void setTightWayCost(double cost);
         /** \brief The tight way cost. */
         double getTightWayCost() const;
+        /** \brief Global choice: when the guide's child fails a test of the footprint (area, narrow passage, region
+            width, hand-over) and its way's tightest point has less room than half the footprint's minimum width plus
+            5 cm, each step through that pinch costs \e cost times more in the cost-to-go (up to three failures add
+            up) and the field's next way is tried as the guide, twice at most. Default 0 (off): it shortens the
+            paths through dense forests but loses a few more worlds (docs/benchmarks.md, "A pinch the guide failed
+            in"). Throws ompl::Exception outside [0, 20]. */
+        void setGuidePinchCost(double cost);
+        /** \brief The guide pinch cost. */
+        double getGuidePinchCost() const;
         /** \brief Global choice: the cost-to-go grid's cell size (m, default 0.05; coarsened as needed to at most
             2 million cells); seen points block the cells within half the footprint's minimum width less 0.75
             cells. Throws ompl::Exception outside [0.02, 1]. */

@@ -49,6 +49,15 @@ namespace ompl_frtree
         /** \brief Block the cells near \e points (seen obstacle points; points outside the bounds are ignored). */
         void addObstaclePoints(const std::vector<Eigen::Vector2d> &points);
 
+        /** \brief Make each step into a cell within \e radius of \e centre cost \e extra more times its length (up to
+            \e most extra in all): a passage the robot's footprint was found not to fit, which the inflation, kept
+            optimistic, leaves open. Takes effect at the next update(). */
+        void addPassageCost(const Eigen::Vector2d &centre, double radius, double extra, double most);
+
+        /** \brief The distance from the centre of the cell of \e p to the nearest seen point, as far as it is kept
+            (up to CostToGoParams::room; +infinity beyond, or outside the bounds). */
+        double room(const Eigen::Vector2d &p) const;
+
         /** \brief Recompute the field towards \e goal (its own cell is never blocked). */
         void update(const Eigen::Vector2d &goal);
 
@@ -59,8 +68,9 @@ namespace ompl_frtree
 
         /** \brief The way of least cost-to-go from \e from, at most about \e maxLength long: down the field cell
             by cell (steepest descent), then straightened, each vertex the furthest later point of the way that a
-            straight line reaches over unblocked cells with as much room as the way between them had. Starts at \e from;
-           empty when \e from has no finite cost-to-go or is the goal's cell. */
+            straight line reaches over unblocked cells with as much room and no more passage cost (addPassageCost) as
+            the way between them had. Starts at \e from; empty when \e from has no finite cost-to-go or is the goal's
+            cell. */
         std::vector<Eigen::Vector2d> wayFrom(const Eigen::Vector2d &from, double maxLength) const;
 
         /** \brief True iff the segment \e a - \e b crosses no blocked cell beyond the first cell's length from
@@ -80,8 +90,8 @@ namespace ompl_frtree
         /** \brief The cell about (ci, cj) (3 x 3) whose cost plus the way from \e p to its centre is least. */
         double cheapestNear(const Eigen::Vector2d &p, int ci, int cj, int &bi, int &bj) const;
         /** \brief lineFree() over cells with at least \e leastRoom of room (the distance to the nearest seen point,
-            as far as it is kept: up to CostToGoParams::room). */
-        bool lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom) const;
+            as far as it is kept: up to CostToGoParams::room) and at most \e mostExtra of passage cost. */
+        bool lineFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b, float leastRoom, double mostExtra) const;
         /** \brief How many times its length a step into a cell with \e room costs (tightCost: more where the room
             is short). */
         double stepFactor(float room) const;
@@ -91,8 +101,9 @@ namespace ompl_frtree
         double resolution_;
         int nx_{0}, ny_{0};
         std::vector<std::uint8_t> blocked_;
-        std::vector<float> room_;     ///< distance to the nearest seen point, kept up to params_.room
-        std::vector<double> factor_;  ///< stepFactor(room_) per cell
+        std::vector<float> room_;          ///< distance to the nearest seen point, kept up to params_.room
+        std::vector<double> factor_;       ///< stepFactor(room_) per cell
+        std::vector<double> passageCost_;  ///< addPassageCost()'s extra factor per cell
         std::vector<double> cost_;
     };
 }  // namespace ompl_frtree

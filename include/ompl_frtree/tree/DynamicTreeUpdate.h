@@ -63,6 +63,11 @@ namespace ompl_frtree
             absorbs its siblings (its angle is only the way's first leg), and it does not stand in for the rules'
             directions: the sampled ones are still tried when it is all that survives. */
         std::vector<Eigen::Vector2d> guideWay;
+        /** \brief Asked when the guide's child fails a test of the footprint (area, narrow passage, region width,
+            hand-over) with that child and the reason: another way to guide along (e.g. the field's way once it
+            knows the first way's pinch is too tight), or empty to stop. The failed child stays pruned. At most
+            TreeParams::maxGuides guides per view. */
+        std::function<std::vector<Eigen::Vector2d>(const TreeNode &, PruneReason)> nextGuideWay;
     };
 
     /** \brief An interesting direction with the region sequence built along it: the material of one child. */
@@ -163,6 +168,21 @@ namespace ompl_frtree
         void addGuide(std::vector<DirectedSequence> &material, const Scan &scan,
                       const std::vector<Eigen::Vector2d> &way, const std::vector<Eigen::Vector2d> &obstacles) const;
 
+        /** \brief A guide's child and, if it was judged already, its verdict. */
+        struct GuideChild
+        {
+            NodeId node;
+            std::optional<PruneReason> reason;
+        };
+
+        /** \brief The guide's children of one view: the first along ExpansionView::guideWay, then one along each
+            way ExpansionView::nextGuideWay offers while the last fails a test of the footprint (those are pruned
+            here, their verdicts appended to \e verdicts). Returns the last child, with its verdict if it was
+            judged, or none. */
+        std::optional<GuideChild> addGuides(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,
+                                            const ExpansionView &view, const std::vector<Eigen::Vector2d> &obstacles,
+                                            std::optional<double> travel, std::vector<ChildVerdict> &verdicts) const;
+
         /** \brief The geometric checks (area, narrow passage, region width) on the regions of \e child. */
         PruneReason checkGeometry(const TreeNode &child) const;
 
@@ -172,10 +192,11 @@ namespace ompl_frtree
                            std::vector<double> keptAngles) const;
 
         /** \brief prune() of the open \e candidates only, without declaring the node dead when \e final is false
-            (more children may follow). */
+            (more children may follow); a candidate \e judged already keeps its verdict. */
         PruneReport pruneOpen(FreeRegionTree &tree, NodeId nodeId, std::optional<double> travelDirection,
                               const std::vector<Eigen::Vector2d> &obstacles, bool final,
-                              const std::vector<NodeId> &candidates) const;
+                              const std::vector<NodeId> &candidates,
+                              const std::optional<GuideChild> &judged = std::nullopt) const;
 
         /** \brief expand() and addView() once their preconditions hold. */
         ExpansionReport expandView(FreeRegionTree &tree, NodeId nodeId, const Scan &scan,

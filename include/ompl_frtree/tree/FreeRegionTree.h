@@ -45,6 +45,10 @@ namespace ompl_frtree
         "narrow passage", "region width", "merged with sibling", "hand-over"). */
     const char *toString(PruneReason reason);
 
+    /** \brief True for the reasons that test the robot's footprint against the regions: area, narrow passage,
+        region width and hand-over. */
+    bool testsTheFootprint(PruneReason reason);
+
     /** \brief A node of the tree of free regions: a direction explored from its parent's replan point with the
         free regions along it (paper, Sec. "Dynamic Tree Update"). */
     struct TreeNode

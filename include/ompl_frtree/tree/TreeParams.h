@@ -19,6 +19,10 @@ namespace ompl_frtree
             degrees, the authors' threshold. 0 disables merging. */
         double siblingMergeAngle{0.7227};
 
+        /** \brief At most this many guide children per view (ExpansionView::nextGuideWay): the first way, then
+            the next while the last fails a test of the footprint. At least 1. */
+        int maxGuides{3};
+
         /** \brief Half-size of the square seed region added to V at a chosen node's replan point (clipped to
             the node's Q_B, which is known free) (m). Small: it marks a place, not an area. */
         double visitedSeedHalfSize{0.3};
