@@ -137,6 +137,9 @@ namespace ompl_frtree
 
     void CostToGoField::addPassageCost(const Eigen::Vector2d &p, double radius, double extra, double most)
     {
+        requireNonNegative(radius, "CostToGoField::addPassageCost: radius");
+        requireNonNegative(extra, "CostToGoField::addPassageCost: extra");
+        requireNonNegative(most, "CostToGoField::addPassageCost: most");
         int ci, cj;
         if (!cellOf(p, ci, cj))
             return;

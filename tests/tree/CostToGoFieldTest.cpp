@@ -176,6 +176,16 @@ TEST(CostToGoField, APassageCostSendsTheWayThroughTheOtherGapAndIsCapped)
     EXPECT_NEAR(costs[0], 0.8, 1e-9);
     EXPECT_NEAR(costs[2], 3.0 * costs[0], 0.05);
     EXPECT_DOUBLE_EQ(costs[3], costs[2]);
+    EXPECT_EQ(messageOf(
+                  [&] {
+                      only.addPassageCost({5.0, 2.0}, -0.1, 4.0, 12.0);
+                  }),
+              "CostToGoField::addPassageCost: radius must be finite and >= 0 (got -0.1)");
+    EXPECT_EQ(messageOf(
+                  [&] {
+                      only.addPassageCost({5.0, 2.0}, 0.15, NAN, 12.0);
+                  }),
+              "CostToGoField::addPassageCost: extra must be finite and >= 0 (got nan)");
 }
 
 TEST(CostToGoField, TheWayRunsDownTheFieldAroundSeenWalls)

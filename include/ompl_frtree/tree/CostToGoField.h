@@ -51,7 +51,8 @@ namespace ompl_frtree
 
         /** \brief Make each step into a cell within \e radius of \e centre cost \e extra more times its length (up to
             \e most extra in all): a passage the robot's footprint was found not to fit, which the inflation, kept
-            optimistic, leaves open. Takes effect at the next update(). */
+            optimistic, leaves open. Takes effect at the next update(); a point outside the bounds changes nothing.
+            Throws std::invalid_argument for a negative or non-finite \e radius, \e extra or \e most. */
         void addPassageCost(const Eigen::Vector2d &centre, double radius, double extra, double most);
 
         /** \brief The distance from the centre of the cell of \e p to the nearest seen point, as far as it is kept
