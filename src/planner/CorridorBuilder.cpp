@@ -146,7 +146,8 @@ namespace ompl_frtree
         return best;
     }
 
-    bool CorridorBuilder::bridgeHandOvers(std::vector<CorridorRegion> &corridor, const CorridorView &view) const
+    bool CorridorBuilder::bridgeHandOvers(std::vector<CorridorRegion> &corridor, const CorridorView &view,
+                                          std::size_t *failedAt) const
     {
         // A hand-over knot holds the whole footprint in the intersection of two regions: where no heading fits,
         // a bridging region is inserted, or the corridor is impassable (and Ipopt need not be asked).
@@ -168,6 +169,8 @@ namespace ompl_frtree
                            j, corridor.size(), static_cast<int>(corridor[j].node),
                            static_cast<int>(corridor[j + 1].node),
                            handOverSlack(corridor[j].region, corridor[j + 1].region, view));
+                if (failedAt)
+                    *failedAt = j;
                 return false;
             }
             corridor.insert(corridor.begin() + static_cast<std::ptrdiff_t>(j + 1), {*region, corridor[j].node});

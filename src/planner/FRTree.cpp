@@ -528,6 +528,7 @@ namespace ompl_frtree
         impl_->history.clear();
         impl_->anchors.clear();
         impl_->passages.clear();
+        impl_->handOverFailedAt.clear();
         impl_->looks.clear();
         impl_->recentScans.clear();
         impl_->seenArea.reset();

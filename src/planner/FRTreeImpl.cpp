@@ -139,7 +139,10 @@ namespace ompl_frtree
         // optimistic, leaves open although the footprint may not pass. Its cost covers about the gap's width, and
         // at most three failures add up there, so a gap that is the only way stays a way.
         constexpr double kTighterThan = 0.05, kRadius = 0.15, kFailures = 3.0;
-        if (!testsTheFootprint(reason))
+        // A failed hand-over out of the robot's own region tells of where the robot stands, not of the way.
+        const bool atTheRobot =
+            reason == PruneReason::HandOver && failed.id < handOverFailedAt.size() && handOverFailedAt[failed.id] == 0;
+        if (!testsTheFootprint(reason) || atTheRobot)
             return false;
         const std::optional<Eigen::Vector2d> pinch = tightestPoint(way, failed.direction.freeLength);
         if (!pinch || field->room(*pinch) > 0.5 * robot.footprint.minimumWidth() + kTighterThan)
@@ -580,7 +583,9 @@ namespace ompl_frtree
             walk.push_back({q, child});
         walk.push_back({c.sequence.regions[0], child});
         walk.push_back({c.sequence.regions[1], child});
-        if (!builder->bridgeHandOvers(walk, corridorView()))
+        handOverFailedAt.resize(tree->size(), kNoHandOverFailed);
+        handOverFailedAt[child] = kNoHandOverFailed;
+        if (!builder->bridgeHandOvers(walk, corridorView(), &handOverFailedAt[child]))
             return false;
         passages[child].clear();
         for (std::size_t j = 1; j < walk.size(); ++j)

@@ -120,6 +120,9 @@ namespace ompl_frtree
         // Per node: its Q_A and Q_B with the bridging regions their hand-overs needed, from the parent's anchor on
         // (found with the scan the regions were built from, which saw that place best).
         std::vector<std::vector<ConvexPolygon>> passages;
+        /** \brief Per node, the hand-over of its passage that could not be bridged (buildPassage), or none. */
+        static constexpr std::size_t kNoHandOverFailed = static_cast<std::size_t>(-1);
+        std::vector<std::size_t> handOverFailedAt;
         // Global choice: every free region seen so far joined at its hand-overs, the cost-to-go over the seen
         // obstacles, and per node the graph region its passage ends in (NO_REGION until the node is in the graph).
         std::unique_ptr<RegionGraph> graph;
@@ -223,10 +226,11 @@ namespace ompl_frtree
         /** \brief The expansion's view of this scan: the guide's way, kept in \e way, and its next way: when its
             child fails a test of the footprint, the field's way once the pinch costs more (avoidPinch). */
         ExpansionView expansionView(std::vector<Eigen::Vector2d> &way, const Eigen::Vector2d &goal);
-        /** \brief When \e failed, the guide's child along \e way, failed \e reason, a test of the footprint, and the
-            way's tightest point within the child's reach has less room than half the footprint's minimum width plus
-            5 cm (a gap under the width plus 10 cm), that pinch costs more in the field (guidePinchCost) and the
-            field is updated towards \e goal; false when nothing changed. */
+        /** \brief When \e failed, the guide's child along \e way, failed \e reason, a test of the footprint other
+            than the hand-over out of the robot's own region, and the way's tightest point within the child's reach
+            has less room than half the footprint's minimum width plus 5 cm (a gap under the width plus 10 cm), that
+            pinch costs more in the field (guidePinchCost) and the field is updated towards \e goal; false when
+            nothing changed. */
         bool avoidPinch(const TreeNode &failed, PruneReason reason, const std::vector<Eigen::Vector2d> &way,
                         const Eigen::Vector2d &goal);
         /** \brief The point of least room (CostToGoField::room) along the first \e length of \e way; none for a way

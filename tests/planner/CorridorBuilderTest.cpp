@@ -158,7 +158,13 @@ TEST(CorridorBuilder, DoesNotBridgeWhereNothingWasSeenFree)
     const CorridorBuilder b = builder();
     std::vector<CorridorRegion> corridor{{box(0, 0, 2, 1), 0}, {box(1.8, 0, 4, 1), 1}};
     EXPECT_FALSE(b.bridge(corridor[0].region, corridor[1].region, hall.view).has_value());
-    EXPECT_FALSE(b.bridgeHandOvers(corridor, hall.view));
+    std::size_t failedAt = 42;
+    EXPECT_FALSE(b.bridgeHandOvers(corridor, hall.view, &failedAt));
+    EXPECT_EQ(failedAt, 0u);
+    // The first hand-over (1 x 1 m) holds the footprint, the second (0.2 m long) does not: it is the one named.
+    std::vector<CorridorRegion> longer{{box(0, 0, 2, 1), 0}, {box(1, 0, 3, 1), 1}, {box(2.8, 0, 5, 1), 2}};
+    EXPECT_FALSE(b.bridgeHandOvers(longer, hall.view, &failedAt));
+    EXPECT_EQ(failedAt, 1u);
 }
 
 TEST(CorridorBuilder, WindowsAimAtHandOversThatHoldTheFootprint)

@@ -122,8 +122,10 @@ namespace ompl_frtree
                                             const CorridorView &view) const;
 
         /** \brief Inserts a bridge wherever a hand-over of \e corridor cannot hold the footprint with the margin
-            (over a too thin next region if need be); false if one cannot be bridged. */
-        bool bridgeHandOvers(std::vector<CorridorRegion> &corridor, const CorridorView &view) const;
+            (over a too thin next region if need be); false if one cannot be bridged, then the index of that
+            hand-over (from region j to j + 1 of the corridor as it is then) in \e failedAt if given. */
+        bool bridgeHandOvers(std::vector<CorridorRegion> &corridor, const CorridorView &view,
+                             std::size_t *failedAt = nullptr) const;
 
         /** \brief The fallback ladder of the window starting at region \e first, in order: the whole window, only
             into the next region aiming at the hand-over after it, just into that hand-over. \e target is the aim

@@ -309,11 +309,12 @@ namespace ompl_frtree
         /** \brief The tight way cost. */
         double getTightWayCost() const;
         /** \brief Global choice: when the guide's child fails a test of the footprint (area, narrow passage, region
-            width, hand-over) and its way's tightest point has less room than half the footprint's minimum width plus
-            5 cm, each step through that pinch costs \e cost times more in the cost-to-go (up to three failures add
-            up) and the field's next way is tried as the guide, twice at most. Default 0 (off): it shortens the
-            paths through dense forests but loses a few more worlds (docs/benchmarks.md, "A pinch the guide failed
-            in"). Throws ompl::Exception outside [0, 20]. */
+            width, a hand-over other than the one out of the robot's own region) and its way's tightest point has
+            less room than half the footprint's minimum width plus 5 cm, each step through that pinch costs \e cost
+            times more in the cost-to-go (up to three failures add up) and the field's next way is tried as the
+            guide, twice at most. Default 0 (off): it shortens the paths through dense forests but reaches a few
+            worlds fewer (docs/benchmarks.md, "A pinch the guide failed in"). Throws ompl::Exception outside
+            [0, 20]. */
         void setGuidePinchCost(double cost);
         /** \brief The guide pinch cost. */
         double getGuidePinchCost() const;
