@@ -179,6 +179,7 @@ namespace
         j["stopped_time_s"] = stats.stoppedTime;
         j["emergency_stops"] = stats.emergencyStops;
         j["unseen_refusals"] = stats.unseenRefusals;
+        j["obstacle_refusals"] = stats.obstacleRefusals;
         j["retreats"] = stats.retreats;
         j["expansions_again"] = stats.expansionsAgain;
         j["max_speed_reached"] = motion.maxSpeed;

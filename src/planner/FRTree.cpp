@@ -64,7 +64,8 @@ namespace ompl_frtree
             {"planning_latency", 0.0, 0.01, 2.0},   {"region_margin", 0.005, 0.001, 0.1},
             {"start_clearance", 0.0, 0.005, 0.1},   {"tight_way_cost", 0.0, 0.5, 10.0},
             {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0},
-            {"sequence_length", 1.0, 0.1, 5.0},     {"guide_pinch_cost", 0.0, 0.5, 20.0}};
+            {"sequence_length", 1.0, 0.1, 5.0},     {"guide_pinch_cost", 0.0, 0.5, 20.0},
+            {"recheck_distance", 0.02, 0.01, 2.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -122,6 +123,8 @@ namespace ompl_frtree
                              &FRTree::getMaxYawAcceleration, declaredRange("max_yaw_acceleration"));
         declareParam<double>("planning_latency", this, &FRTree::setPlanningLatency, &FRTree::getPlanningLatency,
                              declaredRange("planning_latency"));
+        declareParam<double>("recheck_distance", this, &FRTree::setRecheckDistance, &FRTree::getRecheckDistance,
+                             declaredRange("recheck_distance"));
         declareParam<double>("start_clearance", this, &FRTree::setStartClearance, &FRTree::getStartClearance,
                              declaredRange("start_clearance"));
         declareParam<bool>("drive_on", this, &FRTree::setDriveOn, &FRTree::getDriveOn, "0,1");
@@ -460,6 +463,16 @@ namespace ompl_frtree
     {
         return impl_->costToGoTightCost;
     }
+    void FRTree::setRecheckDistance(double distance)
+    {
+        requireInRange(distance, "recheck_distance");
+        impl_->recheckDistance = distance;
+    }
+    double FRTree::getRecheckDistance() const
+    {
+        return impl_->recheckDistance;
+    }
+
     void FRTree::setGuidePinchCost(double cost)
     {
         requireInRange(cost, "guide_pinch_cost");
@@ -662,6 +675,7 @@ namespace ompl_frtree
         data.properties["stopped time REAL"] = std::to_string(stats.stoppedTime);
         data.properties["emergency stops INTEGER"] = std::to_string(stats.emergencyStops);
         data.properties["unseen refusals INTEGER"] = std::to_string(stats.unseenRefusals);
+        data.properties["obstacle refusals INTEGER"] = std::to_string(stats.obstacleRefusals);
         data.properties["retreats INTEGER"] = std::to_string(stats.retreats);
         data.properties["expansions again INTEGER"] = std::to_string(stats.expansionsAgain);
         if (!impl_->tree)

@@ -331,7 +331,7 @@ namespace ompl_frtree
             }
             if (!result.success && result.message != "stopped")
                 result = m.patientOptimizer.solve(problem);
-            refuseUnseen(result);
+            refuseUnsafe(result);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             const bool final = last + 1 == corridor.size();
             if (!result.success)
@@ -350,8 +350,11 @@ namespace ompl_frtree
             double scanMs = 0.0;
             const bool completed = execute(sensor, result.trajectory, scanMs, driveOn);
             stats.scanMs.push_back(scanMs);
-            robotRegionOut = corridor[last].region;
-            lastNode = corridor[last].node;
+            // Stopped short (an emergency stop), the robot stands in an earlier region of the window than its last:
+            // the next cycle starts from the region that holds it, or every drive would start outside region 0.
+            const std::size_t holder = completed ? last : holdingRegion(corridor, first, last);
+            robotRegionOut = corridor[holder].region;
+            lastNode = corridor[holder].node;
             drivenCorridor.assign(corridor.begin(), corridor.begin() + static_cast<std::ptrdiff_t>(last) + 1);
             if (!completed)
                 return DriveOutcome::Failed;
@@ -497,7 +500,8 @@ namespace ompl_frtree
     std::size_t FRTree::Impl::holdingRegion(const std::vector<CorridorRegion> &corridor, std::size_t from,
                                             std::size_t to) const
     {
-        // The robot drove on past the end of the previous window: the last of its regions that holds it now.
+        // The last region of corridor[from..to] that holds the robot where it stands now (to if none does): where
+        // it drove on past the end of the previous window, or stopped short of the end of this one.
         auto holds = [&](std::size_t i) { return holdsRobot(corridor[i].region); };
         std::size_t holding = to;
         while (holding > from && !holds(holding))
@@ -546,15 +550,35 @@ namespace ompl_frtree
         return true;
     }
 
-    void FRTree::Impl::refuseUnseen(OptimizationResult &result)
+    void FRTree::Impl::refuseUnsafe(OptimizationResult &result)
     {
-        // A limited view's regions rest on a few recent views (and a bridge on this cycle's): the last word is
-        // what every scan so far saw free, and the places the robot stood on.
-        if (!result.success || fullView || !seenArea)
+        // The last word on a plan, at every pose the robot will drive through (execute densifies the same way).
+        if (!result.success)
             return;
-        // At every pose the robot will drive through (execute densifies the same way).
         const std::vector<Pose2> poses =
             result.trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep);
+        // The footprint touches no point the latest scans returned: a region made before a point was seen (an
+        // obstacle seen late, up close) may hold it.
+        std::vector<Eigen::Vector2d> seen;
+        for (const SeenPlace &recent : recentScans)
+        {
+            const std::vector<Eigen::Vector2d> hits = recent.scan.hitPoints();
+            seen.insert(seen.end(), hits.begin(), hits.end());
+        }
+        const std::size_t met = firstPoseMeeting(poses, seen, 0.0);
+        if (met < poses.size())
+        {
+            const Pose2 &q = poses[met];
+            OMPL_DEBUG("FRTree: the trajectory meets a point seen at (%.2f, %.2f, %.2f): refused", q.x, q.y, q.yaw);
+            result.success = false;
+            result.message = "the footprint meets a point the sensor returned";
+            ++stats.obstacleRefusals;
+            return;
+        }
+        // A limited view's regions rest on a few recent views (and a bridge on this cycle's): it stays within what
+        // every scan so far saw free, and the places the robot stood on.
+        if (fullView || !seenArea)
+            return;
         const std::size_t outside = seenArea->firstPoseOutside(robot.footprint, poses);
         if (outside == poses.size())
             return;

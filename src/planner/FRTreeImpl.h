@@ -284,7 +284,10 @@ namespace ompl_frtree
                         const Eigen::Vector2d &goal, ReplanRecord &record, ConvexPolygon &robotArea);
         double bearingFromSensor(const Eigen::Vector2d &p) const;
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
-        void refuseUnseen(OptimizationResult &result);
+        void refuseUnsafe(OptimizationResult &result);
+        // The first of poses whose footprint grown by margin holds one of points (poses.size(): none).
+        std::size_t firstPoseMeeting(const std::vector<Pose2> &poses, const std::vector<Eigen::Vector2d> &points,
+                                     double margin) const;
         // Execution in time (FRTreeMotion.cpp).
         double clock() const;
         void appendState(const Pose2 &at, double time, const Eigen::Vector3d &command);

@@ -340,7 +340,7 @@ namespace ompl_frtree
             planReady = false;
             if (!result.success)
                 result = m.patientOptimizer.solve(step);
-            refuseUnseen(result);
+            refuseUnsafe(result);
             stats.trajectoryOptimizationMs.back() += msSince(t0);
             if (!result.success && leg == 0 && legs.size() > 1)
                 continue;  // try the two legs

@@ -28,6 +28,36 @@ namespace ompl_frtree
         velocity = command;
     }
 
+    std::size_t FRTree::Impl::firstPoseMeeting(const std::vector<Pose2> &poses,
+                                               const std::vector<Eigen::Vector2d> &points, double margin) const
+    {
+        // Only the points about the poses' box can meet a footprint.
+        const double reach = robot.footprint.circumscribedRadius() + margin;
+        Box2 box;
+        for (const Pose2 &q : poses)
+            box.extend(q.position());
+        box.min().array() -= reach;
+        box.max().array() += reach;
+        std::vector<Eigen::Vector2d> near;
+        for (const Eigen::Vector2d &p : points)
+            if (box.contains(p))
+                near.push_back(p);
+        for (std::size_t k = 0; k < poses.size(); ++k)
+        {
+            std::optional<ConvexPolygon> body;  // built only when a point is near this pose
+            for (const Eigen::Vector2d &p : near)
+            {
+                if ((p - poses[k].position()).squaredNorm() > reach * reach)
+                    continue;
+                if (!body)
+                    body = robot.footprint.polygonAt(poses[k]);
+                if (body->slack(p) > -margin)
+                    return k;
+            }
+        }
+        return poses.size();
+    }
+
     bool FRTree::Impl::follow(Sensor &sensor, double until, double &scanMs)
     {
         // Drive the motion's dense states up to time `until`; every recheckDistance, rescan and stop before any
@@ -36,7 +66,6 @@ namespace ompl_frtree
         if (!motion)
             return true;
         const std::vector<TimedState> &dense = motion->dense;
-        const double reach = robot.footprint.circumscribedRadius() + optimizerParams.margin;
         for (std::size_t &i = motion->next; i < dense.size() && motion->start + dense[i].time <= until + 1e-9; ++i)
         {
             sinceScan += (dense[i].pose.position() - dense[i - 1].pose.position()).norm();
@@ -46,24 +75,19 @@ namespace ompl_frtree
                 const auto t0 = Clock::now();
                 const Scan fresh = scanAt(sensor, dense[i - 1].pose);
                 scanMs += msSince(t0);
-                const auto hits = fresh.hitPoints();
+                std::vector<Pose2> rest;
                 for (std::size_t k = i; k < dense.size(); ++k)
+                    rest.push_back(dense[k].pose);
+                const std::size_t met = firstPoseMeeting(rest, fresh.hitPoints(), optimizerParams.margin);
+                if (met < rest.size())
                 {
-                    std::optional<ConvexPolygon> body;  // built only when a hit is near this pose
-                    for (const auto &h : hits)
-                    {
-                        if ((h - dense[k].pose.position()).squaredNorm() > reach * reach)
-                            continue;
-                        if (!body)
-                            body = robot.footprint.polygonAt(dense[k].pose);
-                        if (body->slack(h) > -optimizerParams.margin)
-                        {
-                            motion.reset();
-                            velocity.setZero();
-                            ++stats.emergencyStops;
-                            return false;
-                        }
-                    }
+                    OMPL_DEBUG("FRTree: emergency stop at (%.2f, %.2f): a point newly seen is in the way %.2f m on",
+                               dense[i - 1].pose.x, dense[i - 1].pose.y,
+                               (rest[met].position() - dense[i - 1].pose.position()).norm());
+                    motion.reset();
+                    velocity.setZero();
+                    ++stats.emergencyStops;
+                    return false;
                 }
             }
             appendState(dense[i].pose, motion->start + dense[i].time, dense[i].velocity);

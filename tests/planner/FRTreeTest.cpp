@@ -1437,3 +1437,71 @@ TEST(FRTree, JackalLikeRobotReachesTheShippedForestsAndMaze)
         expectReachedSafely(nav, nav.solve(600.0), std::string("jackal in ") + name);
     }
 }
+
+namespace
+{
+    // A lidar that sees the world's last obstacle only within `sight` of the sensor (dark glass, say): beyond, its
+    // beams report what lies behind it.
+    class LateSightSensor : public Sensor
+    {
+    public:
+        LateSightSensor(const World &world, const LidarParams &params, double sight)
+            : full_(std::make_shared<const World>(world), params, kSensorSeed),
+              clear_(std::make_shared<const World>(withoutLast(world)), params, kSensorSeed),
+              sight_(sight)
+        {
+        }
+        Scan scan(const Pose2 &pose) override
+        {
+            Scan seen = full_.scan(pose);
+            const Scan behind = clear_.scan(pose);
+            for (std::size_t i = 0; i < seen.size(); ++i)
+                if (seen.ranges[i] < behind.ranges[i] && seen.ranges[i] > sight_)
+                    seen.ranges[i] = behind.ranges[i];
+            return seen;
+        }
+        double range() const override { return full_.range(); }
+
+    private:
+        static World withoutLast(World world)
+        {
+            World clear(world.bounds());
+            for (std::size_t i = 0; i + 1 < world.obstacles().size(); ++i)
+                clear.addObstacle(world.obstacles()[i]);
+            return clear;
+        }
+        LidarSensor full_, clear_;
+        double sight_;
+    };
+}  // namespace
+
+TEST(FRTree, AnObstacleSeenLateStopsTheRobotAndNoPlanTouchesIt)
+{
+    // A wall across the way that the lidar sees only within 1 m. The robot, driving toward it, stops at once when
+    // it appears in the rest of its trajectory (an emergency stop). It stands close to the wall then, in regions
+    // made before the wall was seen: the plans that would turn its corners into the wall are refused, and it finds
+    // its way around. Each cycle plans from a region that holds the robot where it stands.
+    Scenario s = openWorld();
+    s.world.addObstacle(BoxObstacle{Eigen::Vector2d(5.0, 2.5), Eigen::Vector2d(0.2, 2.4), 0.0});
+    Navigation nav(s);
+    nav.planner->setSensor(std::make_shared<LateSightSensor>(nav.scenario.world, s.sensor, 1.0));
+    nav.scans = recordScans(*nav.planner);
+    expectCleanEnd(nav, ob::PlannerStatus::EXACT_SOLUTION, "wall seen late");
+    const NavigationStats &stats = nav.planner->getStats();
+    EXPECT_GE(stats.emergencyStops, 1);    // measured: 4
+    EXPECT_GE(stats.obstacleRefusals, 1);  // measured: 6; without the refusal the robot touches the wall
+    for (const ReplanRecord &rec : nav.planner->getReplanHistory())
+        if (!rec.corridor.empty())
+        {
+            EXPECT_TRUE(rec.corridor.front().containsFootprint(s.robot.footprint, rec.pose, 0.0))
+                << "cycle at (" << rec.pose.x << ", " << rec.pose.y << ")";
+        }
+    // Seen only within 0.5 m, the wall is found too late by rescans 0.5 m apart (the robot reaches 0.3 m ahead
+    // of its centre): measured, it touches the wall. Rescans 0.2 m apart stop it in time.
+    Navigation closer(s);
+    closer.planner->setSensor(std::make_shared<LateSightSensor>(closer.scenario.world, s.sensor, 0.5));
+    closer.scans = recordScans(*closer.planner);
+    ASSERT_TRUE(closer.planner->params().setParam("recheck_distance", "0.2"));
+    expectCleanEnd(closer, ob::PlannerStatus::EXACT_SOLUTION, "wall seen within 0.5 m, rescans 0.2 m apart");
+    EXPECT_GE(closer.planner->getStats().emergencyStops, 1);
+}

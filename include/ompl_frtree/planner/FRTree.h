@@ -70,6 +70,9 @@ namespace ompl_frtree
         /** \brief Plans refused because the footprint would have left what the scans saw free (a limited field
             of view only: see SeenFreeArea); each counts as a failed optimization of its corridor. */
         int unseenRefusals{0};
+        /** \brief Plans refused because the footprint would have touched a point a recent scan returned (a
+            region made before it was seen held it); each counts as a failed optimization of its corridor. */
+        int obstacleRefusals{0};
         /** \brief Drives back the way the robot came, after every drive from where it stood failed at once (the
             global choice; see FRTree::Impl::retreat). */
         int retreats{0};
@@ -198,6 +201,13 @@ namespace ompl_frtree
         void setPlanningLatency(double latency);
         /** \brief Simulated planning latency (s). */
         double getPlanningLatency() const;
+        /** \brief recheck_distance (m, default 0.5): how far the robot drives between the rescans that stop it
+            before any pose whose footprint would hold a newly seen point (an emergency stop). A sensor that sees
+            an obstacle only from closer than this plus the footprint's reach ahead (dark or glass surfaces, a
+            short range) needs less. Throws ompl::Exception outside [0.02, 2]. */
+        void setRecheckDistance(double distance);
+        /** \brief How far the robot drives between rescans (m). */
+        double getRecheckDistance() const;
         /** \brief start_clearance (m): with a limited field of view, the robot's surroundings within this distance
             of its footprint at the start count as free, though the sensor has not seen them (behind it); later
             its place reaches this far only where earlier scans saw it free. 0 assumes nothing: the robot may then
