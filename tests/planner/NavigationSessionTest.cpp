@@ -4,6 +4,7 @@
 
 #include <ompl/util/Console.h>
 
+#include <deque>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -25,6 +26,14 @@ namespace
     constexpr double kStep = 0.02;      // s: the simulated robot's step, odometry every step
     constexpr int kStepsPerScan = 5;    // scans at 10 Hz
     constexpr double kMaxTime = 150.0;  // s of simulated time
+
+    /** A robot that does not drive its commands exactly: each applied lagSteps steps late, at slip times its
+        speed (wheel slip). */
+    struct Disturbance
+    {
+        std::size_t lagSteps{0};
+        double slip{1.0};
+    };
 
     /** A scenario's true world, robot and lidar fed into a session, one simulated step at a time. */
     struct SimulatedDrive
@@ -55,14 +64,23 @@ namespace
         {
             session.waitForPlanner();
             const Eigen::Vector3d command = session.command();
-            robot.command({command.x(), command.y(), command.z()});
+            inFlight.push_back(command);
+            Eigen::Vector3d applied = Eigen::Vector3d::Zero();
+            if (inFlight.size() > disturbance.lagSteps)
+            {
+                applied = disturbance.slip * inFlight.front();
+                inFlight.pop_front();
+            }
+            robot.command({applied.x(), applied.y(), applied.z()});
             robot.step(kStep);
             time += kStep;
             driven.push_back(robot.pose());
-            if (withOdometry)
-                feedOdometry();
+            // The scan first: the first feed of a step wakes the planner, which reads the scan and never the
+            // odometry, so what it sees does not depend on the threads' timing.
             if (++steps % kStepsPerScan == 0)
                 feedScan();
+            if (withOdometry)
+                feedOdometry();
             session.advanceClock(time);
             return command;
         }
@@ -88,6 +106,8 @@ namespace
         LidarSensor lidar;
         SimulatedRobot robot;
         NavigationSession session;
+        Disturbance disturbance;
+        std::deque<Eigen::Vector3d> inFlight;  // commands sent, not yet applied
         double time{0.0};
         long steps{0};
         std::vector<Pose2> driven;
@@ -147,6 +167,30 @@ TEST(NavigationSession, ReachesTheJackalForestGoalWithAnOffset270DegreeLidar)
 TEST(NavigationSession, ReachesTheSparseForestGoalDrivingOnWithAccelerationLimits)
 {
     expectReachedCollisionFree("forest_sparse.yaml", true);
+}
+
+TEST(NavigationSession, TwoCentimetresOfSafetyMarginCoverATenthOfASecondCommandLag)
+{
+    // A robot that applies each command 0.1 s late, at full speed or at 90 or 80% of it, tracks its plan some
+    // centimetres off. Measured over these 15 drives: FRTree's default safety_margin (3 mm) lets 3 of them touch
+    // an obstacle, 1 cm and 2 cm none; with 0.2 s of lag 2 cm still lets 2 of 15 touch (docs/ros.md).
+    for (const char *file :
+         {"forest_sparse.yaml", "forest_moderate.yaml", "forest_dense.yaml", "maze.yaml", "jackal_forest.yaml"})
+        for (const double slip : {1.0, 0.9, 0.8})
+        {
+            const std::string what =
+                std::string(file) + " at " + std::to_string(static_cast<int>(100 * slip)) + "% of the commanded speed";
+            SimulatedDrive drive(file);
+            drive.disturbance = {5, slip};
+            ASSERT_TRUE(drive.session.planner().params().setParam("safety_margin", "0.02"));
+            drive.session.setGoal(drive.scenario.goal);
+            drive.driveToEnd();
+            EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << what << ": " << drive.session.reason();
+            const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
+            const PathCheck check = checkPath(checker, drive.driven);
+            EXPECT_TRUE(check.collisionFree) << what << ": first collision at " << drive.driven[check.firstCollision].x
+                                             << ", " << drive.driven[check.firstCollision].y;
+        }
 }
 
 TEST(NavigationSession, CancelStopsTheCommandAtOnceAndEndsTheNavigation)
