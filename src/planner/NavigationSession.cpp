@@ -79,6 +79,7 @@ namespace ompl_frtree
         requireFiniteNonNegative(params.boundsMargin, "boundsMargin");
         requireFiniteNonNegative(params.positionGain, "positionGain");
         requireFiniteNonNegative(params.yawGain, "yawGain");
+        requireFiniteNonNegative(params.commandLatency, "commandLatency");
         si_ = std::make_shared<ob::SpaceInformation>(
             makeSE2StateSpace(Box2(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1))));
         // The world is unknown: the planner checks only the start with it, and the scans say what is free.
@@ -212,6 +213,7 @@ namespace ompl_frtree
             planner_->setup();
         anchor_ = now_;
         from_ = to_ = TimedState{odomPose_, 0.0, Eigen::Vector3d::Zero()};
+        driven_.assign(1, from_);
         running_ = true;
         worker_ = std::thread([this] { run(); });
     }
@@ -262,10 +264,11 @@ namespace ompl_frtree
         std::unique_lock<std::mutex> lock(mutex_);
         snapshotLocked();
         // At rest a planner slower than its planning_latency only makes the robot wait longer: the plan's times
-        // move on by the delay (moving, the feedback takes up a delay).
-        if (to_.velocity.isZero() && now_ > anchor_ + to_.time)
-            anchor_ = now_ - to_.time;
-        waitUntil_ = anchor_ + to_.time;
+        // move on by the delay (moving, the feedback takes up a delay). The drive runs commandLatency ahead.
+        const double ahead = now_ + params_.commandLatency;
+        if (to_.velocity.isZero() && ahead > anchor_ + to_.time)
+            anchor_ = ahead - to_.time;
+        waitUntil_ = anchor_ + to_.time - params_.commandLatency;
         waiting_ = true;
         changed_.notify_all();
         changed_.wait(lock, [&] { return stop_ || now_ >= waitUntil_; });
@@ -274,6 +277,10 @@ namespace ompl_frtree
             return false;
         from_ = to_;
         to_ = state;
+        driven_.push_back(state);
+        // Keep the states from the one before the odometry's time on, for the feedback's reference.
+        while (driven_.size() > 2 && driven_[1].time <= odomTime_ - anchor_)
+            driven_.pop_front();
         return true;
     }
 
@@ -302,11 +309,9 @@ namespace ompl_frtree
 
     Eigen::Vector3d NavigationSession::trackLocked() const
     {
-        // The planned pose at the odometry's time (between the state driven last and the one being driven), and
-        // the plan's command turned into the robot's body frame, plus a feedback on the deviation.
-        const double span = to_.time - from_.time;
-        const double t = span > 0.0 ? std::clamp((odomTime_ - anchor_ - from_.time) / span, 0.0, 1.0) : 1.0;
-        const Pose2 ref = from_.pose.interpolate(to_.pose, t);
+        // The plan's command where the robot will act on it, turned into the robot's body frame, plus a feedback
+        // on the deviation from the planned pose at the odometry's time.
+        const Pose2 ref = plannedPoseLocked(odomTime_ - anchor_);
         const Eigen::Vector2d error = odomPose_.inverseTransform(ref.position());
         const double yawError = angleDifference(ref.yaw, odomPose_.yaw);
         const Eigen::Vector2d feedForward = Eigen::Rotation2Dd(yawError).toRotationMatrix() * to_.velocity.head<2>();
@@ -329,6 +334,18 @@ namespace ompl_frtree
             command.head<2>() *= robot.maxSpeed / speed;
         command.z() = std::clamp(command.z(), -robot.maxYawRate, robot.maxYawRate);
         return command;
+    }
+
+    Pose2 NavigationSession::plannedPoseLocked(double time) const
+    {
+        // Between the two driven states about planner time `time` (the first or last outside them).
+        std::size_t k = 1;
+        while (k + 1 < driven_.size() && driven_[k].time < time)
+            ++k;
+        const TimedState &a = driven_[k - 1], &b = driven_[std::min(k, driven_.size() - 1)];
+        const double span = b.time - a.time;
+        const double t = span > 0.0 ? std::clamp((time - a.time) / span, 0.0, 1.0) : 1.0;
+        return a.pose.interpolate(b.pose, t);
     }
 
     NavigationStatus NavigationSession::status() const

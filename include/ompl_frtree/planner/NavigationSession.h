@@ -2,6 +2,7 @@
 #define OMPL_FRTREE_PLANNER_NAVIGATION_SESSION_
 
 #include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -44,6 +45,10 @@ namespace ompl_frtree
         double positionGain{1.0};
         /** \brief Feedback gain on the heading error from the plan (1/s). */
         double yawGain{1.0};
+        /** \brief The robot acts on a command this long after command() gives it (s, default 0; drivers, bus,
+            motor controllers): the planner's drive runs this far ahead of the clock, so each command is the plan's
+            for the time it takes effect, and the feedback compares the odometry with the plan at its own time. */
+        double commandLatency{0.0};
     };
 
     /** \brief FRTree driving a real (or simulated) robot, without middleware: feed it scans and odometry with their
@@ -52,10 +57,11 @@ namespace ompl_frtree
 
         The navigation is FRTree's own loop (solve()) on a worker thread. Its scans are the latest one fed. The
         execution observer (FRTree::setExecutionObserver) paces its simulated clock to the fed clock: each driven
-        state waits until the fed time reaches it, then its command is the feed-forward part of command(), with a
-        feedback on the odometry's deviation from the planned pose. When the planner takes longer than its
-        planning_latency with the robot at rest, the robot waits longer. All poses are in one frame, the odometry's.
-        The clock is the largest time fed (feedScan, feedOdometry, advanceClock). */
+        state waits until the fed time reaches it (less NavigationSessionParams::commandLatency), then its command
+        is the feed-forward part of command(), with a feedback on the odometry's deviation from the planned pose.
+        When the planner takes longer than its planning_latency with the robot at rest, the robot waits longer. All
+        poses are in one frame, the odometry's. The clock is the largest time fed (feedScan, feedOdometry,
+        advanceClock). */
     class NavigationSession
     {
     public:
@@ -119,6 +125,7 @@ namespace ompl_frtree
         std::string staleLocked() const;
         void snapshotLocked();
         Eigen::Vector3d trackLocked() const;
+        Pose2 plannedPoseLocked(double time) const;
 
         NavigationSessionParams params_;
         std::shared_ptr<FRTree> planner_;
@@ -143,9 +150,11 @@ namespace ompl_frtree
         double goalTime_{-INFINITY};
         bool waiting_{false};  // the worker waits for the clock to reach waitUntil_
         double waitUntil_{0.0};
-        // Planner time t is fed time anchor_ + t; the state driven last, the one being driven and its command.
+        // Planner time t is fed time anchor_ + t; the state driven last, the one being driven and its command
+        // (commandLatency ahead of the clock), and the states driven since the odometry's time before that.
         double anchor_{0.0};
         TimedState from_, to_;
+        std::deque<TimedState> driven_;
         // What the readers see, copied on the worker thread when the planner's records grow.
         std::vector<Pose2> plan_;
         std::vector<TreeNode> tree_;

@@ -140,6 +140,7 @@ namespace ompl_frtree_ros
         p.session.boundsMargin = numberParam(h, "bounds_margin", p.session.boundsMargin, true);
         p.session.positionGain = numberParam(h, "position_gain", p.session.positionGain, true);
         p.session.yawGain = numberParam(h, "yaw_gain", p.session.yawGain, true);
+        p.session.commandLatency = numberParam(h, "command_latency", p.session.commandLatency, true);
         std::string scenario;
         if (h.getParam("scenario", scenario))
         {
