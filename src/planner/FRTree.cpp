@@ -472,7 +472,6 @@ namespace ompl_frtree
     {
         return impl_->recheckDistance;
     }
-
     void FRTree::setGuidePinchCost(double cost)
     {
         requireInRange(cost, "guide_pinch_cost");

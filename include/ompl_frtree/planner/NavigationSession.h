@@ -47,7 +47,9 @@ namespace ompl_frtree
         double yawGain{1.0};
         /** \brief The robot acts on a command this long after command() gives it (s, default 0; drivers, bus,
             motor controllers): the planner's drive runs this far ahead of the clock, so each command is the plan's
-            for the time it takes effect, and the feedback compares the odometry with the plan at its own time. */
+            for the time it takes effect, and the feedback compares the odometry with the plan at its own time. The
+            navigation ends (and the command is zero) this long before the plan's end, when the robot still has
+            those commands to act on: set it to a latency the robot does not have, and the robot stops short. */
         double commandLatency{0.0};
     };
 
