@@ -72,19 +72,22 @@ rh_rrtstar.inner_time = 0.1
 rh_rrtstar.inner.range = 1.0
 )";
 
-    std::string benchmarkSection(const std::string &output)
+    std::string benchmarkSection(const std::string &output, const std::string &timeLimit = "1")
     {
-        return "[benchmark]\ntime_limit = 1\nrun_count = 1\noutput = " + output + "\n";
+        return "[benchmark]\ntime_limit = " + timeLimit + "\nrun_count = 1\noutput = " + output + "\n";
     }
 }  // namespace
 
 TEST(Benchmark, LogLoadsIntoTheDatabaseWithPlannersAndRunColumns)
 {
+    // The time limit is wall-clock time: FRTree's run must reach the goal for a score, and 1 s was too little once
+    // under the sanitizers (a CI run). It ends when it reaches the goal, so only the RRT* runs take all of it.
+    const std::string kReachingTimeLimit = "5";
     const fs::path dir = workDir("tiny");
     const fs::path config = write(dir / "tiny.cfg",
                                   "[problem]\nname = tiny\ngenerator = forest\ndensity = 0.4\n"
                                   "seeds = 1\nlength = 6\nwidth = 3\n\n" +
-                                      benchmarkSection("tiny") + kPlanners);
+                                      benchmarkSection("tiny", kReachingTimeLimit) + kPlanners);
     std::string out;
     ASSERT_EQ(run(kBinary + " --config " + config.string() + " --output-dir " + (dir / "out").string(), &out), 0)
         << out;
