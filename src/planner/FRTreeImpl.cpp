@@ -559,16 +559,18 @@ namespace ompl_frtree
             result.trajectory.densify(optimizerParams.denseStep, optimizerParams.denseYawStep);
         // The footprint touches no point the latest scans returned: a region made before a point was seen (an
         // obstacle seen late, up close) may hold it.
-        std::vector<Eigen::Vector2d> seen;
+        std::vector<Eigen::Vector2d> hits;
         for (const SeenPlace &recent : recentScans)
         {
-            const std::vector<Eigen::Vector2d> hits = recent.scan.hitPoints();
-            seen.insert(seen.end(), hits.begin(), hits.end());
+            const std::vector<Eigen::Vector2d> scanHits = recent.scan.hitPoints();
+            hits.insert(hits.end(), scanHits.begin(), scanHits.end());
         }
-        const std::size_t met = firstPoseMeeting(poses, seen, 0.0);
-        if (met < poses.size())
+        const frtree_detail::PointsByX seen(std::move(hits));
+        const auto met = std::find_if(poses.begin(), poses.end(),
+                                      [&](const Pose2 &q) { return seen.meets(robot.footprint, q, 0.0); });
+        if (met != poses.end())
         {
-            const Pose2 &q = poses[met];
+            const Pose2 &q = *met;
             OMPL_DEBUG("FRTree: the trajectory meets a point seen at (%.2f, %.2f, %.2f): refused", q.x, q.y, q.yaw);
             result.success = false;
             result.message = "the footprint meets a point the sensor returned";

@@ -34,6 +34,19 @@ namespace ompl_frtree
         {
             return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         }
+
+        /** \brief Points sorted by x: the ones a footprint can hold lie in the strip of its reach about the pose,
+            found by binary search (a scan's points against every pose of a trajectory). */
+        class PointsByX
+        {
+        public:
+            explicit PointsByX(std::vector<Eigen::Vector2d> points);
+            /** \brief Whether the footprint at pose, grown by margin, holds one of the points. */
+            bool meets(const Footprint &footprint, const Pose2 &pose, double margin) const;
+
+        private:
+            std::vector<Eigen::Vector2d> points_;
+        };
     }  // namespace frtree_detail
 
     /** \brief Everything FRTree tunes and everything one navigation accumulates. */
@@ -111,9 +124,8 @@ namespace ompl_frtree
         };
         std::optional<Motion> motion;
         Eigen::Vector2d goalPosition{0.0, 0.0};  // of this navigation
-        bool planReady{false};
-        double sinceScan{0.0};  // m driven since the last rescan of the current motion  // a plan's latency has run
-                                // (startPlan) and no trajectory has taken over since
+        bool planReady{false};  // a plan's latency has run (startPlan) and no trajectory has taken over since
+        double sinceScan{0.0};  // m driven since the last rescan of the current motion
         std::vector<ReplanRecord> history;
         NavigationStats stats;
         std::vector<ConvexPolygon> anchors;  // per node: the region the robot stood in when it expanded the node
@@ -285,9 +297,6 @@ namespace ompl_frtree
         double bearingFromSensor(const Eigen::Vector2d &p) const;
         bool seenFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
         void refuseUnsafe(OptimizationResult &result);
-        // The first of poses whose footprint grown by margin holds one of points (poses.size(): none).
-        std::size_t firstPoseMeeting(const std::vector<Pose2> &poses, const std::vector<Eigen::Vector2d> &points,
-                                     double margin) const;
         // Execution in time (FRTreeMotion.cpp).
         double clock() const;
         void appendState(const Pose2 &at, double time, const Eigen::Vector3d &command);

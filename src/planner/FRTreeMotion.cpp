@@ -1,8 +1,10 @@
 // Execution in time: the robot follows its current trajectory on a simulated clock, a plan takes over a fixed
 // latency after it starts (at the first knot of the current trajectory from then on, so every command is held for
 // a whole control step), and the robot brakes along its trajectory to rest when no plan takes over.
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "FRTreeImpl.h"
 
@@ -28,34 +30,28 @@ namespace ompl_frtree
         velocity = command;
     }
 
-    std::size_t FRTree::Impl::firstPoseMeeting(const std::vector<Pose2> &poses,
-                                               const std::vector<Eigen::Vector2d> &points, double margin) const
+    frtree_detail::PointsByX::PointsByX(std::vector<Eigen::Vector2d> points) : points_(std::move(points))
     {
-        // Only the points about the poses' box can meet a footprint.
-        const double reach = robot.footprint.circumscribedRadius() + margin;
-        Box2 box;
-        for (const Pose2 &q : poses)
-            box.extend(q.position());
-        box.min().array() -= reach;
-        box.max().array() += reach;
-        std::vector<Eigen::Vector2d> near;
-        for (const Eigen::Vector2d &p : points)
-            if (box.contains(p))
-                near.push_back(p);
-        for (std::size_t k = 0; k < poses.size(); ++k)
+        std::sort(points_.begin(), points_.end(),
+                  [](const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() < b.x(); });
+    }
+
+    bool frtree_detail::PointsByX::meets(const Footprint &footprint, const Pose2 &pose, double margin) const
+    {
+        const double reach = footprint.circumscribedRadius() + margin;
+        auto it = std::lower_bound(points_.begin(), points_.end(), pose.x - reach,
+                                   [](const Eigen::Vector2d &p, double x) { return p.x() < x; });
+        std::optional<ConvexPolygon> body;  // built only when a point is near the pose
+        for (; it != points_.end() && it->x() <= pose.x + reach; ++it)
         {
-            std::optional<ConvexPolygon> body;  // built only when a point is near this pose
-            for (const Eigen::Vector2d &p : near)
-            {
-                if ((p - poses[k].position()).squaredNorm() > reach * reach)
-                    continue;
-                if (!body)
-                    body = robot.footprint.polygonAt(poses[k]);
-                if (body->slack(p) > -margin)
-                    return k;
-            }
+            if ((*it - pose.position()).squaredNorm() > reach * reach)
+                continue;
+            if (!body)
+                body = footprint.polygonAt(pose);
+            if (body->slack(*it) > -margin)
+                return true;
         }
-        return poses.size();
+        return false;
     }
 
     bool FRTree::Impl::follow(Sensor &sensor, double until, double &scanMs)
@@ -75,15 +71,15 @@ namespace ompl_frtree
                 const auto t0 = Clock::now();
                 const Scan fresh = scanAt(sensor, dense[i - 1].pose);
                 scanMs += msSince(t0);
-                std::vector<Pose2> rest;
-                for (std::size_t k = i; k < dense.size(); ++k)
-                    rest.push_back(dense[k].pose);
-                const std::size_t met = firstPoseMeeting(rest, fresh.hitPoints(), optimizerParams.margin);
-                if (met < rest.size())
+                const frtree_detail::PointsByX seen(fresh.hitPoints());
+                const auto met = std::find_if(dense.begin() + i, dense.end(),
+                                              [&](const TimedState &s)
+                                              { return seen.meets(robot.footprint, s.pose, optimizerParams.margin); });
+                if (met != dense.end())
                 {
                     OMPL_DEBUG("FRTree: emergency stop at (%.2f, %.2f): a point newly seen is in the way %.2f m on",
                                dense[i - 1].pose.x, dense[i - 1].pose.y,
-                               (rest[met].position() - dense[i - 1].pose.position()).norm());
+                               (met->pose.position() - dense[i - 1].pose.position()).norm());
                     motion.reset();
                     velocity.setZero();
                     ++stats.emergencyStops;
