@@ -53,21 +53,29 @@ def optimistic(build, scenario, clearance):
             "path_length": float(m.group(1)), "grid_optimum": float(m.group(2))}
 
 
-def with_fov(scenario, params):
-    """The scenario itself, or for a mode with fov_deg=X a copy of it whose sensor sees X degrees (same reference)."""
-    fov = [p.partition("=")[2] for p in params if p.startswith("fov_deg=")]
-    if not fov:
+SENSOR_KEYS = ("fov_deg", "beams")  # mode parameters that set the scenario's sensor, not the planner
+
+
+def with_sensor(scenario, params):
+    """The scenario itself, or for a mode with fov_deg=X or beams=N a copy of it whose sensor sees X degrees with N
+    beams (same reference)."""
+    text, suffix = open(scenario).read(), ""
+    for key in SENSOR_KEYS:
+        values = [p.partition("=")[2] for p in params if p.startswith(key + "=")]
+        if values:
+            text = re.sub(key + r": [0-9.]+", f"{key}: {values[-1]}", text)
+            suffix += f"_{key.partition('_')[0]}{values[-1]}"
+    if not suffix:
         return scenario
-    variant = scenario.replace(".yaml", f"_fov{fov[-1]}.yaml")
-    text = re.sub(r"fov_deg: [0-9.]+", f"fov_deg: {fov[-1]}", open(scenario).read())
+    variant = scenario.replace(".yaml", f"{suffix}.yaml")
     with open(variant, "w") as out:
         out.write(text)
     return variant
 
 
 def navigate(build, scenario, params, out_json, time_limit, reference_length):
-    scenario = with_fov(scenario, params)
-    params = [p for p in params if not p.startswith("fov_deg=")]
+    scenario = with_sensor(scenario, params)
+    params = [p for p in params if p.partition("=")[0] not in SENSOR_KEYS]
     cmd = [f"{build}/bin/frtree_navigate", "--scenario", scenario, "--json", out_json, "--time-limit", str(time_limit)]
     if reference_length is not None:
         cmd += ["--reference-length", str(reference_length)]
@@ -96,7 +104,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--mode", action="append", default=[],
                     help="NAME:PARAM=VALUE,PARAM=VALUE (repeatable; default one mode 'default' with no parameters); "
-                         "fov_deg=X sets the sensor's field of view instead of a planner parameter")
+                         "fov_deg=X and beams=N set the sensor's field of view and beam count instead of "
+                         "planner parameters")
     ap.add_argument("--clearance", type=float, default=0.01)
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--jobs", type=int, default=2)

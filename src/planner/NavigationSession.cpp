@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,6 +81,8 @@ namespace ompl_frtree
         requireFiniteNonNegative(params.positionGain, "positionGain");
         requireFiniteNonNegative(params.yawGain, "yawGain");
         requireFiniteNonNegative(params.commandLatency, "commandLatency");
+        requireFiniteNonNegative(params.holdDistance, "holdDistance");
+        requireFiniteNonNegative(params.holdTimeout, "holdTimeout");
         si_ = std::make_shared<ob::SpaceInformation>(
             makeSE2StateSpace(Box2(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1))));
         // The world is unknown: the planner checks only the start with it, and the scans say what is free.
@@ -114,14 +117,53 @@ namespace ompl_frtree
         advanceLocked(time);
     }
 
+    bool NavigationSession::behindLocked() const
+    {
+        // Behind along the plan's motion, or behind its turn by as much at the footprint's farthest point.
+        if (params_.holdDistance <= 0.0)
+            return false;
+        const Pose2 ref = plannedPoseLocked(odomTime_ - anchor_);
+        const Eigen::Vector2d along = Eigen::Rotation2Dd(ref.yaw).toRotationMatrix() * to_.velocity.head<2>();
+        const double reach = planner_->getRobot().footprint.circumscribedRadius();
+        return (!along.isZero() &&
+                (ref.position() - odomPose_.position()).dot(along.normalized()) > params_.holdDistance) ||
+               (to_.velocity.z() != 0.0 &&
+                angleDifference(ref.yaw, odomPose_.yaw) * std::copysign(reach, to_.velocity.z()) >
+                    params_.holdDistance);
+    }
+
     void NavigationSession::advanceClock(double time)
     {
         std::lock_guard<std::mutex> lock(mutex_);
         advanceLocked(time);
     }
 
+    void NavigationSession::holdLocked(double time)
+    {
+        // A robot behind its plan has the time the clock moves on to catch up: the plan waits that long. Decided
+        // before the clock moves, so a planner waiting for it sees the same clock whichever feed comes first.
+        if (!(time > now_))
+            return;
+        if (!std::isfinite(now_) || !running_ || stop_ || !behindLocked())
+        {
+            heldSince_ = INFINITY;
+            return;
+        }
+        anchor_ += time - now_;
+        waitUntil_ += time - now_;
+        heldSince_ = std::min(heldSince_, now_);
+        if (time - heldSince_ > params_.holdTimeout)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(1) << "the robot has been behind its plan for " << time - heldSince_
+                << " s (holdTimeout " << params_.holdTimeout << " s)";
+            abortLocked(out.str());
+        }
+    }
+
     void NavigationSession::advanceLocked(double time)
     {
+        holdLocked(time);
         now_ = std::max(now_, time);
         if (awaitingData_)
             startIfReadyLocked();
@@ -212,6 +254,7 @@ namespace ompl_frtree
         if (!planner_->isSetup())
             planner_->setup();
         anchor_ = now_;
+        heldSince_ = INFINITY;
         from_ = to_ = TimedState{odomPose_, 0.0, Eigen::Vector3d::Zero()};
         driven_.assign(1, from_);
         running_ = true;

@@ -1480,7 +1480,9 @@ TEST(FRTree, AnObstacleSeenLateStopsTheRobotAndNoPlanTouchesIt)
     // A wall across the way that the lidar sees only within 1 m. The robot, driving toward it, stops at once when
     // it appears in the rest of its trajectory (an emergency stop). It stands close to the wall then, in regions
     // made before the wall was seen: the plans that would turn its corners into the wall are refused, and it finds
-    // its way around. Each cycle plans from a region that holds the robot where it stands.
+    // its way around. Each cycle plans from a region that holds the robot where it stands (here the fresh scan's
+    // regions hold it anyway; the stopped window's own holding region, the fix for a stop where they did not, is
+    // not what this world tests).
     Scenario s = openWorld();
     s.world.addObstacle(BoxObstacle{Eigen::Vector2d(5.0, 2.5), Eigen::Vector2d(0.2, 2.4), 0.0});
     Navigation nav(s);

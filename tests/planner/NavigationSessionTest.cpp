@@ -115,6 +115,22 @@ namespace
         std::vector<Pose2> driven;
     };
 
+    /** How far the robot came from its planner's (simulated) path: the largest distance of a driven position to the
+        nearest planned one (m). */
+    double farthestFromPlannedPath(SimulatedDrive &drive)
+    {
+        double farthest = 0.0;
+        const std::vector<Pose2> &planned = drive.session.planner().getExecutedPath();
+        for (const Pose2 &p : drive.driven)
+        {
+            double nearest = INFINITY;
+            for (const Pose2 &q : planned)
+                nearest = std::min(nearest, (p.position() - q.position()).squaredNorm());
+            farthest = std::max(farthest, std::sqrt(nearest));
+        }
+        return farthest;
+    }
+
     void expectReachedCollisionFree(const std::string &file, bool driveOn = false)
     {
         SimulatedDrive drive(file);
@@ -212,17 +228,45 @@ TEST(NavigationSession, ACommandLatencyAsLongAsTheRobotsLagKeepsItOnItsPlan)
         EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << file << ": " << drive.session.reason();
         const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
         EXPECT_TRUE(checkPath(checker, drive.driven).collisionFree) << file;
-        double farthest = 0.0;  // from the planner's path
-        const std::vector<Pose2> &planned = drive.session.planner().getExecutedPath();
-        for (const Pose2 &p : drive.driven)
-        {
-            double nearest = INFINITY;
-            for (const Pose2 &q : planned)
-                nearest = std::min(nearest, (p.position() - q.position()).squaredNorm());
-            farthest = std::max(farthest, std::sqrt(nearest));
-        }
-        EXPECT_LT(farthest, 0.02) << file;
+        EXPECT_LT(farthestFromPlannedPath(drive), 0.02) << file;
     }
+}
+
+TEST(NavigationSession, HoldingThePlansClockKeepsARobotSlowerThanItsCommandsOnItsPlan)
+{
+    // A robot that reaches only 80% of the commanded speed (and yaw rate) falls behind a plan that does not wait:
+    // measured on these 5 drives, 3.5 to 24 cm off its planner's path, and the Jackal touches an obstacle. With
+    // holdDistance 1 cm the plan's clock stands still while the robot is behind it: within 1.0 cm, no touch.
+    NavigationSessionParams params;
+    params.holdDistance = 0.01;
+    for (const char *file :
+         {"forest_sparse.yaml", "forest_moderate.yaml", "forest_dense.yaml", "maze.yaml", "jackal_forest.yaml"})
+    {
+        SimulatedDrive drive(file, params);
+        drive.disturbance.slip = 0.8;
+        drive.session.setGoal(drive.scenario.goal);
+        drive.driveToEnd();
+        EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << file << ": " << drive.session.reason();
+        const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
+        EXPECT_TRUE(checkPath(checker, drive.driven).collisionFree) << file;
+        EXPECT_LT(farthestFromPlannedPath(drive), 0.02) << file;
+    }
+}
+
+TEST(NavigationSession, ARobotHeldBehindItsPlanLongerThanTheHoldTimeoutAborts)
+{
+    // A robot that does not move at all (stuck, or its motors off) would hold the plan for ever.
+    NavigationSessionParams params;
+    params.holdDistance = 0.01;
+    params.holdTimeout = 2.0;
+    SimulatedDrive drive("forest_sparse.yaml", params);
+    drive.disturbance.slip = 0.0;
+    drive.session.setGoal(drive.scenario.goal);
+    drive.driveToEnd();
+    EXPECT_EQ(drive.session.status(), NavigationStatus::Aborted);
+    EXPECT_EQ(drive.session.reason(), "the robot has been behind its plan for 2.0 s (holdTimeout 2.0 s)");
+    EXPECT_LT(drive.time, 3.0);  // simulated: held from the first command on
+    EXPECT_TRUE(drive.session.command().isZero());
 }
 
 TEST(NavigationSession, CancelStopsTheCommandAtOnceAndEndsTheNavigation)
@@ -344,4 +388,10 @@ TEST(NavigationSession, BadParametersAreRefusedByName)
     p = {};
     p.commandLatency = -0.1;
     EXPECT_NE(message(p).find("commandLatency"), std::string::npos);
+    p = {};
+    p.holdDistance = INFINITY;
+    EXPECT_NE(message(p).find("holdDistance must be finite and non-negative"), std::string::npos);
+    p = {};
+    p.holdTimeout = -1.0;
+    EXPECT_NE(message(p).find("holdTimeout must be finite and non-negative"), std::string::npos);
 }

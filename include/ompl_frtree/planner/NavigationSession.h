@@ -51,6 +51,13 @@ namespace ompl_frtree
             navigation ends (and the command is zero) this long before the plan's end, when the robot still has
             those commands to act on: set it to a latency the robot does not have, and the robot stops short. */
         double commandLatency{0.0};
+        /** \brief The plan's clock stands still while the robot is more than this behind its plan, along the
+            plan's motion (m; 0: never): a robot slower than its commands (wheel slip, a weak battery, a speed
+            limit below max_speed) then drives the plan at its own pace instead of falling behind it. */
+        double holdDistance{0.0};
+        /** \brief A robot held behind its plan (holdDistance) for longer than this without a break aborts the
+            navigation (s; it may be stuck): the command is zero. */
+        double holdTimeout{10.0};
     };
 
     /** \brief FRTree driving a real (or simulated) robot, without middleware: feed it scans and odometry with their
@@ -61,7 +68,8 @@ namespace ompl_frtree
         execution observer (FRTree::setExecutionObserver) paces its simulated clock to the fed clock: each driven
         state waits until the fed time reaches it (less NavigationSessionParams::commandLatency), then its command
         is the feed-forward part of command(), with a feedback on the odometry's deviation from the planned pose.
-        When the planner takes longer than its planning_latency with the robot at rest, the robot waits longer. All
+        When the planner takes longer than its planning_latency with the robot at rest, the robot waits longer; with
+        NavigationSessionParams::holdDistance the plan also waits for a robot that falls behind it. All
         poses are in one frame, the odometry's. The clock is the largest time fed (feedScan, feedOdometry,
         advanceClock). */
     class NavigationSession
@@ -155,6 +163,9 @@ namespace ompl_frtree
         // Planner time t is fed time anchor_ + t; the state driven last, the one being driven and its command
         // (commandLatency ahead of the clock), and the states driven since the odometry's time before that.
         double anchor_{0.0};
+        bool behindLocked() const;     // the robot is more than holdDistance behind its plan
+        void holdLocked(double time);  // the plan waits while the robot is behind it, up to holdTimeout
+        double heldSince_{INFINITY};   // when the current hold began (infinite: not held)
         TimedState from_, to_;
         std::deque<TimedState> driven_;
         // What the readers see, copied on the worker thread when the planner's records grow.

@@ -141,6 +141,8 @@ namespace ompl_frtree_ros
         p.session.positionGain = numberParam(h, "position_gain", p.session.positionGain, true);
         p.session.yawGain = numberParam(h, "yaw_gain", p.session.yawGain, true);
         p.session.commandLatency = numberParam(h, "command_latency", p.session.commandLatency, true);
+        p.session.holdDistance = numberParam(h, "hold_distance", p.session.holdDistance, true);
+        p.session.holdTimeout = numberParam(h, "hold_timeout", p.session.holdTimeout, true);
         std::string scenario;
         if (h.getParam("scenario", scenario))
         {
