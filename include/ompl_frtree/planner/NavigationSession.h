@@ -131,6 +131,8 @@ namespace ompl_frtree
         void startIfReadyLocked();
         void stopWorker();
         void advanceLocked(double time);
+        void holdLocked(double time);  // the plan waits while the robot is behind it, up to holdTimeout
+        bool behindLocked() const;     // the robot is more than holdDistance behind its plan
         void abortLocked(const std::string &reason);
         std::string staleLocked() const;
         void snapshotLocked();
@@ -163,9 +165,7 @@ namespace ompl_frtree
         // Planner time t is fed time anchor_ + t; the state driven last, the one being driven and its command
         // (commandLatency ahead of the clock), and the states driven since the odometry's time before that.
         double anchor_{0.0};
-        bool behindLocked() const;     // the robot is more than holdDistance behind its plan
-        void holdLocked(double time);  // the plan waits while the robot is behind it, up to holdTimeout
-        double heldSince_{INFINITY};   // when the current hold began (infinite: not held)
+        double heldSince_{INFINITY};  // when the current hold began (infinite: not held)
         TimedState from_, to_;
         std::deque<TimedState> driven_;
         // What the readers see, copied on the worker thread when the planner's records grow.
