@@ -131,6 +131,25 @@ namespace
         return farthest;
     }
 
+    /** The five shipped scenarios driven by a disturbed robot: each reaches its goal, touches nothing and keeps within
+        maxOff of its planner's path. */
+    void expectDisturbedDrivesNearTheirPlans(const NavigationSessionParams &params, const Disturbance &disturbance,
+                                             double maxOff)
+    {
+        for (const char *file :
+             {"forest_sparse.yaml", "forest_moderate.yaml", "forest_dense.yaml", "maze.yaml", "jackal_forest.yaml"})
+        {
+            SimulatedDrive drive(file, params);
+            drive.disturbance = disturbance;
+            drive.session.setGoal(drive.scenario.goal);
+            drive.driveToEnd();
+            EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << file << ": " << drive.session.reason();
+            const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
+            EXPECT_TRUE(checkPath(checker, drive.driven).collisionFree) << file;
+            EXPECT_LT(farthestFromPlannedPath(drive), maxOff) << file;
+        }
+    }
+
     void expectReachedCollisionFree(const std::string &file, bool driveOn = false)
     {
         SimulatedDrive drive(file);
@@ -218,18 +237,7 @@ TEST(NavigationSession, ACommandLatencyAsLongAsTheRobotsLagKeepsItOnItsPlan)
     // cm). Without it, it strays up to 10 cm and 3 of these 5 drives touch an obstacle.
     NavigationSessionParams params;
     params.commandLatency = 0.2;
-    for (const char *file :
-         {"forest_sparse.yaml", "forest_moderate.yaml", "forest_dense.yaml", "maze.yaml", "jackal_forest.yaml"})
-    {
-        SimulatedDrive drive(file, params);
-        drive.disturbance.lagSteps = 10;
-        drive.session.setGoal(drive.scenario.goal);
-        drive.driveToEnd();
-        EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << file << ": " << drive.session.reason();
-        const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
-        EXPECT_TRUE(checkPath(checker, drive.driven).collisionFree) << file;
-        EXPECT_LT(farthestFromPlannedPath(drive), 0.02) << file;
-    }
+    expectDisturbedDrivesNearTheirPlans(params, {10, 1.0}, 0.02);
 }
 
 TEST(NavigationSession, HoldingThePlansClockKeepsARobotSlowerThanItsCommandsOnItsPlan)
@@ -239,18 +247,7 @@ TEST(NavigationSession, HoldingThePlansClockKeepsARobotSlowerThanItsCommandsOnIt
     // holdDistance 1 cm the plan's clock stands still while the robot is behind it: within 1.0 cm, no touch.
     NavigationSessionParams params;
     params.holdDistance = 0.01;
-    for (const char *file :
-         {"forest_sparse.yaml", "forest_moderate.yaml", "forest_dense.yaml", "maze.yaml", "jackal_forest.yaml"})
-    {
-        SimulatedDrive drive(file, params);
-        drive.disturbance.slip = 0.8;
-        drive.session.setGoal(drive.scenario.goal);
-        drive.driveToEnd();
-        EXPECT_EQ(drive.session.status(), NavigationStatus::Succeeded) << file << ": " << drive.session.reason();
-        const CollisionChecker checker(*drive.world, drive.scenario.robot.footprint);
-        EXPECT_TRUE(checkPath(checker, drive.driven).collisionFree) << file;
-        EXPECT_LT(farthestFromPlannedPath(drive), 0.02) << file;
-    }
+    expectDisturbedDrivesNearTheirPlans(params, {0, 0.8}, 0.02);
 }
 
 TEST(NavigationSession, ARobotHeldBehindItsPlanLongerThanTheHoldTimeoutAborts)
