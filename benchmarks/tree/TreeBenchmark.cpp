@@ -259,6 +259,31 @@ static void BM_CostToGoFieldScanAndUpdate(benchmark::State &state)
 }
 BENCHMARK(BM_CostToGoFieldScanAndUpdate)->Unit(benchmark::kMicrosecond);
 
+// A scan's hits stamped into a field that has seen none of them, with the gaps narrower than the box (0.406 m, its
+// width and the margins) closed (1) or left open (0): the closing's cost for a scan of new points, the most it costs
+// a cycle (points within 1 cm of kept ones are not new).
+static void BM_CostToGoFieldFreshScan(benchmark::State &state)
+{
+    const UpdateFixture &f = updateFixture();
+    const std::vector<Eigen::Vector2d> hits = f.scan.hitPoints();
+    CostToGoParams params;
+    params.resolution = 0.05;
+    params.inflation = 0.1625;
+    params.room = 0.36;
+    params.tightCost = 2.0;
+    params.closedGap = state.range(0) != 0 ? 0.406 : 0.0;
+    const Box2 bounds(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5));
+    for (auto _ : state)
+    {
+        state.PauseTiming();
+        CostToGoField field(bounds, params);
+        state.ResumeTiming();
+        field.addObstaclePoints(hits);
+        benchmark::DoNotOptimize(field.blocked(f.goal));
+    }
+}
+BENCHMARK(BM_CostToGoFieldFreshScan)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 static void BM_RegionGraphAddAndSearch400(benchmark::State &state)
 {
     // 400 regions of the children's shapes, spread along the forest as a navigation leaves them.

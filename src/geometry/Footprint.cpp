@@ -75,6 +75,7 @@ namespace ompl_frtree
         minimumWidth_ = polygon_.minimumWidth();
         for (const auto &p : v)
             circumscribedRadius_ = std::max(circumscribedRadius_, p.norm());
+        originChordBound_ = 2.0 * std::max(0.0, polygon_.slack(Eigen::Vector2d::Zero()));
     }
 
     Footprint Footprint::box(double length, double width)

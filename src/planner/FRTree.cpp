@@ -159,6 +159,7 @@ namespace ompl_frtree
                              declaredRange("tight_way_cost"));
         declareParam<double>("guide_pinch_cost", this, &FRTree::setGuidePinchCost, &FRTree::getGuidePinchCost,
                              declaredRange("guide_pinch_cost"));
+        declareParam<bool>("close_narrow_gaps", this, &FRTree::setCloseNarrowGaps, &FRTree::getCloseNarrowGaps, "0,1");
         declareParam<double>("cost_to_go_resolution", this, &FRTree::setCostToGoResolution,
                              &FRTree::getCostToGoResolution, declaredRange("cost_to_go_resolution"));
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
@@ -480,6 +481,14 @@ namespace ompl_frtree
     double FRTree::getGuidePinchCost() const
     {
         return impl_->guidePinchCost;
+    }
+    void FRTree::setCloseNarrowGaps(bool close)
+    {
+        impl_->closeNarrowGaps = close;
+    }
+    bool FRTree::getCloseNarrowGaps() const
+    {
+        return impl_->closeNarrowGaps;
     }
     void FRTree::setCostToGoResolution(double resolution)
     {

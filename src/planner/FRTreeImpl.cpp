@@ -99,6 +99,9 @@ namespace ompl_frtree
         params.inflation = std::max(0.0, 0.5 * robot.footprint.minimumWidth() - 0.75 * costToGoResolution);
         params.room = robot.footprint.circumscribedRadius();
         params.tightCost = costToGoTightCost;
+        // Exact: no pose with its origin between two points nearer than this keeps the margin from both.
+        if (closeNarrowGaps)
+            params.closedGap = robot.footprint.originChordBound() + 2.0 * optimizerParams.margin;
         field = std::make_unique<CostToGoField>(bounds, params);
         passageEnd.clear();
         lastRobotArea = RegionGraph::NO_REGION;

@@ -107,6 +107,9 @@ namespace ompl_frtree
             pinch costs this many times more in the cost-to-go, and the guide tries the field's next way
             (avoidPinch; 0: neither). */
         double guidePinchCost{0.0};
+        /** \brief Global choice: the cost-to-go closes the gaps between two seen points too narrow for the
+            footprint (CostToGoParams::closedGap; FRTree::setCloseNarrowGaps). */
+        bool closeNarrowGaps{true};
 
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;

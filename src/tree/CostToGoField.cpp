@@ -20,6 +20,7 @@ namespace ompl_frtree
         requireNonNegative(inflation, "CostToGoParams: inflation");
         requireNonNegative(room, "CostToGoParams: room");
         requireNonNegative(tightCost, "CostToGoParams: tightCost");
+        requireNonNegative(closedGap, "CostToGoParams: closedGap");
         if (maxCells < 1)
             throw std::invalid_argument("CostToGoParams: maxCells must be at least 1");
     }
@@ -63,11 +64,14 @@ namespace ompl_frtree
     {
         const double r = std::max(params_.inflation, params_.room);
         const int reach = static_cast<int>(std::ceil(r / resolution_)) + 1;
+        std::vector<Eigen::Vector2d> fresh;  // not kept before: the gaps they make are not closed yet
         for (const Eigen::Vector2d &p : points)
         {
             int ci, cj;
             if (!cellOf(p, ci, cj))
                 continue;
+            if (params_.closedGap > 0.0 && keepPoint(p))
+                fresh.push_back(p);
             for (int j = std::max(0, cj - reach); j <= std::min(ny_ - 1, cj + reach); ++j)
                 for (int i = std::max(0, ci - reach); i <= std::min(nx_ - 1, ci + reach); ++i)
                 {
@@ -84,6 +88,8 @@ namespace ompl_frtree
                         blocked_[index(i, j)] = 1;
                 }
         }
+        for (const Eigen::Vector2d &p : fresh)
+            closeGapsAt(p);
     }
 
     void CostToGoField::update(const Eigen::Vector2d &goal)
@@ -133,6 +139,103 @@ namespace ompl_frtree
                         }
                     }
             }
+    }
+
+    std::int64_t CostToGoField::pointCellKey(int i, int j)
+    {
+        return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+    }
+
+    bool CostToGoField::keepPoint(const Eigen::Vector2d &p)
+    {
+        constexpr double kApart = 0.01;  // finer than any gap that matters, coarse enough to bound the count
+        std::vector<Eigen::Vector2d> &kept = points_[pointCellKey(static_cast<int>(std::floor(p.x() / kPointCell)),
+                                                                  static_cast<int>(std::floor(p.y() / kPointCell)))];
+        if (std::any_of(kept.begin(), kept.end(),
+                        [&p](const Eigen::Vector2d &q) { return (q - p).squaredNorm() < kApart * kApart; }))
+            return false;
+        kept.push_back(p);
+        return true;
+    }
+
+    std::vector<Eigen::Vector2d> CostToGoField::pointsWithin(const Eigen::Vector2d &p, double distance) const
+    {
+        std::vector<Eigen::Vector2d> near;
+        const int i0 = static_cast<int>(std::floor((p.x() - distance) / kPointCell));
+        const int j0 = static_cast<int>(std::floor((p.y() - distance) / kPointCell));
+        const int i1 = static_cast<int>(std::floor((p.x() + distance) / kPointCell));
+        const int j1 = static_cast<int>(std::floor((p.y() + distance) / kPointCell));
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i)
+            {
+                const auto kept = points_.find(pointCellKey(i, j));
+                if (kept == points_.end())
+                    continue;
+                for (const Eigen::Vector2d &q : kept->second)
+                    if ((q - p).squaredNorm() < distance * distance)
+                        near.push_back(q);
+            }
+        return near;
+    }
+
+    void CostToGoField::closeGapsAt(const Eigen::Vector2d &p)
+    {
+        // Most such segments are chords of one obstacle inside the inflation already: only an open cell on the
+        // segment is worth the blocking.
+        for (const Eigen::Vector2d &q : pointsWithin(p, params_.closedGap))
+        {
+            bool open = false;
+            forEachCellOn(p, q,
+                          [&](std::size_t k)
+                          {
+                              open = blocked_[k] == 0;
+                              return !open;  // on to the first open cell
+                          });
+            if (open)
+                forEachCellOn(p, q,
+                              [&](std::size_t k)
+                              {
+                                  blocked_[k] = 1;
+                                  return true;
+                              });
+        }
+    }
+
+    template <typename Visit>
+    void CostToGoField::forEachCellOn(const Eigen::Vector2d &a, const Eigen::Vector2d &b, Visit visit) const
+    {
+        // Amanatides-Woo: one axis per step, so consecutive cells share a side and no diagonal step slips between.
+        int i, j, bi, bj;
+        if (!cellOf(a, i, j) || !cellOf(b, bi, bj))
+            return;
+        const Eigen::Vector2d d = b - a, origin = bounds_.min();
+        const int si = d.x() > 0.0 ? 1 : -1, sj = d.y() > 0.0 ? 1 : -1;
+        const auto firstCrossing = [&](double from, double along, int cell, int step, double o)
+        {
+            if (along == 0.0)
+                return kInf;
+            return ((cell + (step > 0 ? 1 : 0)) * resolution_ + o - from) / along;
+        };
+        double ti = firstCrossing(a.x(), d.x(), i, si, origin.x()), tj = firstCrossing(a.y(), d.y(), j, sj, origin.y());
+        const double dti = d.x() != 0.0 ? resolution_ / std::abs(d.x()) : kInf;
+        const double dtj = d.y() != 0.0 ? resolution_ / std::abs(d.y()) : kInf;
+        for (int steps = std::abs(bi - i) + std::abs(bj - j); steps >= 0; --steps)
+        {
+            if (!visit(index(i, j)) || (i == bi && j == bj))
+                return;
+            if (ti < tj)
+            {
+                i += si;
+                ti += dti;
+            }
+            else
+            {
+                j += sj;
+                tj += dtj;
+            }
+            if (i < 0 || j < 0 || i >= nx_ || j >= ny_)
+                return;
+        }
     }
 
     void CostToGoField::addPassageCost(const Eigen::Vector2d &p, double radius, double extra, double most)

@@ -249,6 +249,24 @@ TEST(Geometry, FootprintMeasures)
     EXPECT_NEAR(box.circumscribedRadius(), std::hypot(0.3, 0.2), 1e-12);
     const Footprint tri({{0, 0}, {1, 0}, {0, 1}});  // min width = altitude onto the hypotenuse
     EXPECT_NEAR(tri.minimumWidth(), std::sqrt(0.5), 1e-12);
+    // The origin's chord bound: the box's width; 0 with the origin at a corner; off centre, twice its nearest edge,
+    // and no chord through the origin is shorter.
+    EXPECT_NEAR(box.originChordBound(), 0.4, 1e-12);
+    EXPECT_DOUBLE_EQ(tri.originChordBound(), 0.0);
+    const Footprint offCentre({{-0.1, -0.2}, {0.5, -0.2}, {0.5, 0.2}, {-0.1, 0.2}});
+    EXPECT_NEAR(offCentre.originChordBound(), 0.2, 1e-12);
+    for (double angle = 0.0; angle < M_PI; angle += M_PI / 90.0)
+    {
+        const Vector2d u(std::cos(angle), std::sin(angle));
+        const auto reach = [&](const Vector2d &d)
+        {
+            double t = 0.0;
+            while (offCentre.polygon().contains(t * d, 0.0))
+                t += 1e-4;
+            return t;
+        };
+        EXPECT_GE(reach(u) + reach(-u), offCentre.originChordBound() - 2e-4) << angle;
+    }
     const auto at = box.verticesAt(Pose2(1.0, 2.0, M_PI / 2));
     ASSERT_EQ(at.size(), 4u);
     for (const auto &v : at)

@@ -375,6 +375,22 @@ TEST(FRTree, AGuideFailingInAPinchMakesThePinchCostMoreAndTriesTheNextWay)
     EXPECT_LT(drivenLength(learning), 1.12 * optimum);
 }
 
+TEST(FRTree, ClosingGapsTooNarrowForTheBoxKeepsTheRobotFromComingBackToThem)
+{
+    // Forest 1.0 seed 78 (known-map optimum 14.76 m): near (12.9, 3.1) the field's way leads through gaps of 0.36
+    // and 0.39 m between trunks, open in the field since its inflation stays below half the box's width. Left open
+    // (measured), the robot comes back to them three times and drives 51.8 m; closed as they are seen, 16.8 m.
+    const double optimum = 14.76;
+    Navigation open(forest(1.0, 78));
+    open.planner->setCloseNarrowGaps(false);
+    expectReachedSafely(open, open.solve(200.0), "gaps left open");
+    EXPECT_GT(drivenLength(open), 3.0 * optimum);
+    Navigation closing(forest(1.0, 78));
+    ASSERT_TRUE(closing.planner->getCloseNarrowGaps());
+    expectReachedSafely(closing, closing.solve(200.0), "gaps closed");
+    EXPECT_LT(drivenLength(closing), 1.3 * optimum);
+}
+
 namespace
 {
     // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6) whose way on runs through gaps the rays cross obliquely.
@@ -397,8 +413,8 @@ TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
     // nearest the goal, expands it again with a fresh scan and only the tests the drive needs
     // (TreeParams::onlyTheDrive), and the openings judged anew from there lead on: reached after 59.8 m (measured).
     // Hand-overs are tried at the evenly spread headings alone, with no guide direction and the cost-to-go of
-    // 0.1 m cells counting every way its length, as when this was measured (with any of the later defaults the
-    // tree is not exhausted here).
+    // 0.1 m cells counting every way its length and closing no gap, as when this was measured (with any of the
+    // later defaults the tree is not exhausted here).
     Navigation nav(obliqueGapForest());
     keepFormerClearance(*nav.planner);
     nav.planner->setDirectionAwareRegions(false);
@@ -406,6 +422,7 @@ TEST(FRTree, AnExhaustedTreeIsExpandedAgainWhereChildrenWerePrunedAsTooTight)
     nav.planner->setGuideDirection(false);
     nav.planner->setTightWayCost(0.0);
     nav.planner->setCostToGoResolution(0.1);
+    nav.planner->setCloseNarrowGaps(false);
     const auto status = nav.solve(200.0);
     expectReachedSafely(nav, status, "7 x 4 m forest 1.2 seed 6");
     EXPECT_GE(nav.planner->getStats().expansionsAgain, 1);

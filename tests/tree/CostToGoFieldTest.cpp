@@ -78,6 +78,33 @@ TEST(CostToGoField, KeepsEveryGapARobotCanPassOpen)
     }
 }
 
+TEST(CostToGoField, ClosesTheGapsNarrowerThanTheClosedGapAndNoOther)
+{
+    // A seen wall across the box with a gap at its centre, at various angles, FRTree's cells and inflation for the
+    // 0.6 x 0.4 m box: the inflation leaves a 0.38 m gap open (so the estimate stays optimistic for any shape), the
+    // closed gap of 0.406 m (the box's width with the margins) closes it, at every angle, and leaves 0.42 m open.
+    CostToGoParams params;
+    params.resolution = 0.05;
+    params.inflation = 0.2 - 0.75 * 0.05;
+    const Eigen::Vector2d centre(5.0, 3.0);
+    for (double angle = 0.0; angle < M_PI; angle += M_PI / 12.0)
+        for (const double gap : {0.38, 0.42})
+            for (const double closedGap : {0.0, 0.406})
+            {
+                const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), normal(-along.y(), along.x());
+                params.closedGap = closedGap;
+                CostToGoField field(kBounds, params);
+                field.addObstaclePoints(wall(centre - 12.0 * along, centre - 0.5 * gap * along));
+                field.addObstaclePoints(wall(centre + 0.5 * gap * along, centre + 12.0 * along));
+                field.update(centre + 1.5 * normal);
+                const double through = field.costToGo(centre - 1.5 * normal);
+                if (gap < closedGap)
+                    EXPECT_TRUE(std::isinf(through)) << "wall at " << angle << ", gap " << gap;
+                else
+                    EXPECT_LT(through, 3.6) << "wall at " << angle << ", gap " << gap << ", closed " << closedGap;
+            }
+}
+
 TEST(CostToGoField, IsInfiniteWhereSeenObstaclesEncloseThePointOrOutsideTheBounds)
 {
     CostToGoField field(kBounds);
@@ -236,6 +263,10 @@ TEST(CostToGoField, RejectsBadParametersAndBoundsNamingThem)
         },
         std::invalid_argument);
     EXPECT_THROW(CostToGoField(Box2(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 5))), std::invalid_argument);
+    CostToGoParams negativeGap;
+    negativeGap.closedGap = -0.1;
+    EXPECT_EQ(messageOf([&] { CostToGoField field(kBounds, negativeGap); }),
+              "CostToGoParams: closedGap must be finite and >= 0 (got -0.1)");
 }
 
 TEST(CostToGoField, CoarsensHugeWorldsToItsCellBudget)

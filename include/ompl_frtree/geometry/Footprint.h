@@ -49,6 +49,11 @@ namespace ompl_frtree
             gap the robot can pass in some posture (0.4 for a 0.6 x 0.4 box). */
         double minimumWidth() const { return minimumWidth_; }
 
+        /** \brief Twice the distance from the body origin to the nearest edge (0 when the origin is not inside): no
+            chord of the footprint through the origin is shorter, so the origin cannot pass between two obstacle
+            points nearer than this (0.4 for a 0.6 x 0.4 box centred at the origin). */
+        double originChordBound() const { return originChordBound_; }
+
         /** \brief Distance from the body origin to the farthest vertex. */
         double circumscribedRadius() const { return circumscribedRadius_; }
 
@@ -59,6 +64,7 @@ namespace ompl_frtree
         ConvexPolygon polygon_;
         double minimumWidth_{0.0};
         double circumscribedRadius_{0.0};
+        double originChordBound_{0.0};
     };
 }  // namespace ompl_frtree
 

@@ -328,6 +328,14 @@ namespace ompl_frtree
         void setGuidePinchCost(double cost);
         /** \brief The guide pinch cost. */
         double getGuidePinchCost() const;
+        /** \brief Global choice (default on): the cost-to-go closes every gap between two seen points nearer than
+            the footprint lets its origin pass (Footprint::originChordBound plus the optimizer's margin on both
+            sides), which its inflation, kept below half the footprint's width, leaves open. Exact: no pose with
+            its origin on the segment between two such points keeps the margin from both, so no way the robot can
+            drive is closed, and the choice and the guide no longer lead the robot back to a gap it cannot pass. */
+        void setCloseNarrowGaps(bool close);
+        /** \brief Whether the cost-to-go closes the gaps too narrow for the footprint. */
+        bool getCloseNarrowGaps() const;
         /** \brief Global choice: the cost-to-go grid's cell size (m, default 0.05; coarsened as needed to at most
             2 million cells); seen points block the cells within half the footprint's minimum width less 0.75
             cells. Throws ompl::Exception outside [0.02, 1]. */

@@ -2,6 +2,7 @@
 #define OMPL_FRTREE_TREE_COST_TO_GO_FIELD_
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "ompl_frtree/geometry/ConvexPolygon.h"
@@ -27,6 +28,12 @@ namespace ompl_frtree
 
         /** \brief The extra cost of a cell at the inflation's edge, per metre, falling linearly to none at room. */
         double tightCost{0.0};
+
+        /** \brief A gap between two seen points nearer than this (m) is closed as the points are seen: the cells
+            along the segment between them are blocked, where the inflation left its middle open. Exact for a
+            footprint whose origin needs at least this much to pass between two points (Footprint::originChordBound
+            plus the margins), so it may be set to that and the estimate stays optimistic. 0: none. */
+        double closedGap{0.0};
 
         /** \brief Largest number of cells; bounds memory and time for very large worlds. */
         std::size_t maxCells{2000000};
@@ -96,6 +103,17 @@ namespace ompl_frtree
         /** \brief How many times its length a step into a cell with \e room costs (tightCost: more where the room
             is short). */
         double stepFactor(float room) const;
+        static std::int64_t pointCellKey(int i, int j);
+        /** \brief Keeps \e p unless a kept point lies within 1 cm; true when kept. */
+        bool keepPoint(const Eigen::Vector2d &p);
+        /** \brief The kept points nearer \e p than \e distance. */
+        std::vector<Eigen::Vector2d> pointsWithin(const Eigen::Vector2d &p, double distance) const;
+        /** \brief Blocks the segments from \e p to the kept points nearer than CostToGoParams::closedGap. */
+        void closeGapsAt(const Eigen::Vector2d &p);
+        /** \brief Calls \e visit with the index of each cell the segment \e a - \e b passes through, from \e a's,
+            consecutive cells sharing a side, until it returns false (nothing when an end lies outside the bounds). */
+        template <typename Visit>
+        void forEachCellOn(const Eigen::Vector2d &a, const Eigen::Vector2d &b, Visit visit) const;
 
         CostToGoParams params_;
         Box2 bounds_;
@@ -106,6 +124,8 @@ namespace ompl_frtree
         std::vector<double> factor_;       ///< stepFactor(room_) per cell
         std::vector<double> passageCost_;  ///< addPassageCost()'s extra factor per cell
         std::vector<double> cost_;
+        static constexpr double kPointCell = 0.25;  ///< cell size of the kept points' hash (m)
+        std::unordered_map<std::int64_t, std::vector<Eigen::Vector2d>> points_;  ///< kept seen points (closedGap)
     };
 }  // namespace ompl_frtree
 
