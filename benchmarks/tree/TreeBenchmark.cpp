@@ -235,20 +235,33 @@ static void BM_GoalSelection500Backtracking(benchmark::State &state)
 }
 BENCHMARK(BM_GoalSelection500Backtracking)->Unit(benchmark::kMicrosecond)->Iterations(2000);
 
-// The global choice's per-cycle work on a 15 x 5 m world, with the planner's settings for the 0.6 x 0.4 m box
-// (0.05 m cells, inflation 0.1625 m, room 0.36 m, tight cost 2; the paper has no such step, FRTree's whole cycle
-// must stay <= 20 ms): stamping one scan's hits, the Dijkstra from the goal and the guide's way from the robot;
-// adding a region to a graph of 400 seen regions and searching it from the robot.
+namespace
+{
+    // The planner's cost-to-go settings for the 0.6 x 0.4 m box: 0.05 m cells, inflation 0.1625 m, room 0.36 m,
+    // tight cost 2, gaps under 0.406 m (its width and the margins) closed.
+    CostToGoParams plannerFieldParams()
+    {
+        CostToGoParams params;
+        params.resolution = 0.05;
+        params.inflation = 0.1625;
+        params.room = 0.36;
+        params.tightCost = 2.0;
+        params.closedGap = 0.406;
+        return params;
+    }
+
+    const Box2 kFieldBounds(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5));
+}  // namespace
+
+// The global choice's per-cycle work on a 15 x 5 m world, with the planner's settings (the paper has no such step,
+// FRTree's whole cycle must stay <= 20 ms): stamping one scan's hits (seen before, after the first iteration), the
+// Dijkstra from the goal and the guide's way from the robot; adding a region to a graph of 400 seen regions and
+// searching it from the robot.
 static void BM_CostToGoFieldScanAndUpdate(benchmark::State &state)
 {
     const UpdateFixture &f = updateFixture();
     const std::vector<Eigen::Vector2d> hits = f.scan.hitPoints();
-    CostToGoParams params;
-    params.resolution = 0.05;
-    params.inflation = 0.1625;
-    params.room = 0.36;
-    params.tightCost = 2.0;
-    CostToGoField field(Box2(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5)), params);
+    CostToGoField field(kFieldBounds, plannerFieldParams());
     for (auto _ : state)
     {
         field.addObstaclePoints(hits);
@@ -266,17 +279,13 @@ static void BM_CostToGoFieldFreshScan(benchmark::State &state)
 {
     const UpdateFixture &f = updateFixture();
     const std::vector<Eigen::Vector2d> hits = f.scan.hitPoints();
-    CostToGoParams params;
-    params.resolution = 0.05;
-    params.inflation = 0.1625;
-    params.room = 0.36;
-    params.tightCost = 2.0;
-    params.closedGap = state.range(0) != 0 ? 0.406 : 0.0;
-    const Box2 bounds(Eigen::Vector2d(-7.5, -2.5), Eigen::Vector2d(7.5, 2.5));
+    CostToGoParams params = plannerFieldParams();
+    if (state.range(0) == 0)
+        params.closedGap = 0.0;
     for (auto _ : state)
     {
         state.PauseTiming();
-        CostToGoField field(bounds, params);
+        CostToGoField field(kFieldBounds, params);
         state.ResumeTiming();
         field.addObstaclePoints(hits);
         benchmark::DoNotOptimize(field.blocked(f.goal));
