@@ -106,7 +106,7 @@ namespace ompl_frtree
         /** \brief Global choice: when the guide's child fails a test of the footprint, each step through its way's
             pinch costs this many times more in the cost-to-go, and the guide tries the field's next way
             (avoidPinch; 0: neither). */
-        double guidePinchCost{0.0};
+        double guidePinchCost{4.0};
         /** \brief Global choice: the cost-to-go closes the gaps between two seen points too narrow for the
             footprint (CostToGoParams::closedGap; FRTree::setCloseNarrowGaps). */
         bool closeNarrowGaps{true};

@@ -362,15 +362,15 @@ TEST(FRTree, AGuideFailingInAPinchMakesThePinchCostMoreAndTriesTheNextWay)
 {
     // Forest 1.0 seed 18 (known-map optimum 15.05 m): at the start the way of least cost-to-go runs through a gap
     // between two trunks with about 0.2 m of room from the cells' centres; the guide's child along it fails its
-    // hand-over. Without the pinch cost (the default) the robot sets off up the start's side of the forest
-    // (17.81 m, measured); with it the field's next way is the guide and the robot takes the way below (16.60 m).
+    // hand-over. Without the pinch cost the robot sets off up the start's side of the forest (17.81 m, measured);
+    // with it (the default) the field's next way is the guide and the robot takes the way below (16.60 m).
     const double optimum = 15.05;
     Navigation plain(forest(1.0, 18));
-    ASSERT_DOUBLE_EQ(plain.planner->getGuidePinchCost(), 0.0);
+    plain.planner->setGuidePinchCost(0.0);
     expectReachedSafely(plain, plain.solve(200.0), "pinch cost 0");
     EXPECT_GT(drivenLength(plain), 1.15 * optimum);
     Navigation learning(forest(1.0, 18));
-    learning.planner->setGuidePinchCost(4.0);
+    ASSERT_DOUBLE_EQ(learning.planner->getGuidePinchCost(), 4.0);
     expectReachedSafely(learning, learning.solve(200.0), "pinch cost 4");
     EXPECT_LT(drivenLength(learning), 1.12 * optimum);
 }
@@ -378,13 +378,14 @@ TEST(FRTree, AGuideFailingInAPinchMakesThePinchCostMoreAndTriesTheNextWay)
 TEST(FRTree, ClosingGapsTooNarrowForTheBoxKeepsTheRobotFromComingBackToThem)
 {
     // Forest 1.0 seed 78 (known-map optimum 14.76 m): near (12.9, 3.1) the field's way leads through gaps of 0.36
-    // and 0.39 m between trunks, open in the field since its inflation stays below half the box's width. Left open
-    // (measured), the robot comes back to them three times and drives 51.8 m; closed as they are seen, 16.8 m.
+    // and 0.39 m between trunks, open in the field since its inflation stays below half the box's width. Left open,
+    // the robot comes back to them and drives 34.4 m (measured; 51.8 m without the pinch cost, three visits);
+    // closed as they are seen, 16.8 m.
     const double optimum = 14.76;
     Navigation open(forest(1.0, 78));
     open.planner->setCloseNarrowGaps(false);
     expectReachedSafely(open, open.solve(200.0), "gaps left open");
-    EXPECT_GT(drivenLength(open), 3.0 * optimum);
+    EXPECT_GT(drivenLength(open), 2.0 * optimum);
     Navigation closing(forest(1.0, 78));
     ASSERT_TRUE(closing.planner->getCloseNarrowGaps());
     expectReachedSafely(closing, closing.solve(200.0), "gaps closed");

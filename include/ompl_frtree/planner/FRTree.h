@@ -322,9 +322,9 @@ namespace ompl_frtree
             width, a hand-over other than the one out of the robot's own region) and its way's tightest point has
             less room than half the footprint's minimum width plus 5 cm, each step through that pinch costs \e cost
             times more in the cost-to-go (up to three failures add up) and the field's next way is tried as the
-            guide, twice at most. Default 0 (off): it shortens the paths through dense forests but reaches a few
-            worlds fewer (docs/benchmarks.md, "A pinch the guide failed in"). Throws ompl::Exception outside
-            [0, 20]. */
+            guide, twice at most. Default 4; 0: off. Alone it shortened the paths through dense forests but reached a
+            few worlds fewer; with close_narrow_gaps it shortens them and reaches as many or more (docs/benchmarks.md,
+            "A pinch the guide failed in" and "Gaps too narrow for the box"). Throws ompl::Exception outside [0, 20]. */
         void setGuidePinchCost(double cost);
         /** \brief The guide pinch cost. */
         double getGuidePinchCost() const;
