@@ -141,9 +141,10 @@ namespace ompl_frtree
             }
     }
 
-    std::int64_t CostToGoField::pointCellKey(int i, int j)
+    std::uint64_t CostToGoField::pointCellKey(int i, int j)
     {
-        return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+        // Both halves as unsigned bits: cells left of or below the origin have negative indices.
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
     }
 
     bool CostToGoField::keepPoint(const Eigen::Vector2d &p)

@@ -103,7 +103,7 @@ namespace ompl_frtree
         /** \brief How many times its length a step into a cell with \e room costs (tightCost: more where the room
             is short). */
         double stepFactor(float room) const;
-        static std::int64_t pointCellKey(int i, int j);
+        static std::uint64_t pointCellKey(int i, int j);
         /** \brief Keeps \e p unless a kept point lies within 1 cm; true when kept. */
         bool keepPoint(const Eigen::Vector2d &p);
         /** \brief The kept points nearer \e p than \e distance. */
@@ -125,7 +125,7 @@ namespace ompl_frtree
         std::vector<double> passageCost_;  ///< addPassageCost()'s extra factor per cell
         std::vector<double> cost_;
         static constexpr double kPointCell = 0.25;  ///< cell size of the kept points' hash (m)
-        std::unordered_map<std::int64_t, std::vector<Eigen::Vector2d>> points_;  ///< kept seen points (closedGap)
+        std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> points_;  ///< kept seen points (closedGap)
     };
 }  // namespace ompl_frtree
 
