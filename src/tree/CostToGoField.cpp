@@ -181,25 +181,14 @@ namespace ompl_frtree
 
     void CostToGoField::closeGapsAt(const Eigen::Vector2d &p)
     {
-        // Most such segments are chords of one obstacle inside the inflation already: only an open cell on the
-        // segment is worth the blocking.
+        // Blocking is idempotent: a chord of one obstacle, inside the inflation already, changes nothing.
         for (const Eigen::Vector2d &q : pointsWithin(p, params_.closedGap))
-        {
-            bool open = false;
             forEachCellOn(p, q,
-                          [&](std::size_t k)
+                          [this](std::size_t k)
                           {
-                              open = blocked_[k] == 0;
-                              return !open;  // on to the first open cell
+                              blocked_[k] = 1;
+                              return true;
                           });
-            if (open)
-                forEachCellOn(p, q,
-                              [&](std::size_t k)
-                              {
-                                  blocked_[k] = 1;
-                                  return true;
-                              });
-        }
     }
 
     template <typename Visit>

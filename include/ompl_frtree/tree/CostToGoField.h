@@ -30,7 +30,7 @@ namespace ompl_frtree
         double tightCost{0.0};
 
         /** \brief A gap between two seen points nearer than this (m) is closed as the points are seen: the cells
-            the segment between them passes through are blocked, when one of them was still open. Exact for a
+            the segment between them passes through are blocked. Exact for a
             footprint whose origin needs at least this much to pass between two points (Footprint::originChordBound
             plus the margins), so it may be set to that and the estimate stays optimistic. 0: none. */
         double closedGap{0.0};
