@@ -65,7 +65,7 @@ namespace ompl_frtree
             {"start_clearance", 0.0, 0.005, 0.1},   {"tight_way_cost", 0.0, 0.5, 10.0},
             {"beam_gap_clearance", 0.0, 0.05, 2.0}, {"cost_to_go_resolution", 0.02, 0.01, 1.0},
             {"sequence_length", 1.0, 0.1, 5.0},     {"guide_pinch_cost", 0.0, 0.5, 20.0},
-            {"recheck_distance", 0.02, 0.01, 2.0}};
+            {"recheck_distance", 0.02, 0.01, 2.0},  {"reopen_gain", 0.0, 0.5, 50.0}};
 
         const ParamRange &paramRange(const std::string &name)
         {
@@ -160,6 +160,8 @@ namespace ompl_frtree
         declareParam<double>("guide_pinch_cost", this, &FRTree::setGuidePinchCost, &FRTree::getGuidePinchCost,
                              declaredRange("guide_pinch_cost"));
         declareParam<bool>("close_narrow_gaps", this, &FRTree::setCloseNarrowGaps, &FRTree::getCloseNarrowGaps, "0,1");
+        declareParam<double>("reopen_gain", this, &FRTree::setReopenGain, &FRTree::getReopenGain,
+                             declaredRange("reopen_gain"));
         declareParam<double>("cost_to_go_resolution", this, &FRTree::setCostToGoResolution,
                              &FRTree::getCostToGoResolution, declaredRange("cost_to_go_resolution"));
         declareParam<unsigned int>("max_replans", this, &FRTree::setMaxReplans, &FRTree::getMaxReplans,
@@ -489,6 +491,15 @@ namespace ompl_frtree
     bool FRTree::getCloseNarrowGaps() const
     {
         return impl_->closeNarrowGaps;
+    }
+    void FRTree::setReopenGain(double gain)
+    {
+        requireInRange(gain, "reopen_gain");
+        impl_->reopenGain = gain;
+    }
+    double FRTree::getReopenGain() const
+    {
+        return impl_->reopenGain;
     }
     void FRTree::setCostToGoResolution(double resolution)
     {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "ompl_frtree/adapter/StatePose.h"
 
@@ -375,7 +376,16 @@ namespace ompl_frtree
         // nearer and with a fresher scan; one that failed at once from elsewhere, once the robot has moved (the
         // spot may be to blame, not the node). A node that failed twice is dead; with Algorithm 2 at once.
         driveFailures.resize(tree->size(), 0);
-        if (goalSelection != GoalSelectionMode::Global || ++driveFailures[node] >= kDriveTries)
+        reopenedEarly.resize(tree->size(), PruneReason::None);
+        if (goalSelection == GoalSelectionMode::Global && driveFailures[node] + 1 >= kDriveTries &&
+            reopenedEarly[node] != PruneReason::None)
+        {
+            // Reopened before its time (reopenPromising) and failed from where the robot was then: pruned again,
+            // so the tree's exhaustion still reopens it, the robot then nearer, as it would have without the early try.
+            tree->markPruned(node, std::exchange(reopenedEarly[node], PruneReason::None));
+            driveFailures[node] = 0;
+        }
+        else if (goalSelection != GoalSelectionMode::Global || ++driveFailures[node] >= kDriveTries)
             tree->markDead(node, ConvexPolygon());
         else if (moved)
             tree->markOpenAgain(node);
@@ -484,6 +494,42 @@ namespace ompl_frtree
         }
         std::sort(places.begin(), places.end());
         return places;
+    }
+
+    bool FRTree::Impl::reopenPromising(const Modules &m, double chosenCost)
+    {
+        // A child pruned to keep the search forward-looking may promise far more than every open node: one near
+        // the goal, behind the robot's way in. Waiting for the tree's exhaustion drives the whole forest first.
+        if (goalSelection != GoalSelectionMode::Global || reopenGain <= 0.0)
+            return false;
+        reconsidered.resize(tree->size(), false);
+        reopenedEarly.resize(tree->size(), PruneReason::None);
+        const auto estimate = [this](const Eigen::Vector2d &p) { return field->costToGo(p); };
+        std::vector<std::pair<double, NodeId>> promising;
+        for (const TreeNode &n : tree->nodes())
+        {
+            if (reconsidered[n.id] || !DynamicTreeUpdate::prunedByHeuristic(*tree, n.id))
+                continue;
+            const double cost = (n.replanPoint - pose.position()).norm() +
+                                costToGoWeight * IntermediateGoalSelection::costToGo(n, goalPosition, estimate);
+            if (cost + reopenGain <= chosenCost)
+                promising.emplace_back(cost, n.id);
+        }
+        std::sort(promising.begin(), promising.end());
+        bool reopened = false;
+        for (const auto &[cost, id] : promising)
+        {
+            reconsidered[id] = true;
+            const PruneReason reason = tree->node(id).pruneReason;
+            if (m.update.reconsiderChild(*tree, id))
+            {
+                reopened = true;
+                reopenedEarly[id] = reason;
+                OMPL_DEBUG("FRTree: pruned child %zu (estimate %.2f) reopened: the choice costs %.2f", id, cost,
+                           chosenCost);
+            }
+        }
+        return reopened;
     }
 
     void FRTree::Impl::expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal)
@@ -690,6 +736,8 @@ namespace ompl_frtree
         drivenWay.reset();
         failedHere.clear();
         expandedAgain.clear();
+        reconsidered.clear();
+        reopenedEarly.clear();
         expandAgainAt = FreeRegionTree::NO_NODE;
         NodeId current = tree->root();
         ConvexPolygon robotArea;  // the region holding the robot (empty before the first scan)
@@ -779,6 +827,11 @@ namespace ompl_frtree
                     record(rec);
                     history.push_back(std::move(rec));
                     return Outcome::Exhausted;
+                }
+                if (reopenPromising(m, choice.cost))
+                {
+                    updateGlobalChoice(robotArea, current);
+                    continue;  // the reopened children compete with the open nodes
                 }
                 const TreeNode &chosen = tree->node(choice.node);
                 OMPL_DEBUG("FRTree: chose node %zu at (%.2f, %.2f) of %zu candidates: drive %.2f + to go %.2f = %.2f",

@@ -110,6 +110,10 @@ namespace ompl_frtree
         /** \brief Global choice: the cost-to-go closes the gaps between two seen points too narrow for the
             footprint (CostToGoParams::closedGap; FRTree::setCloseNarrowGaps). */
         bool closeNarrowGaps{true};
+        /** \brief Global choice: a child pruned by a heuristic (backward, merged with a sibling) is tested again,
+            once, as soon as its estimate (the straight way there plus the weighted cost-to-go) is this much below
+            the chosen node's cost, not only when the tree is exhausted (reopenPromising; m, 0: never). */
+        double reopenGain{15.0};
 
         // One navigation.
         std::unique_ptr<FreeRegionTree> tree;
@@ -163,6 +167,10 @@ namespace ompl_frtree
         // The tree exhausted, a node whose children were pruned as too tight for the footprint is expanded once more
         // where it was (expandAgain): these are done, and this one is next when the robot is there.
         std::vector<bool> expandedAgain;
+        // Per node: tested again by reopenPromising (each node once), and the reason it had been pruned for if it
+        // was reopened there (None otherwise), which it gets back if its drives fail.
+        std::vector<bool> reconsidered;
+        std::vector<PruneReason> reopenedEarly;
         NodeId expandAgainAt{FreeRegionTree::NO_NODE};
         static constexpr int kDriveTries = 2;          // failed drives to one node before it is dead
         static constexpr std::size_t kStuckAfter = 3;  // nodes failed at once from one spot before retreating
@@ -262,6 +270,7 @@ namespace ompl_frtree
         bool returnToExpand(Modules &m, Sensor &sensor, NodeId &current, ReplanRecord &record,
                             ConvexPolygon &robotArea);
         std::vector<std::pair<double, NodeId>> tightPlaces() const;
+        bool reopenPromising(const Modules &m, double chosenCost);
         void expandAgain(Modules &m, NodeId node, const Eigen::Vector2d &goal);
         void reopenFailedHere();
         /** \brief True iff \e region holds the robot's footprint where it stands, with the optimizer's margin. */

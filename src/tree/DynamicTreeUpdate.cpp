@@ -304,22 +304,31 @@ namespace ompl_frtree
         return geometry;
     }
 
+    bool DynamicTreeUpdate::prunedByHeuristic(const FreeRegionTree &tree, NodeId id)
+    {
+        const TreeNode &n = tree.node(id);
+        const bool heuristic =
+            n.pruneReason == PruneReason::BackwardAngle || n.pruneReason == PruneReason::MergedWithSibling;
+        return n.status == NodeStatus::Pruned && heuristic && !n.isRoot() && tree.node(n.parent).expanded;
+    }
+
     std::vector<NodeId> DynamicTreeUpdate::reconsiderPruned(FreeRegionTree &tree) const
     {
         std::vector<NodeId> reopened;
         for (const TreeNode &n : tree.nodes())
-        {
-            const bool heuristic =
-                n.pruneReason == PruneReason::BackwardAngle || n.pruneReason == PruneReason::MergedWithSibling;
-            if (n.status != NodeStatus::Pruned || !heuristic || n.isRoot() || !tree.node(n.parent).expanded)
-                continue;
-            if (check(tree, n, std::nullopt) != PruneReason::None)
-                continue;
-            reopened.push_back(n.id);
-        }
+            if (prunedByHeuristic(tree, n.id) && check(tree, n, std::nullopt) == PruneReason::None)
+                reopened.push_back(n.id);
         for (NodeId id : reopened)
             tree.reopen(id);
         return reopened;
+    }
+
+    bool DynamicTreeUpdate::reconsiderChild(FreeRegionTree &tree, NodeId id) const
+    {
+        if (!prunedByHeuristic(tree, id) || check(tree, tree.node(id), std::nullopt) != PruneReason::None)
+            return false;
+        tree.reopen(id);
+        return true;
     }
 
     void DynamicTreeUpdate::mergeSiblings(const FreeRegionTree &tree, std::vector<ChildVerdict> &verdicts,

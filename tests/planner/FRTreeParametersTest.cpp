@@ -103,7 +103,7 @@ TEST(FRTreeParameters, DeclaredRangesAreExactlyWhatTheSettersAccept)
         auto planner = makePlanner();
         EXPECT_FALSE(accepts(*planner, name, "nan")) << name;
     }
-    EXPECT_EQ(numeric, 25);
+    EXPECT_EQ(numeric, 26);
 }
 
 TEST(FRTreeParameters, SettersRefuseOutsideTheRangeWithTheRangeInTheMessage)

@@ -392,6 +392,24 @@ TEST(FRTree, ClosingGapsTooNarrowForTheBoxKeepsTheRobotFromComingBackToThem)
     EXPECT_LT(drivenLength(closing), 1.3 * optimum);
 }
 
+TEST(FRTree, AChildPrunedAsBackwardIsReopenedWhenItPromisesFarMoreThanTheChoice)
+{
+    // Forest 1.0 seed 238 (known-map optimum 15.66 m): along the forest's top edge the robot reaches (4.9, 4.7), west
+    // of where the way to the goal turns down and east; the child leading there from (5.9, 4.5) was pruned as
+    // backward. Left pruned until the tree runs out, it waits while the robot explores the forest's lower left
+    // (39.8 m, measured); tested again as soon as it promises 15 m less than the choice (20.9 against 36.1), it is
+    // reopened and the robot drives 22.0 m.
+    const double optimum = 15.66;
+    Navigation waiting(forest(1.0, 238));
+    waiting.planner->setReopenGain(0.0);
+    expectReachedSafely(waiting, waiting.solve(200.0), "reopen gain 0");
+    EXPECT_GT(drivenLength(waiting), 2.0 * optimum);
+    Navigation reopening(forest(1.0, 238));
+    ASSERT_DOUBLE_EQ(reopening.planner->getReopenGain(), 15.0);
+    expectReachedSafely(reopening, reopening.solve(200.0), "reopen gain 15");
+    EXPECT_LT(drivenLength(reopening), 1.5 * optimum);
+}
+
 namespace
 {
     // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6) whose way on runs through gaps the rays cross obliquely.

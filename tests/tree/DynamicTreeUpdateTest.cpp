@@ -707,6 +707,34 @@ TEST(DynamicTreeUpdate, ReconsiderPrunedReopensOnlyHeuristicallyPrunedTraversabl
     EXPECT_TRUE(update.reconsiderPruned(tree).empty());
 }
 
+TEST(DynamicTreeUpdate, ReconsiderChildReopensOneHeuristicallyPrunedTraversableChild)
+{
+    std::set<NodeId> refused{4};
+    DynamicTreeUpdate update(paperBox());
+    update.setTraversabilityCheck([&refused](const FreeRegionTree &, NodeId id) { return refused.count(id) == 0; });
+    FreeRegionTree tree(kOrigin);
+    // Travelling along +x: 1 kept, 2 merged into 1, 3 and 4 backward, 5 in a 0.2 m strip (area).
+    update.addChildren(tree, tree.root(),
+                       {along(kOrigin, 0.0, 3.0), along(kOrigin, 0.3, 2.0), along(kOrigin, 2.6, 3.0),
+                        along(kOrigin, -2.6, 3.0), along(kOrigin, 1.5, 3.0, 0.2)});
+    ASSERT_EQ(reasons(update.prune(tree, tree.root(), 0.0)),
+              (std::vector<PruneReason>{PruneReason::None, PruneReason::MergedWithSibling, PruneReason::BackwardAngle,
+                                        PruneReason::BackwardAngle, PruneReason::Area}));
+    const NodeId grandchild = update.addChildren(tree, 1, {along(tree.node(1).replanPoint, 0.5, 3.0)}).front();
+    tree.markPruned(grandchild, PruneReason::BackwardAngle);
+    // Only 3 is reopened: its sibling 2 stays pruned until asked for, 4 is refused by the traversability check, 5
+    // was pruned by a test of the footprint, 1 is open already and the grandchild's parent is not expanded.
+    EXPECT_TRUE(update.reconsiderChild(tree, 3));
+    EXPECT_EQ(tree.node(3).status, NodeStatus::Open);
+    EXPECT_EQ(tree.node(2).pruneReason, PruneReason::MergedWithSibling);
+    for (NodeId id : {NodeId{1}, NodeId{3}, NodeId{4}, NodeId{5}, grandchild})
+        EXPECT_FALSE(update.reconsiderChild(tree, id)) << id;
+    EXPECT_EQ(tree.node(4).pruneReason, PruneReason::BackwardAngle);
+    EXPECT_EQ(tree.node(5).pruneReason, PruneReason::Area);
+    EXPECT_TRUE(update.reconsiderChild(tree, 2));
+    EXPECT_EQ(tree.node(2).status, NodeStatus::Open);
+}
+
 TEST(DynamicTreeUpdate, ReconsiderPrunedRevivesADeadParentButNotIntoHistory)
 {
     const DynamicTreeUpdate update(paperBox());

@@ -336,6 +336,17 @@ namespace ompl_frtree
         void setCloseNarrowGaps(bool close);
         /** \brief Whether the cost-to-go closes the gaps too narrow for the footprint. */
         bool getCloseNarrowGaps() const;
+        /** \brief Global choice: a child pruned only to keep the search forward-looking (backward angle, merged
+            with a sibling) is tested again, once, with every other check, as soon as the straight way to it plus
+            its weighted cost-to-go is \e gain metres below the cost of the chosen node; otherwise only the tree's
+            exhaustion reopens such children, after the robot has driven to every other frontier. A child reopened
+            this way whose drives fail is pruned again, so that the exhaustion can still reopen it. Default 15: a
+            child that promises that much more than the choice is one the robot passed by, not a rival frontier
+            (ordinary choices differ by a few metres; docs/benchmarks.md, "Pruned children reopened early"). 0: off.
+            Throws ompl::Exception outside [0, 50]. */
+        void setReopenGain(double gain);
+        /** \brief The reopen gain (m). */
+        double getReopenGain() const;
         /** \brief Global choice: the cost-to-go grid's cell size (m, default 0.05; coarsened as needed to at most
             2 million cells); seen points block the cells within half the footprint's minimum width less 0.75
             cells. Throws ompl::Exception outside [0.02, 1]. */

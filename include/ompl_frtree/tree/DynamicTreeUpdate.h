@@ -136,6 +136,14 @@ namespace ompl_frtree
             out in dense forests once the few forward children have all failed. */
         std::vector<NodeId> reconsiderPruned(FreeRegionTree &tree) const;
 
+        /** \brief Whether \e id was pruned only to keep the search forward-looking (backward angle, merged with a
+            sibling) below an expanded parent: what reconsiderPruned() and reconsiderChild() test again. */
+        static bool prunedByHeuristic(const FreeRegionTree &tree, NodeId id);
+
+        /** \brief reconsiderPruned() for one child, before the tree is exhausted: reopen \e id if it was pruned by
+            a heuristic (prunedByHeuristic()) and passes every other check now. Returns whether it was reopened. */
+        bool reconsiderChild(FreeRegionTree &tree, NodeId id) const;
+
         /** \brief The first reason, in the order invalid sequence, backward angle, history, area, narrow
             passage, region width, for which \e child is not traversable; None when it is. */
         PruneReason check(const FreeRegionTree &tree, const TreeNode &child,
