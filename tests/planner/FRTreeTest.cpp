@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <vector>
@@ -267,6 +268,32 @@ namespace
         params.seed = seed;
         return generateForest(params);
     }
+
+    // A seeded forest where a default feature shortens the drive: off (turnOff), the robot drives more than
+    // offAbove times the known-map optimum; with the defaults (isOn checks the feature is one of them), less than
+    // onBelow times it. Both runs must reach the goal collision-free.
+    struct FeatureWorld
+    {
+        double density;
+        std::uint64_t seed;
+        double optimum;
+        double offAbove;
+        double onBelow;
+    };
+    void expectShorterWithTheDefault(const FeatureWorld &w, const std::function<void(FRTree &)> &turnOff,
+                                     const std::function<bool(const FRTree &)> &isOn)
+    {
+        std::ostringstream label;
+        label << "forest " << w.density << " seed " << w.seed;
+        Navigation off(forest(w.density, w.seed));
+        turnOff(*off.planner);
+        expectReachedSafely(off, off.solve(200.0), label.str() + ", off");
+        EXPECT_GT(drivenLength(off), w.offAbove * w.optimum) << label.str();
+        Navigation on(forest(w.density, w.seed));
+        ASSERT_TRUE(isOn(*on.planner)) << label.str() << ": not a default";
+        expectReachedSafely(on, on.solve(200.0), label.str() + ", default");
+        EXPECT_LT(drivenLength(on), w.onBelow * w.optimum) << label.str();
+    }
 }  // namespace
 
 TEST(FRTree, ANodeWhoseDriveFailsAtOnceIsTriedAgainAfterTheRobotHasMoved)
@@ -364,15 +391,9 @@ TEST(FRTree, AGuideFailingInAPinchMakesThePinchCostMoreAndTriesTheNextWay)
     // between two trunks with about 0.2 m of room from the cells' centres; the guide's child along it fails its
     // hand-over. Without the pinch cost the robot sets off up the start's side of the forest (17.81 m, measured);
     // with it (the default) the field's next way is the guide and the robot takes the way below (16.60 m).
-    const double optimum = 15.05;
-    Navigation plain(forest(1.0, 18));
-    plain.planner->setGuidePinchCost(0.0);
-    expectReachedSafely(plain, plain.solve(200.0), "pinch cost 0");
-    EXPECT_GT(drivenLength(plain), 1.15 * optimum);
-    Navigation learning(forest(1.0, 18));
-    ASSERT_DOUBLE_EQ(learning.planner->getGuidePinchCost(), 4.0);
-    expectReachedSafely(learning, learning.solve(200.0), "pinch cost 4");
-    EXPECT_LT(drivenLength(learning), 1.12 * optimum);
+    expectShorterWithTheDefault(
+        FeatureWorld{1.0, 18, 15.05, 1.15, 1.12}, [](FRTree &p) { p.setGuidePinchCost(0.0); },
+        [](const FRTree &p) { return p.getGuidePinchCost() == 4.0; });
 }
 
 TEST(FRTree, ClosingGapsTooNarrowForTheBoxKeepsTheRobotFromComingBackToThem)
@@ -381,15 +402,9 @@ TEST(FRTree, ClosingGapsTooNarrowForTheBoxKeepsTheRobotFromComingBackToThem)
     // and 0.39 m between trunks, open in the field since its inflation stays below half the box's width. Left open,
     // the robot comes back to them and drives 34.4 m (measured; 51.8 m without the pinch cost, three visits);
     // closed as they are seen, 16.8 m.
-    const double optimum = 14.76;
-    Navigation open(forest(1.0, 78));
-    open.planner->setCloseNarrowGaps(false);
-    expectReachedSafely(open, open.solve(200.0), "gaps left open");
-    EXPECT_GT(drivenLength(open), 2.0 * optimum);
-    Navigation closing(forest(1.0, 78));
-    ASSERT_TRUE(closing.planner->getCloseNarrowGaps());
-    expectReachedSafely(closing, closing.solve(200.0), "gaps closed");
-    EXPECT_LT(drivenLength(closing), 1.3 * optimum);
+    expectShorterWithTheDefault(
+        FeatureWorld{1.0, 78, 14.76, 2.0, 1.3}, [](FRTree &p) { p.setCloseNarrowGaps(false); },
+        [](const FRTree &p) { return p.getCloseNarrowGaps(); });
 }
 
 TEST(FRTree, AChildPrunedAsBackwardIsReopenedWhenItPromisesFarMoreThanTheChoice)
@@ -399,15 +414,9 @@ TEST(FRTree, AChildPrunedAsBackwardIsReopenedWhenItPromisesFarMoreThanTheChoice)
     // backward. Left pruned until the tree runs out, it waits while the robot explores the forest's lower left
     // (39.8 m, measured); tested again as soon as it promises 15 m less than the choice (20.9 against 36.1), it is
     // reopened and the robot drives 22.0 m.
-    const double optimum = 15.66;
-    Navigation waiting(forest(1.0, 238));
-    waiting.planner->setReopenGain(0.0);
-    expectReachedSafely(waiting, waiting.solve(200.0), "reopen gain 0");
-    EXPECT_GT(drivenLength(waiting), 2.0 * optimum);
-    Navigation reopening(forest(1.0, 238));
-    ASSERT_DOUBLE_EQ(reopening.planner->getReopenGain(), 15.0);
-    expectReachedSafely(reopening, reopening.solve(200.0), "reopen gain 15");
-    EXPECT_LT(drivenLength(reopening), 1.5 * optimum);
+    expectShorterWithTheDefault(
+        FeatureWorld{1.0, 238, 15.66, 2.0, 1.5}, [](FRTree &p) { p.setReopenGain(0.0); },
+        [](const FRTree &p) { return p.getReopenGain() == 15.0; });
 }
 
 namespace
