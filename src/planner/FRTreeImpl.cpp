@@ -380,8 +380,8 @@ namespace ompl_frtree
         if (goalSelection == GoalSelectionMode::Global && driveFailures[node] + 1 >= kDriveTries &&
             reopenedEarly[node] != PruneReason::None)
         {
-            // Reopened before its time (reopenPromising) and failed from where the robot was then: pruned again,
-            // so the tree's exhaustion still reopens it, the robot then nearer, as it would have without the early try.
+            // Reopened early (reopenPromising) and failed: pruned again, not dead, so the tree's exhaustion can still
+            // reopen it, as it would have without the early try.
             tree->markPruned(node, std::exchange(reopenedEarly[node], PruneReason::None));
             driveFailures[node] = 0;
         }
