@@ -77,7 +77,8 @@ namespace ompl_frtree
         std::set<std::string> seen;
         for (auto it = node.begin(); it != node.end(); ++it)
         {
-            if (!it->first.IsScalar())
+            // An empty key (a bare "!" or "''") would leave the error naming no field: refuse it by its map.
+            if (!it->first.IsScalar() || it->first.Scalar().empty())
                 fail(it->first, where, "keys must be plain names");
             const std::string key = it->first.Scalar();
             bool known = false;

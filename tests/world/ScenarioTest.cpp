@@ -169,6 +169,14 @@ TEST(Scenario, ErrorUnknownKey)
                 "unknown key");
 }
 
+TEST(Scenario, ErrorEmptyKeyNamesItsMap)
+{
+    // A bare tag or an empty string as a key (found by fuzz_scenario) has no name of its own to report.
+    expectError(kHead + "!", 4, "(document)", "keys must be plain names");
+    expectError(kHead + "'': 3\n", 4, "(document)", "keys must be plain names");
+    expectError(kHead + "robot:\n  '': 4\n", 5, "robot", "keys must be plain names");
+}
+
 TEST(Scenario, ErrorDuplicateKey)
 {
     expectError(kHead + "goal: [3, 3]\n", 4, "goal", "duplicate key");
