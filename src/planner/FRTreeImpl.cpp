@@ -377,15 +377,15 @@ namespace ompl_frtree
         // spot may be to blame, not the node). A node that failed twice is dead; with Algorithm 2 at once.
         driveFailures.resize(tree->size(), 0);
         reopenedEarly.resize(tree->size(), PruneReason::None);
-        if (goalSelection == GoalSelectionMode::Global && driveFailures[node] + 1 >= kDriveTries &&
-            reopenedEarly[node] != PruneReason::None)
+        const bool lastTry = goalSelection != GoalSelectionMode::Global || ++driveFailures[node] >= kDriveTries;
+        if (lastTry && reopenedEarly[node] != PruneReason::None)
         {
             // Reopened early (reopenPromising) and failed: pruned again, not dead, so the tree's exhaustion can still
             // reopen it, as it would have without the early try.
             tree->markPruned(node, std::exchange(reopenedEarly[node], PruneReason::None));
             driveFailures[node] = 0;
         }
-        else if (goalSelection != GoalSelectionMode::Global || ++driveFailures[node] >= kDriveTries)
+        else if (lastTry)
             tree->markDead(node, ConvexPolygon());
         else if (moved)
             tree->markOpenAgain(node);
