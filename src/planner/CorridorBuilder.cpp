@@ -108,14 +108,27 @@ namespace ompl_frtree
     std::optional<ConvexPolygon> CorridorBuilder::bridge(const ConvexPolygon &a, const ConvexPolygon &b,
                                                          const CorridorView &view) const
     {
-        // Regions grown from this scan along segments through the meeting place of a and b, in several
-        // orientations (a narrow gap is only passable along its axis); the one whose hand-overs with both leave
-        // the footprint the most slack.
+        // Strips through the meeting place of a and b and, along the way between their centroids, through the
+        // middle and the points a quarter of the way from either: a gap crossed at a slant lies off the meeting
+        // place, and the strip with the most slack is the one Ipopt drives through most surely.
         if (view.boundary == nullptr || !view.seenFree)
             return std::nullopt;  // nothing seen: nowhere to grow a region
         const ConvexPolygon meet = a.intersection(b);
         const Eigen::Vector2d middle = 0.5 * (a.centroid() + b.centroid());
-        const std::vector<Eigen::Vector2d> centres{meet.isEmpty() ? middle : meet.centroid(), middle};
+        const Eigen::Vector2d way = b.centroid() - a.centroid();
+        std::vector<Eigen::Vector2d> centres{meet.isEmpty() ? middle : meet.centroid(), middle};
+        if (params_.bridgeAlongTheWay)
+            centres.insert(centres.end(), {a.centroid() + 0.25 * way, a.centroid() + 0.75 * way});
+        return bestStrip(a, b, view, centres);
+    }
+
+    std::optional<ConvexPolygon> CorridorBuilder::bestStrip(const ConvexPolygon &a, const ConvexPolygon &b,
+                                                            const CorridorView &view,
+                                                            const std::vector<Eigen::Vector2d> &centres) const
+    {
+        // Regions grown from this scan along the segment between the centroids and along segments through each
+        // centre in several orientations (a narrow gap is only passable along its axis); the one whose hand-overs
+        // with both leave the footprint the most slack.
         const double reach = footprint_.circumscribedRadius();
         DecompositionParams strip = decomposition_;
         strip.maxShortAxis = params_.bridgeShortAxis;
@@ -136,7 +149,10 @@ namespace ompl_frtree
             if (!view.seenFree(p, q))
                 continue;  // a region is only grown where this scan saw free space
             ConvexPolygon candidate = decomposition.decompose(p, q, *view.boundary);
-            const double slack = std::min(handOverSlack(a, candidate, view), handOverSlack(candidate, b, view));
+            double slack = handOverSlack(a, candidate, view);
+            if (slack < bestSlack)
+                continue;  // no better, whatever its hand-over with b
+            slack = std::min(slack, handOverSlack(candidate, b, view));
             if (slack >= bestSlack)
             {
                 bestSlack = slack;

@@ -144,6 +144,8 @@ namespace ompl_frtree
                            &FRTree::getDirectionAwareRegions, "0,1");
         declareParam<bool>("hand_overs_along_edges", this, &FRTree::setHandOversAlongEdges,
                            &FRTree::getHandOversAlongEdges, "0,1");
+        declareParam<bool>("bridge_along_the_way", this, &FRTree::setBridgeAlongTheWay, &FRTree::getBridgeAlongTheWay,
+                           "0,1");
         declareParam<bool>("guide_direction", this, &FRTree::setGuideDirection, &FRTree::getGuideDirection, "0,1");
         declareParam<unsigned int>("sampled_directions", this, &FRTree::setSampledDirections,
                                    &FRTree::getSampledDirections, declaredRange("sampled_directions"));
@@ -390,6 +392,14 @@ namespace ompl_frtree
     bool FRTree::getHandOversAlongEdges() const
     {
         return impl_->corridorParams.placementAlongEdges;
+    }
+    void FRTree::setBridgeAlongTheWay(bool alongTheWay)
+    {
+        impl_->corridorParams.bridgeAlongTheWay = alongTheWay;
+    }
+    bool FRTree::getBridgeAlongTheWay() const
+    {
+        return impl_->corridorParams.bridgeAlongTheWay;
     }
     void FRTree::setGuideDirection(bool guide)
     {

@@ -63,6 +63,18 @@ namespace
             EXPECT_GE(b.handOverSlack(corridor[j].region, corridor[j + 1].region, view), kMargin) << "hand-over " << j;
         }
     }
+
+    // A bridge from a to c exists, both its hand-overs hold the footprint, and it was grown only against what was
+    // seen: it stays between the walls.
+    void expectBridged(const CorridorBuilder &b, const ConvexPolygon &a, const ConvexPolygon &c, const Hall &hall)
+    {
+        const std::optional<ConvexPolygon> strip = b.bridge(a, c, hall.view);
+        ASSERT_TRUE(strip.has_value());
+        EXPECT_GE(b.handOverSlack(a, *strip, hall.view), kMargin);
+        EXPECT_GE(b.handOverSlack(*strip, c, hall.view), kMargin);
+        for (const Eigen::Vector2d &p : hall.boundary)
+            EXPECT_LE(strip->slack(p), 1e-9);
+    }
 }  // namespace
 
 TEST(CorridorBuilder, BuildsOverlappingCorridorsAlongTheTreeBothWays)
@@ -116,19 +128,35 @@ TEST(CorridorBuilder, BridgesAHandOverTooThinForTheFootprint)
     const ConvexPolygon c = box(1.8, 0, 4, 1);
     ASSERT_LT(b.handOverSlack(a, c, hall.view), kMargin);
 
-    const std::optional<ConvexPolygon> strip = b.bridge(a, c, hall.view);
-    ASSERT_TRUE(strip.has_value());
-    EXPECT_GE(b.handOverSlack(a, *strip, hall.view), kMargin);
-    EXPECT_GE(b.handOverSlack(*strip, c, hall.view), kMargin);
-    // Grown only against what was seen: it stays between the walls.
-    for (const Eigen::Vector2d &p : hall.boundary)
-        EXPECT_LE(strip->slack(p), 1e-9);
+    expectBridged(b, a, c, hall);
 
     std::vector<CorridorRegion> corridor{{a, 0}, {c, 1}};
     ASSERT_TRUE(b.bridgeHandOvers(corridor, hall.view));
     ASSERT_EQ(corridor.size(), 3u);
     EXPECT_EQ(corridor[1].node, 0u);  // the bridge belongs to the region it leaves
     expectPassable(b, corridor, hall.view);
+}
+
+TEST(CorridorBuilder, ABridgeIsAlsoGrownThroughPointsAlongTheWayBetweenTheRegions)
+{
+    // The hall seen free only in the box x <= 2.34, 0.05 <= y <= 0.95 (convex: a segment lies in it when its ends
+    // do): the regions meet in a 0.1 m sliver at x = 1.9-2.0, and every segment through it or through the middle
+    // between the centroids reaches out of the box. The strip through the point a quarter of the way from a's
+    // centroid (x = 1.74) is grown along the hall and holds both hand-overs.
+    Hall hall;
+    hall.view.seenFree = [](const Eigen::Vector2d &p, const Eigen::Vector2d &q)
+    {
+        auto seen = [](const Eigen::Vector2d &x) { return x.x() <= 2.34 && x.y() >= 0.05 && x.y() <= 0.95; };
+        return seen(p) && seen(q);
+    };
+    const ConvexPolygon a = box(0, 0, 2, 1);
+    const ConvexPolygon c = box(1.9, 0, 6, 1);
+    ASSERT_FALSE(CorridorParams().bridgeAlongTheWay);  // the default: the meeting place and the middle alone
+    EXPECT_FALSE(builder().bridge(a, c, hall.view).has_value());
+
+    CorridorParams alongTheWay;
+    alongTheWay.bridgeAlongTheWay = true;
+    expectBridged(builder(alongTheWay), a, c, hall);
 }
 
 TEST(CorridorBuilder, AHandOverInATightGapIsTriedAlongItsEdges)

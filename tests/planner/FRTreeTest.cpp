@@ -419,6 +419,22 @@ TEST(FRTree, AChildPrunedAsBackwardIsReopenedWhenItPromisesFarMoreThanTheChoice)
         [](const FRTree &p) { return p.getReopenGain() == 15.0; });
 }
 
+TEST(FRTree, BridgesGrownAlongTheWayReachAForestTheMeetingPlaceAloneDoesNot)
+{
+    // Forest 1.2 seed 6 (known-map optimum 16.13 m, passable keeping 1 cm): with bridging strips grown only through
+    // the meeting place of two regions and the middle between them (the default), the tree runs out and the
+    // navigation ends 'unreachable' after 226 m (measured); with strips also through the points a quarter of the
+    // way from either region (bridge_along_the_way), the goal is reached after 18.6 m.
+    Navigation off(forest(1.2, 6));
+    ASSERT_FALSE(off.planner->getBridgeAlongTheWay());
+    EXPECT_NE(off.solve(200.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(off.check().collisionFree);
+    Navigation on(forest(1.2, 6));
+    on.planner->setBridgeAlongTheWay(true);
+    expectReachedSafely(on, on.solve(200.0), "forest 1.2 seed 6");
+    EXPECT_LT(drivenLength(on), 1.3 * 16.13);
+}
+
 namespace
 {
     // A 7 x 4 m forest at 1.2 obstacles/m^2 (seed 6) whose way on runs through gaps the rays cross obliquely.

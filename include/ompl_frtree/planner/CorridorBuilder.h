@@ -34,6 +34,12 @@ namespace ompl_frtree
             strips as wide as the gap they pass (m). */
         double bridgeShortAxis{0.1};
 
+        /** \brief Bridging strips are also tried through the points a quarter of the way between the two regions'
+            centroids, not only through their meeting place and the middle: a gap crossed at a slant lies off the
+            meeting place. Off by default: on the dense forests it reached about as many worlds more as it lost
+            (docs/benchmarks.md, "Bridges along the way"). */
+        bool bridgeAlongTheWay{false};
+
         /** \brief Evenly spread headings at which a footprint placement is searched in a hand-over. */
         int placementYaws{36};
 
@@ -116,8 +122,9 @@ namespace ompl_frtree
         Eigen::Vector2d handOverPlacement(const CorridorRegion &a, const CorridorRegion &b,
                                           const CorridorView &view) const;
 
-        /** \brief A thin region through the meeting place of \e a and \e b whose hand-overs with both hold the
-            footprint with the margin, or none. */
+        /** \brief A thin region through the meeting place of \e a and \e b or points along the way between them
+            (CorridorParams::bridgeAlongTheWay) whose hand-overs with both hold the footprint with the margin, or
+            none. */
         std::optional<ConvexPolygon> bridge(const ConvexPolygon &a, const ConvexPolygon &b,
                                             const CorridorView &view) const;
 
@@ -139,6 +146,11 @@ namespace ompl_frtree
                                              const Eigen::Vector3d &startVelocity);
 
     private:
+        /** \brief The bridging strip, along the segment between the centroids of \e a and \e b or through one of
+            \e centres, whose hand-overs with both leave the most slack, or none. */
+        std::optional<ConvexPolygon> bestStrip(const ConvexPolygon &a, const ConvexPolygon &b, const CorridorView &view,
+                                               const std::vector<Eigen::Vector2d> &centres) const;
+
         Footprint footprint_;
         double margin_;
         DecompositionParams decomposition_;

@@ -274,6 +274,13 @@ namespace ompl_frtree
         void setHandOversAlongEdges(bool alongEdges);
         /** \brief Whether hand-overs are also tried along their edges. */
         bool getHandOversAlongEdges() const;
+        /** \brief Bridges along the way (default off): a strip bridging a hand-over too tight for the footprint is
+            also grown through the points a quarter of the way from either region's centroid, besides the meeting
+            place of the two regions and the middle between them (CorridorParams::bridgeAlongTheWay), and the one
+            with the most slack is kept. Off: the meeting place and the middle alone. */
+        void setBridgeAlongTheWay(bool alongTheWay);
+        /** \brief Whether bridges are also grown through points along the way between the regions. */
+        bool getBridgeAlongTheWay() const;
         /** \brief The guide direction (default on; global choice only): at each expansion, the way of least
             cost-to-go from the robot (down the cost-to-go field, which prefers ways with room to turn), as far as
             the scan sees it free, is one more interesting direction; its regions are built along that way and
