@@ -108,9 +108,9 @@ namespace ompl_frtree
     std::optional<ConvexPolygon> CorridorBuilder::bridge(const ConvexPolygon &a, const ConvexPolygon &b,
                                                          const CorridorView &view) const
     {
-        // Strips through the meeting place of a and b and, along the way between their centroids, through the
-        // middle and the points a quarter of the way from either: a gap crossed at a slant lies off the meeting
-        // place, and the strip with the most slack is the one Ipopt drives through most surely.
+        // Strips through the meeting place of a and b and the middle between their centroids; with
+        // bridgeAlongTheWay also through the points a quarter of the way from either, since a gap crossed at a
+        // slant lies off the meeting place.
         if (view.boundary == nullptr || !view.seenFree)
             return std::nullopt;  // nothing seen: nowhere to grow a region
         const ConvexPolygon meet = a.intersection(b);

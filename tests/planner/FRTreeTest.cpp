@@ -421,7 +421,7 @@ TEST(FRTree, AChildPrunedAsBackwardIsReopenedWhenItPromisesFarMoreThanTheChoice)
 
 TEST(FRTree, BridgesGrownAlongTheWayReachAForestTheMeetingPlaceAloneDoesNot)
 {
-    // Forest 1.2 seed 6 (known-map optimum 16.13 m, passable keeping 1 cm): with bridging strips grown only through
+    // Forest 1.2 seed 6 (known-map optimum 16.13 m, passable keeping 2 cm): with bridging strips grown only through
     // the meeting place of two regions and the middle between them (the default), the tree runs out and the
     // navigation ends 'unreachable' after 226 m (measured); with strips also through the points a quarter of the
     // way from either region (bridge_along_the_way), the goal is reached after 18.6 m.
